@@ -1,0 +1,43 @@
+# sigma_robot: two commands do all set-up on a fresh Debian 12 machine.
+#   make demo   install what is missing, build, run the simulator demo (out/)
+#   make test   install what is missing, build, run every gtest, rostest and Python test
+#   make build  build only (Release) into .ws/ ; then: source .ws/devel/setup.bash
+#   make bench  run the benchmarks (JSON lines into out/bench.jsonl)
+SHELL := /bin/bash
+ROOT := $(abspath .)
+WS := $(ROOT)/.ws
+JOBS ?= 2
+export PATH := /usr/bin:$(PATH)
+export ROS_HOME := $(ROOT)/.ros
+export ROS_HOSTNAME := localhost
+export ROS_LOG_DIR := $(ROOT)/.ros/log
+CMAKE_ARGS := -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 \
+              -DPython3_EXECUTABLE=/usr/bin/python3 -DCATKIN_ENABLE_TESTING=ON
+CATKIN_MAKE := catkin_make -C $(WS) -j$(JOBS) $(CMAKE_ARGS)
+
+.PHONY: deps build test demo bench clean rviz-shot
+
+deps:
+	@bash scripts/install_deps.sh
+
+$(WS)/src/sigma_robot:
+	@mkdir -p $(WS)/src
+	@ln -sfn $(ROOT) $(WS)/src/sigma_robot
+
+build: deps $(WS)/src/sigma_robot
+	@$(CATKIN_MAKE)
+
+test: build
+	@bash scripts/run_tests.sh $(WS) "$(CMAKE_ARGS)" $(JOBS)
+
+demo: build
+	@source $(WS)/devel/setup.bash && bash scripts/demo.sh
+
+bench: build
+	@source $(WS)/devel/setup.bash && bash bench/run_all.sh
+
+rviz-shot: build
+	@source $(WS)/devel/setup.bash && bash scripts/rviz_screenshot.sh
+
+clean:
+	rm -rf $(WS) out

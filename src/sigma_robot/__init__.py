@@ -1,0 +1,1 @@
+"""sigma_robot Python package: supervisor, POMDP binding and tools."""
