@@ -11,9 +11,9 @@ add_compile_options(-Wall -Wno-unused-parameter)
 set(SIGMA_CATKIN_COMPONENTS
   roscpp rospy nodelet pluginlib std_msgs std_srvs sensor_msgs geometry_msgs nav_msgs
   visualization_msgs tf2 tf2_ros tf2_geometry_msgs tf2_eigen image_transport
-  camera_info_manager cv_bridge message_filters message_generation dynamic_reconfigure
+  camera_info_manager cv_bridge message_filters dynamic_reconfigure
   rosbag actionlib move_base_msgs)
-find_package(catkin REQUIRED COMPONENTS ${SIGMA_CATKIN_COMPONENTS})
+find_package(catkin REQUIRED COMPONENTS ${SIGMA_CATKIN_COMPONENTS} message_generation)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs features2d flann calib3d videoio highgui)
 find_package(Eigen3 REQUIRED)
 find_package(Ceres REQUIRED)
@@ -49,7 +49,7 @@ function(sigma_gtest name)
   if(CATKIN_ENABLE_TESTING)
     catkin_add_gtest(${name} ${ARG_UNPARSED_ARGUMENTS}
       WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-    target_link_libraries(${name} ${ARG_LIBS})
+    target_link_libraries(${name} ${ARG_LIBS} gtest_main)
     target_compile_definitions(${name} PRIVATE
       SIGMA_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   endif()

@@ -2,7 +2,7 @@
 # run_tests.sh WS CMAKE_ARGS JOBS - the catkin CI sequence (see shared ros1-on-debian.md §6):
 # reconfigure with devel sourced, build the tests, run ctest, then catkin_test_results.
 # Exits non-zero when any test fails (catkin_make run_tests alone would exit 0).
-set -uo pipefail
+set -o pipefail
 ws=$1; cmake_args=$2; jobs=$3
 # shellcheck disable=SC1091
 source "$ws/devel/setup.bash"

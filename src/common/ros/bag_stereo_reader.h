@@ -1,0 +1,56 @@
+// Reads a simulator or robot bag as a sequence of synchronized stereo frames for the offline
+// runners (vo_offline, slam_offline, mcl_offline). Left/right images are paired by equal
+// stamps; camera_info gives the rectified StereoCamera; odom is interpolated to each frame.
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "common/stereo_camera.h"
+#include "common/tum_io.h"
+
+namespace sigma {
+
+struct BagStereoTopics {
+  std::string left_image = "/stereo/left/image_raw";
+  std::string right_image = "/stereo/right/image_raw";
+  std::string left_info = "/stereo/left/camera_info";
+  std::string right_info = "/stereo/right/camera_info";
+  std::string odom = "/odom";                       // wheel odometry (odom -> base_link)
+  std::string ground_truth = "/ground_truth/odom";  // optional (simulator)
+};
+
+struct BagStereoPair {
+  double stamp = 0;
+  cv::Mat left, right;  // 8-bit grey, rectified
+  bool has_odom = false;
+  Eigen::Isometry3d odom_base = Eigen::Isometry3d::Identity();  // odom -> base_link at stamp
+};
+
+class BagStereoReader {
+ public:
+  // Opens the bag and indexes it. Throws std::runtime_error naming the bag and topic when the
+  // bag is unreadable, has no camera_info, or inconsistent left/right calibrations.
+  BagStereoReader(const std::string& bag_path, const BagStereoTopics& topics = {});
+  ~BagStereoReader();
+
+  const StereoCamera& camera() const;
+  // base_link -> left optical frame at the first frame (from /tf_static or /tf); identity
+  // with a warning on stderr if the bag has no such transform.
+  const Eigen::Isometry3d& baseToCamera() const;
+  size_t size() const;  // number of synchronized pairs
+  // Pairs whose left image had no right image with the same stamp (reported, skipped).
+  size_t unpairedImages() const;
+  // The i-th synchronized pair (0 <= i < size()).
+  BagStereoPair pair(size_t i) const;
+  // Ground-truth camera (left optical) poses in the world frame, if the bag has them.
+  std::vector<StampedPose> groundTruthCamera() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace sigma
