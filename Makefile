@@ -15,7 +15,7 @@ CMAKE_ARGS := -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 \
               -DPython3_EXECUTABLE=/usr/bin/python3 -DCATKIN_ENABLE_TESTING=ON
 CATKIN_MAKE := catkin_make -C $(WS) -j$(JOBS) $(CMAKE_ARGS)
 
-.PHONY: deps build test demo bench clean rviz-shot
+.PHONY: deps venv build test demo bench clean rviz-shot
 
 deps:
 	@bash scripts/install_deps.sh
@@ -24,16 +24,24 @@ $(WS)/src/sigma_robot:
 	@mkdir -p $(WS)/src
 	@ln -sfn $(ROOT) $(WS)/src/sigma_robot
 
+# Developer-tool venv (PyPI): evo for trajectory errors. Debian's numpy/cv2 stay visible.
+VENV := $(ROOT)/.venv
+venv: $(VENV)/.ok
+$(VENV)/.ok:
+	@/usr/bin/python3 -m venv --system-site-packages $(VENV)
+	@$(VENV)/bin/pip install -q 'numpy<2' 'evo==1.38.1'
+	@touch $@
+
 build: deps $(WS)/src/sigma_robot
 	@$(CATKIN_MAKE)
 
-test: build
+test: build venv
 	@bash scripts/run_tests.sh $(WS) "$(CMAKE_ARGS)" $(JOBS)
 
 demo: build
 	@source $(WS)/devel/setup.bash && bash scripts/demo.sh
 
-bench: build
+bench: build venv
 	@source $(WS)/devel/setup.bash && bash bench/run_all.sh
 
 rviz-shot: build
