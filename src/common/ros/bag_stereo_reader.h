@@ -41,11 +41,12 @@ class BagStereoReader {
   // with a warning on stderr if the bag has no such transform.
   const Eigen::Isometry3d& baseToCamera() const;
   size_t size() const;  // number of synchronized pairs
-  // Pairs whose left image had no right image with the same stamp (reported, skipped).
+  // Images (left or right) that had no partner with the same stamp (reported, skipped).
   size_t unpairedImages() const;
   // The i-th synchronized pair (0 <= i < size()).
   BagStereoPair pair(size_t i) const;
-  // Ground-truth camera (left optical) poses in the world frame, if the bag has them.
+  // Ground-truth camera (left optical) poses in the world frame, if the bag has them: one per
+  // pair whose stamp the ground truth covers (interpolated), composed with base -> camera.
   std::vector<StampedPose> groundTruthCamera() const;
 
  private:
