@@ -1,0 +1,123 @@
+// Simulator worlds: textured planes (floor, ceiling, walls with doors, boxes, posters) and
+// people, loaded from a YAML file (format in docs/sim.md). ROS-free and OpenCV-free header.
+//
+// Frames: the world frame is z up; x/y span the floor. All lengths in metres, angles in the
+// YAML file in degrees.
+#pragma once
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace sigma {
+namespace sim {
+
+// 8-bit grey texture with a mip pyramid (level 0 = full resolution, each level half size).
+struct Texture {
+  std::string name;  // file name (or generated name) for messages
+  struct Level {
+    int width = 0, height = 0;
+    std::vector<unsigned char> pixels;  // row-major, width * height
+  };
+  std::vector<Level> levels;
+  int width() const { return levels.empty() ? 0 : levels[0].width; }
+  int height() const { return levels.empty() ? 0 : levels[0].height; }
+  // Builds the mip pyramid from levels[0] (box filter, down to 1 pixel on the short side).
+  void buildMips();
+};
+
+// A textured parallelogram: points origin + a * u + b * v for a, b in [0, 1]. The front side
+// is the side of u x v; back faces are not drawn unless two_sided. Texture coordinates at
+// (a, b) are (a * repeat_u, b * repeat_v) in units of the whole texture (wrapping), so
+// repeat = quad length / tile length for tiled surfaces and 1 for pictures. Texture row 0 is
+// at b = 1 (the top of an upright picture when v points up).
+struct Quad {
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  Eigen::Vector3d u = Eigen::Vector3d::UnitX();
+  Eigen::Vector3d v = Eigen::Vector3d::UnitY();
+  int texture = -1;  // index into World::textures; -1 = flat grey `shade`
+  double repeat_u = 1, repeat_v = 1;
+  double shade = 1.0;  // brightness factor applied to the texture (or grey 128 * shade)
+  bool two_sided = false;
+};
+
+struct Door {
+  double at = 0;         // distance of the door's centre from the wall's `from` end
+  double width = 0.9;
+  double height = 2.1;
+};
+
+struct Wall {
+  Eigen::Vector2d from = Eigen::Vector2d::Zero(), to = Eigen::Vector2d::Zero();
+  double thickness = 0.1;
+  double height = 2.6;
+  std::vector<Door> doors;
+};
+
+// Axis-aligned-in-yaw box standing on z_min (tables, cabinets, the home base).
+struct Box {
+  Eigen::Vector2d center = Eigen::Vector2d::Zero();
+  Eigen::Vector3d size = Eigen::Vector3d::Ones();  // x, y, z extents before the yaw
+  double yaw = 0;                                   // rad
+  double z_min = 0;
+};
+
+// An upright textured figure (body box + head box with a face on the front). Static at
+// `position` facing `yaw`, or walking along `path` (back and forth) at `speed`.
+struct Person {
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();
+  double yaw = 0;  // rad, direction the face looks at
+  double height = 1.7;
+  std::vector<Eigen::Vector2d> path;  // optional waypoints; position is ignored if set
+  double speed = 0.5;                 // m/s along the path
+  int body_texture = -1, face_texture = -1;
+
+  // Position and facing direction at sim time t (path: ping-pong along the waypoints).
+  void poseAt(double t, Eigen::Vector2d* xy, double* yaw_out) const;
+};
+
+// Upright footprint of an obstacle on the floor (for the occupancy grid): a rectangle.
+struct Footprint {
+  Eigen::Vector2d center = Eigen::Vector2d::Zero();
+  Eigen::Vector2d half_size = Eigen::Vector2d::Zero();
+  double yaw = 0;
+  double z_min = 0, z_max = 0;
+};
+
+struct World {
+  std::string name;
+  std::string source;  // the YAML file it was loaded from
+  double min_x = 0, min_y = 0, max_x = 0, max_y = 0;  // floor extent
+  double ceiling_height = 2.6;
+  bool has_home_base = false;
+  Eigen::Vector3d home_base = Eigen::Vector3d::Zero();  // x, y, yaw (rad)
+  Eigen::Vector3d start = Eigen::Vector3d::Zero();      // robot start x, y, yaw (rad)
+
+  std::vector<Texture> textures;
+  std::vector<Quad> quads;  // all static geometry, ready to render
+  std::vector<Wall> walls;
+  std::vector<Box> boxes;
+  std::vector<Person> people;
+  std::vector<Footprint> footprints;  // walls (split at doors) and boxes
+
+  // Appends the quads of all people at sim time t.
+  void peopleQuads(double t, std::vector<Quad>* out) const;
+  // True if the disc of `radius` around (x, y) overlaps an obstacle footprint lower than
+  // z_max_robot or leaves the floor.
+  bool collides(double x, double y, double radius, double z_max_robot = 1.5) const;
+};
+
+// Loads a world file. Textures are resolved relative to the file's directory. Throws
+// std::runtime_error("<file>:<line>: <what>") on any problem (missing key, bad value,
+// unreadable texture...).
+World loadWorld(const std::string& yaml_path);
+
+// Path files: one waypoint "x,y" (metres, world frame) per line; blank lines and lines
+// starting with '#' are skipped. Throws std::runtime_error("<file>:<line>: <what>").
+std::vector<Eigen::Vector2d> loadPath(const std::string& csv_path);
+
+}  // namespace sim
+}  // namespace sigma
