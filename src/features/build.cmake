@@ -1,0 +1,17 @@
+# features: SIFT stereo matching -> 3D points with covariance (thesis §5.3).
+add_library(sigma_features
+  src/features/sift_stereo_matcher.cc src/features/stereo_calibration.cc)
+target_link_libraries(sigma_features sigma_common ${OpenCV_LIBS})
+
+sigma_gtest(features_matcher_test src/features/sift_stereo_matcher_test.cc
+  LIBS sigma_features)
+sigma_gtest(features_calibration_test src/features/stereo_calibration_test.cc
+  LIBS sigma_features)
+
+# rosrun sigma_robot stereo_match LEFT RIGHT [--calib stereo.yaml] [--json out.json]
+add_executable(stereo_match src/features/tools/stereo_match_main.cc)
+target_link_libraries(stereo_match sigma_features)
+
+# bench/features_bench: extraction + matching ms/frame (JSON lines).
+add_executable(features_bench bench/features_bench.cc)
+target_link_libraries(features_bench sigma_features)

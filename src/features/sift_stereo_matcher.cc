@@ -1,0 +1,331 @@
+#include "features/sift_stereo_matcher.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <future>
+#include <stdexcept>
+
+#include <opencv2/features2d.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "features/stereo_calibration.h"
+
+namespace sigma {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+cv::Mat toGrey(const cv::Mat& image, const char* which) {
+  if (image.empty()) throw std::invalid_argument(std::string(which) + " image is empty");
+  cv::Mat grey;
+  if (image.channels() == 3) cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
+  else if (image.channels() == 4) cv::cvtColor(image, grey, cv::COLOR_BGRA2GRAY);
+  else grey = image;
+  if (grey.depth() != CV_8U) grey.convertTo(grey, CV_8U);
+  return grey;
+}
+
+float descriptorDistance(const float* a, const float* b) {
+  float s = 0;
+  for (int k = 0; k < 128; ++k) {
+    const float d = a[k] - b[k];
+    s += d * d;
+  }
+  return std::sqrt(s);
+}
+
+// A left/right pair passing the geometric constraints, with its descriptor distance.
+struct Candidate {
+  int left, right;
+  float dist;
+};
+
+// Lowe ratio test (left side) + absolute cap + mutual best. Returns accepted (left, right).
+std::vector<std::pair<int, int>> selectMatches(const std::vector<Candidate>& cands, int n_left,
+                                               int n_right, const SiftStereoParams& p,
+                                               StereoMatchStats* st) {
+  constexpr float kInf = 1e30f;
+  std::vector<float> best_l(n_left, kInf), second_l(n_left, kInf), best_r(n_right, kInf);
+  std::vector<int> arg_l(n_left, -1), arg_r(n_right, -1);
+  for (const Candidate& c : cands) {
+    if (c.dist < best_l[c.left]) {
+      second_l[c.left] = best_l[c.left];
+      best_l[c.left] = c.dist;
+      arg_l[c.left] = c.right;
+    } else if (c.dist < second_l[c.left]) {
+      second_l[c.left] = c.dist;
+    }
+    if (c.dist < best_r[c.right] || (c.dist == best_r[c.right] && c.left < arg_r[c.right])) {
+      best_r[c.right] = c.dist;
+      arg_r[c.right] = c.left;
+    }
+  }
+  std::vector<std::pair<int, int>> out;
+  for (int i = 0; i < n_left; ++i) {
+    if (arg_l[i] < 0) continue;
+    ++st->candidates;
+    const bool ratio_ok = second_l[i] >= kInf || best_l[i] < p.ratio * second_l[i];
+    const bool abs_ok = p.max_descriptor_distance <= 0 || best_l[i] <= p.max_descriptor_distance;
+    if (!ratio_ok || !abs_ok) {
+      ++st->ratio_rejected;
+      continue;
+    }
+    if (p.mutual && arg_r[arg_l[i]] != i) {
+      ++st->mutual_rejected;
+      continue;
+    }
+    out.emplace_back(i, arg_l[i]);
+  }
+  return out;
+}
+
+bool scaleCompatible(const cv::KeyPoint& a, const cv::KeyPoint& b, double max_ratio) {
+  if (max_ratio <= 0) return true;
+  const double r = a.size > b.size ? a.size / b.size : b.size / a.size;
+  return r <= max_ratio;
+}
+
+// Zero-mean normalised cross-correlation of (2w+1)^2 patches centred at integer pixels.
+double zncc(const cv::Mat& L, const cv::Mat& R, int ul, int vl, int ur, int vr, int w) {
+  double sl = 0, sr = 0, sll = 0, srr = 0, slr = 0;
+  const int n = (2 * w + 1) * (2 * w + 1);
+  for (int dy = -w; dy <= w; ++dy) {
+    const uint8_t* pl = L.ptr<uint8_t>(vl + dy) + ul;
+    const uint8_t* pr = R.ptr<uint8_t>(vr + dy) + ur;
+    for (int dx = -w; dx <= w; ++dx) {
+      const double a = pl[dx], b = pr[dx];
+      sl += a;
+      sr += b;
+      sll += a * a;
+      srr += b * b;
+      slr += a * b;
+    }
+  }
+  const double vl2 = sll - sl * sl / n, vr2 = srr - sr * sr / n;
+  if (vl2 <= 1e-6 * n || vr2 <= 1e-6 * n) return -1;
+  return (slr - sl * sr / n) / std::sqrt(vl2 * vr2);
+}
+
+// Refines the disparity of left pixel (ul, vl) around d0 along the same row of R. Returns
+// false (keeping d0) when the patch leaves the image, the correlation is weak, or the peak is
+// at the border of the search range.
+bool refineDisparity(const cv::Mat& L, const cv::Mat& R, double ul, double vl, double d0,
+                     const SiftStereoParams& p, double* d) {
+  const int w = p.subpixel_half_window;
+  const int ui = static_cast<int>(std::lround(ul)), vi = static_cast<int>(std::lround(vl));
+  const int k0 = static_cast<int>(std::lround(d0));
+  constexpr int kSearch = 2;
+  if (vi - w < 0 || vi + w >= L.rows || ui - w < 0 || ui + w >= L.cols) return false;
+  if (ui - (k0 + kSearch) - w < 0 || ui - (k0 - kSearch) + w >= R.cols) return false;
+  double s[2 * kSearch + 1];
+  int best = 0;
+  for (int k = -kSearch; k <= kSearch; ++k) {
+    s[k + kSearch] = zncc(L, R, ui, vi, ui - (k0 + k), vi, w);
+    if (s[k + kSearch] > s[best]) best = k + kSearch;
+  }
+  if (best == 0 || best == 2 * kSearch || s[best] < p.subpixel_min_zncc) return false;
+  const double a = s[best - 1], b = s[best], c = s[best + 1];
+  const double den = a - 2 * b + c;
+  if (den >= 0) return false;
+  const double off = 0.5 * (a - c) / den;
+  const double refined = k0 + (best - kSearch) + off;
+  if (std::abs(refined - d0) > 1.0) return false;
+  *d = refined;
+  return true;
+}
+
+void sortFeatures(std::vector<StereoFeature>* f) {
+  std::sort(f->begin(), f->end(), [](const StereoFeature& a, const StereoFeature& b) {
+    if (a.v_left != b.v_left) return a.v_left < b.v_left;
+    if (a.u_left != b.u_left) return a.u_left < b.u_left;
+    return a.u_right < b.u_right;
+  });
+}
+
+}  // namespace
+
+void SiftStereoMatcher::extract(const cv::Mat& image, std::vector<cv::KeyPoint>* keypoints,
+                                cv::Mat* descriptors) const {
+  const cv::Mat grey = toGrey(image, "SIFT input");
+  cv::Ptr<cv::SIFT> sift =
+      cv::SIFT::create(std::max(0, params_.max_keypoints), params_.octave_layers,
+                       params_.contrast_threshold, params_.edge_threshold, params_.sift_sigma);
+  keypoints->clear();
+  sift->detectAndCompute(grey, cv::noArray(), *keypoints, *descriptors);
+  if (descriptors->empty()) *descriptors = cv::Mat(0, 128, CV_32F);
+}
+
+Eigen::Matrix3d SiftStereoMatcher::pointCovariance(const StereoCamera& cam, double u, double v,
+                                                   double d) const {
+  const Eigen::Matrix3d J = cam.triangulationJacobian(u, v, d);
+  const double sp2 = params_.pixel_sigma * params_.pixel_sigma;
+  const Eigen::Vector3d var(sp2, sp2, params_.disparity_sigma * params_.disparity_sigma);
+  return J * var.asDiagonal() * J.transpose();
+}
+
+StereoFrame SiftStereoMatcher::match(const cv::Mat& left_in, const cv::Mat& right_in,
+                                     const StereoCamera& cam, StereoMatchStats* stats) const {
+  const cv::Mat left = toGrey(left_in, "left"), right = toGrey(right_in, "right");
+  if (left.size() != right.size())
+    throw std::invalid_argument("left and right images differ in size");
+  if (cam.fx <= 0 || cam.baseline <= 0)
+    throw std::invalid_argument("stereo camera has no focal length or baseline");
+  StereoMatchStats local;
+  StereoMatchStats& st = stats ? *stats : local;
+  st = StereoMatchStats();
+  const SiftStereoParams& p = params_;
+
+  auto t0 = Clock::now();
+  std::vector<cv::KeyPoint> kl, kr;
+  cv::Mat dl, dr;
+  auto right_job = std::async(std::launch::async, [&] { extract(right, &kr, &dr); });
+  extract(left, &kl, &dl);
+  right_job.get();
+  st.extract_ms = msSince(t0);
+
+  t0 = Clock::now();
+  // Right keypoints sorted by row for the epipolar (same-row) search.
+  std::vector<int> order(kr.size());
+  for (size_t j = 0; j < kr.size(); ++j) order[j] = static_cast<int>(j);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return kr[a].pt.y < kr[b].pt.y; });
+  std::vector<float> rows(order.size());
+  for (size_t j = 0; j < order.size(); ++j) rows[j] = kr[order[j]].pt.y;
+
+  std::vector<Candidate> cands;
+  for (size_t i = 0; i < kl.size(); ++i) {
+    const cv::KeyPoint& a = kl[i];
+    auto lo = std::lower_bound(rows.begin(), rows.end(), a.pt.y - p.row_tolerance);
+    auto hi = std::upper_bound(rows.begin(), rows.end(), a.pt.y + p.row_tolerance);
+    for (auto it = lo; it != hi; ++it) {
+      const int j = order[it - rows.begin()];
+      const cv::KeyPoint& b = kr[j];
+      const double d = a.pt.x - b.pt.x;
+      if (d < p.min_disparity || d > p.max_disparity || !scaleCompatible(a, b, p.max_scale_ratio))
+        continue;
+      cands.push_back({static_cast<int>(i), j,
+                       descriptorDistance(dl.ptr<float>(static_cast<int>(i)), dr.ptr<float>(j))});
+    }
+  }
+  const auto pairs = selectMatches(cands, static_cast<int>(kl.size()),
+                                   static_cast<int>(kr.size()), p, &st);
+
+  StereoFrame frame;
+  frame.left_keypoints = static_cast<int>(kl.size());
+  frame.right_keypoints = static_cast<int>(kr.size());
+  frame.features.reserve(pairs.size());
+  for (const auto& [i, j] : pairs) {
+    const cv::KeyPoint& a = kl[i];
+    const cv::KeyPoint& b = kr[j];
+    double d = a.pt.x - b.pt.x;
+    if (p.subpixel && refineDisparity(left, right, a.pt.x, a.pt.y, d, p, &d)) ++st.subpixel_refined;
+    if (d < p.min_disparity || d > p.max_disparity) continue;
+    StereoFeature f;
+    f.u_left = a.pt.x;
+    f.v_left = a.pt.y;
+    f.u_right = static_cast<float>(a.pt.x - d);
+    f.v_right = b.pt.y;
+    f.P = cam.triangulate(a.pt.x, a.pt.y, d);
+    f.C = pointCovariance(cam, a.pt.x, a.pt.y, d);
+    f.scale = a.size;
+    f.orientation = static_cast<float>(a.angle * M_PI / 180.0);
+    const float* src = dl.ptr<float>(i);
+    for (int k = 0; k < 128; ++k)
+      f.descriptor[k] = static_cast<uint8_t>(std::min(255.f, std::max(0.f, std::round(src[k]))));
+    frame.features.push_back(f);
+  }
+  sortFeatures(&frame.features);
+  st.match_ms = msSince(t0);
+  return frame;
+}
+
+StereoFrame SiftStereoMatcher::matchUnrectified(const cv::Mat& left_in, const cv::Mat& right_in,
+                                                const StereoRectification& rect,
+                                                StereoMatchStats* stats) const {
+  const cv::Mat left = toGrey(left_in, "left"), right = toGrey(right_in, "right");
+  if (left.size() != right.size())
+    throw std::invalid_argument("left and right images differ in size");
+  if (left.size() != rect.calibration().size)
+    throw std::invalid_argument("image size differs from the calibration's image size");
+  StereoMatchStats local;
+  StereoMatchStats& st = stats ? *stats : local;
+  st = StereoMatchStats();
+  const SiftStereoParams& p = params_;
+  const StereoCamera& cam = rect.camera();
+
+  auto t0 = Clock::now();
+  std::vector<cv::KeyPoint> kl, kr;
+  cv::Mat dl, dr;
+  auto right_job = std::async(std::launch::async, [&] { extract(right, &kr, &dr); });
+  extract(left, &kl, &dl);
+  right_job.get();
+  st.extract_ms = msSince(t0);
+
+  t0 = Clock::now();
+  std::vector<cv::Point2f> pl, pr;
+  for (const auto& k : kl) pl.push_back(k.pt);
+  for (const auto& k : kr) pr.push_back(k.pt);
+  const auto ul = rect.undistortLeft(pl), ur = rect.undistortRight(pr);
+  const auto rl = rect.rectifyLeft(pl), rr = rect.rectifyRight(pr);
+  std::vector<Candidate> cands;
+  for (size_t i = 0; i < kl.size(); ++i) {
+    for (size_t j = 0; j < kr.size(); ++j) {
+      const double d = rl[i].x - rr[j].x;
+      if (d < p.min_disparity || d > p.max_disparity) continue;
+      if (std::abs(rl[i].y - rr[j].y) > 4 * p.epipolar_tolerance + 4) continue;  // quick reject
+      if (rect.epipolarDistance(ul[i], ur[j]) > p.epipolar_tolerance) continue;
+      if (!scaleCompatible(kl[i], kr[j], p.max_scale_ratio)) continue;
+      cands.push_back({static_cast<int>(i), static_cast<int>(j),
+                       descriptorDistance(dl.ptr<float>(static_cast<int>(i)),
+                                          dr.ptr<float>(static_cast<int>(j)))});
+    }
+  }
+  const auto pairs = selectMatches(cands, static_cast<int>(kl.size()),
+                                   static_cast<int>(kr.size()), p, &st);
+  StereoFrame frame;
+  frame.left_keypoints = static_cast<int>(kl.size());
+  frame.right_keypoints = static_cast<int>(kr.size());
+  for (const auto& [i, j] : pairs) {
+    const double d = rl[i].x - rr[j].x;
+    StereoFeature f;
+    f.u_left = rl[i].x;
+    f.v_left = rl[i].y;
+    f.u_right = rr[j].x;
+    f.v_right = rr[j].y;
+    f.P = cam.triangulate(f.u_left, f.v_left, d);
+    f.C = pointCovariance(cam, f.u_left, f.v_left, d);
+    f.scale = kl[i].size;
+    f.orientation = static_cast<float>(kl[i].angle * M_PI / 180.0);
+    const float* src = dl.ptr<float>(i);
+    for (int k = 0; k < 128; ++k)
+      f.descriptor[k] = static_cast<uint8_t>(std::min(255.f, std::max(0.f, std::round(src[k]))));
+    frame.features.push_back(f);
+  }
+  sortFeatures(&frame.features);
+  st.match_ms = msSince(t0);
+  return frame;
+}
+
+cv::Mat drawStereoMatches(const cv::Mat& left, const cv::Mat& right, const StereoFrame& frame) {
+  cv::Mat l = left, r = right;
+  if (l.channels() == 1) cv::cvtColor(left, l, cv::COLOR_GRAY2BGR);
+  if (r.channels() == 1) cv::cvtColor(right, r, cv::COLOR_GRAY2BGR);
+  cv::Mat out;
+  cv::hconcat(l, r, out);
+  const float off = static_cast<float>(l.cols);
+  for (const StereoFeature& f : frame.features) {
+    // Colour by depth: near = red, far = blue (0.5 m .. 8 m).
+    const double t = std::min(1.0, std::max(0.0, (f.P.z() - 0.5) / 7.5));
+    const cv::Scalar colour(255 * t, 80, 255 * (1 - t));
+    const cv::Point2f a(f.u_left, f.v_left), b(f.u_right + off, f.v_right);
+    cv::circle(out, a, 2, colour, 1, cv::LINE_AA);
+    cv::circle(out, b, 2, colour, 1, cv::LINE_AA);
+    cv::line(out, a, b, colour, 1, cv::LINE_AA);
+  }
+  return out;
+}
+
+}  // namespace sigma

@@ -1,0 +1,272 @@
+// SIFT stereo matching against exact ground truth: a textured slanted plane rendered into a
+// rectified pair with known disparity everywhere, and the OpenCV graf1/graf3 pair with its
+// homography H1to3p (from Debian's opencv-doc).
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/features2d.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "features/sift_stereo_matcher.h"
+
+namespace sigma {
+namespace {
+
+const std::string kOpenCvData = "/usr/share/doc/opencv-doc/examples/data/";
+
+// A plane through O spanned by e1, e2 (left optical frame), textured with `tex`: texture
+// pixel (a, b) sits at O + a*m*e1 + b*m*e2.
+struct TexturedPlane {
+  Eigen::Vector3d O, e1, e2;
+  double m;  // metres per texture pixel
+
+  Eigen::Vector3d normal() const { return e1.cross(e2).normalized(); }
+  // Homography texture pixel -> image pixel of a camera at +x offset `bx` from the left one.
+  cv::Mat homography(const StereoCamera& cam, double bx) const {
+    Eigen::Matrix3d K;
+    K << cam.fx, 0, cam.cx, 0, cam.fy, cam.cy, 0, 0, 1;
+    Eigen::Matrix3d A;
+    A.col(0) = e1 * m;
+    A.col(1) = e2 * m;
+    A.col(2) = O - Eigen::Vector3d(bx, 0, 0);
+    const Eigen::Matrix3d H = K * A;
+    cv::Mat h(3, 3, CV_64F);
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) h.at<double>(r, c) = H(r, c);
+    return h;
+  }
+  // True 3D point seen at left pixel (u, v).
+  Eigen::Vector3d pointAt(const StereoCamera& cam, double u, double v) const {
+    const Eigen::Vector3d ray((u - cam.cx) / cam.fx, (v - cam.cy) / cam.fy, 1.0);
+    const Eigen::Vector3d n = normal();
+    return ray * (n.dot(O) / n.dot(ray));
+  }
+};
+
+cv::Mat loadGrey(const std::string& name) {
+  cv::Mat m = cv::imread(kOpenCvData + name, cv::IMREAD_GRAYSCALE);
+  if (m.empty()) ADD_FAILURE() << "cannot read " << kOpenCvData << name << " (opencv-doc)";
+  return m;
+}
+
+// Renders the plane into a rectified pair with seeded Gaussian pixel noise and a small gain
+// difference between the cameras.
+void renderPair(const TexturedPlane& plane, const cv::Mat& tex, const StereoCamera& cam,
+                unsigned seed, cv::Mat* left, cv::Mat* right) {
+  const cv::Size size(cam.width, cam.height);
+  cv::Mat l, r;
+  cv::warpPerspective(tex, l, plane.homography(cam, 0), size, cv::INTER_CUBIC,
+                      cv::BORDER_CONSTANT, 30);
+  cv::warpPerspective(tex, r, plane.homography(cam, cam.baseline), size, cv::INTER_CUBIC,
+                      cv::BORDER_CONSTANT, 30);
+  std::mt19937 rng(seed);
+  std::normal_distribution<float> noise(0.f, 2.f);
+  l.convertTo(l, CV_32F);
+  r.convertTo(r, CV_32F, 0.95, 4.0);
+  for (cv::Mat* m : {&l, &r})
+    for (int y = 0; y < m->rows; ++y)
+      for (int x = 0; x < m->cols; ++x) m->at<float>(y, x) += noise(rng);
+  l.convertTo(*left, CV_8U);
+  r.convertTo(*right, CV_8U);
+}
+
+struct PlaneErrors {
+  int n = 0, outliers = 0, inside3 = 0;
+  double median_depth_error = 0;
+};
+
+PlaneErrors evaluate(const StereoFrame& frame, const TexturedPlane& plane,
+                     const StereoCamera& cam) {
+  PlaneErrors e;
+  std::vector<double> dz;
+  for (const StereoFeature& f : frame.features) {
+    const Eigen::Vector3d truth = plane.pointAt(cam, f.u_left, f.v_left);
+    const double d_true = cam.fx * cam.baseline / truth.z();
+    const double d = f.u_left - f.u_right;
+    ++e.n;
+    if (std::abs(d - d_true) > 2.0) ++e.outliers;  // gross mismatch
+    const Eigen::Vector3d err = f.P - truth;
+    if (err.dot(f.C.inverse() * err) <= 9.0) ++e.inside3;  // Mahalanobis distance <= 3
+    dz.push_back(std::abs(err.z()));
+  }
+  if (!dz.empty()) {
+    std::nth_element(dz.begin(), dz.begin() + dz.size() / 2, dz.end());
+    e.median_depth_error = dz[dz.size() / 2];
+  }
+  return e;
+}
+
+TEST(SiftStereoMatcher, SlantedPlaneWithinClaimedCovariance) {
+  const cv::Mat tex = loadGrey("graf1.png");
+  ASSERT_FALSE(tex.empty());
+  const StereoCamera cam = StereoCamera::fromFov(320, 240, 66.0 * M_PI / 180.0, 0.12);
+  // Plane 2..3.5 m away, slanted 35 degrees about the vertical axis.
+  TexturedPlane plane;
+  const double a = 35.0 * M_PI / 180.0;
+  plane.e1 = Eigen::Vector3d(std::cos(a), 0, std::sin(a));
+  plane.e2 = Eigen::Vector3d(0, 1, 0);
+  plane.m = 4.0 / tex.cols;
+  plane.O = Eigen::Vector3d(0, 0, 2.6) - plane.e1 * (0.5 * tex.cols * plane.m) -
+            plane.e2 * (0.5 * tex.rows * plane.m);
+  cv::Mat left, right;
+  renderPair(plane, tex, cam, 7, &left, &right);
+
+  SiftStereoMatcher matcher;
+  StereoMatchStats stats;
+  const StereoFrame frame = matcher.match(left, right, cam, &stats);
+  const PlaneErrors e = evaluate(frame, plane, cam);
+  std::printf("plane: %d left, %d right keypoints, %d matches, %d refined, %d outliers, "
+              "%.1f %% inside 3 sigma, median |dz| %.4f m\n", frame.left_keypoints,
+              frame.right_keypoints, e.n, stats.subpixel_refined, e.outliers,
+              100.0 * e.inside3 / std::max(1, e.n), e.median_depth_error);
+  ASSERT_GE(e.n, 100);
+  EXPECT_LT(e.outliers, 0.05 * e.n);
+  EXPECT_GE(e.inside3, 0.90 * e.n);
+  EXPECT_LT(e.median_depth_error, 0.05);
+  for (const StereoFeature& f : frame.features) {
+    EXPECT_LE(std::abs(f.v_left - f.v_right), matcher.params().row_tolerance);
+    EXPECT_GT(f.P.z(), 0);
+  }
+}
+
+TEST(SiftStereoMatcher, SubpixelDisparityKeepsDepthAccurate) {
+  const cv::Mat tex = loadGrey("graf1.png");
+  ASSERT_FALSE(tex.empty());
+  const StereoCamera cam = StereoCamera::fromFov(320, 240, 66.0 * M_PI / 180.0, 0.12);
+  for (const double slant_deg : {0.0, 40.0}) {
+    TexturedPlane plane;  // 3 m away, fronto-parallel or slanted about the vertical axis
+    const double a = slant_deg * M_PI / 180.0;
+    plane.e1 = Eigen::Vector3d(std::cos(a), 0, std::sin(a));
+    plane.e2 = Eigen::Vector3d::UnitY();
+    plane.m = 4.0 / tex.cols;
+    plane.O = Eigen::Vector3d(0, 0, 3.0) - plane.e1 * 2.0 - plane.e2 * (0.5 * tex.rows * plane.m);
+    cv::Mat left, right;
+    renderPair(plane, tex, cam, 11, &left, &right);
+    SiftStereoParams p;
+    p.subpixel = false;
+    const PlaneErrors raw = evaluate(SiftStereoMatcher(p).match(left, right, cam), plane, cam);
+    p.subpixel = true;
+    const PlaneErrors sub = evaluate(SiftStereoMatcher(p).match(left, right, cam), plane, cam);
+    std::printf("slant %.0f deg: median |dz| %.4f m (keypoint disparity) vs %.4f m (ZNCC "
+                "subpixel), n=%d, outliers %d/%d\n", slant_deg, raw.median_depth_error,
+                sub.median_depth_error, sub.n, raw.outliers, sub.outliers);
+    ASSERT_GE(sub.n, 100);
+    // sigma_z at 3 m for 0.1 px of disparity error: 9 * 0.1 / (fx b) = 0.03 m
+    EXPECT_LT(raw.median_depth_error, 0.03);
+    EXPECT_LT(sub.median_depth_error, 0.03);
+    EXPECT_LT(sub.outliers, 0.05 * sub.n);
+  }
+}
+
+TEST(SiftStereoMatcher, DeterministicForSameImages) {
+  const cv::Mat tex = loadGrey("graf3.png");
+  ASSERT_FALSE(tex.empty());
+  const StereoCamera cam = StereoCamera::fromFov(320, 240, 60.0 * M_PI / 180.0, 0.12);
+  TexturedPlane plane;
+  plane.e1 = Eigen::Vector3d::UnitX();
+  plane.e2 = Eigen::Vector3d(0, std::cos(0.4), std::sin(0.4));
+  plane.m = 3.5 / tex.cols;
+  plane.O = Eigen::Vector3d(-1.75, -1.2, 2.0);
+  cv::Mat left, right;
+  renderPair(plane, tex, cam, 3, &left, &right);
+  SiftStereoMatcher matcher;
+  const StereoFrame a = matcher.match(left, right, cam);
+  const StereoFrame b = matcher.match(left.clone(), right.clone(), cam);
+  ASSERT_GT(a.features.size(), 50u);
+  ASSERT_EQ(a.features.size(), b.features.size());
+  for (size_t i = 0; i < a.features.size(); ++i) {
+    EXPECT_EQ(a.features[i].u_left, b.features[i].u_left);
+    EXPECT_EQ(a.features[i].u_right, b.features[i].u_right);
+    EXPECT_EQ(a.features[i].descriptor, b.features[i].descriptor);
+  }
+}
+
+TEST(SiftStereoMatcher, DepthSigmaGrowsWithSquaredDepth) {
+  const StereoCamera cam = StereoCamera::fromFov(320, 240, 66.0 * M_PI / 180.0, 0.12);
+  SiftStereoMatcher matcher;
+  const double d1 = cam.fx * cam.baseline / 2.0, d2 = cam.fx * cam.baseline / 4.0;
+  const double s1 = std::sqrt(matcher.pointCovariance(cam, cam.cx, cam.cy, d1)(2, 2));
+  const double s2 = std::sqrt(matcher.pointCovariance(cam, cam.cx, cam.cy, d2)(2, 2));
+  EXPECT_NEAR(s2 / s1, 4.0, 1e-9);  // twice as far -> four times the depth sigma
+  // sigma_z = z^2 sigma_d / (f b)
+  EXPECT_NEAR(s1, 4.0 * matcher.params().disparity_sigma / (cam.fx * cam.baseline), 1e-12);
+}
+
+TEST(SiftStereoMatcher, BlackImagesGiveNoFeaturesAndBadInputThrows) {
+  const StereoCamera cam = StereoCamera::fromFov(320, 240, 1.0, 0.12);
+  SiftStereoMatcher matcher;
+  const cv::Mat black = cv::Mat::zeros(240, 320, CV_8U);
+  const StereoFrame f = matcher.match(black, black, cam);
+  EXPECT_EQ(f.left_keypoints, 0);
+  EXPECT_TRUE(f.features.empty());
+  EXPECT_THROW(matcher.match(black, cv::Mat::zeros(120, 160, CV_8U), cam), std::invalid_argument);
+  EXPECT_THROW(matcher.match(cv::Mat(), black, cam), std::invalid_argument);
+}
+
+TEST(SiftExtraction, Graf1ToGraf3MatchesAgreeWithHomography) {
+  const cv::Mat g1 = loadGrey("graf1.png"), g3 = loadGrey("graf3.png");
+  ASSERT_FALSE(g1.empty());
+  ASSERT_FALSE(g3.empty());
+  cv::Mat H;
+  cv::FileStorage fs(kOpenCvData + "H1to3p.xml", cv::FileStorage::READ);
+  ASSERT_TRUE(fs.isOpened());
+  fs.getFirstTopLevelNode() >> H;
+  ASSERT_EQ(H.rows, 3);
+  H.convertTo(H, CV_64F);
+
+  SiftStereoParams p;
+  p.max_keypoints = 2000;
+  SiftStereoMatcher matcher(p);
+  std::vector<cv::KeyPoint> k1, k3;
+  cv::Mat d1, d3;
+  matcher.extract(g1, &k1, &d1);
+  matcher.extract(g3, &k3, &d3);
+  ASSERT_GT(k1.size(), 500u);
+  cv::BFMatcher bf(cv::NORM_L2);
+  std::vector<std::vector<cv::DMatch>> knn;
+  bf.knnMatch(d1, d3, knn, 2);
+  std::vector<cv::Point2f> src, dst;
+  for (const auto& m : knn) {
+    if (m.size() < 2 || m[0].distance >= p.ratio * m[1].distance) continue;
+    src.push_back(k1[m[0].queryIdx].pt);
+    dst.push_back(k3[m[0].trainIdx].pt);
+  }
+  ASSERT_GE(src.size(), 100u);
+  std::vector<cv::Point2f> truth;
+  cv::perspectiveTransform(src, truth, H);
+  auto within3 = [&](const std::vector<uchar>* keep) {
+    int n = 0, good = 0;
+    for (size_t i = 0; i < src.size(); ++i) {
+      if (keep && !(*keep)[i]) continue;
+      ++n;
+      good += cv::norm(truth[i] - dst[i]) <= 3.0;
+    }
+    return std::make_pair(n, good);
+  };
+  // Ratio test alone: a 40-degree viewpoint change moves DoG extrema by several pixels, so
+  // only about 55 % land within 3 px (measured; this is what SIFT gives on this pair).
+  const auto raw = within3(nullptr);
+  // With the geometric verification every consumer applies (here a RANSAC homography from
+  // the matches themselves, 1.5 px; the VO uses the epipolar constraint), the kept matches
+  // must agree with the independent ground-truth homography.
+  std::vector<uchar> inl;
+  const cv::Mat Hest = cv::findHomography(src, dst, cv::RANSAC, 1.5, inl, 2000, 0.999);
+  ASSERT_FALSE(Hest.empty());
+  const auto ver = within3(&inl);
+  std::printf("graf1->graf3: %d ratio-test matches, %.1f %% within 3 px of H1to3p; after "
+              "RANSAC verification %d matches, %.1f %% within 3 px\n", raw.first,
+              100.0 * raw.second / raw.first, ver.first, 100.0 * ver.second / ver.first);
+  EXPECT_GE(raw.second, 0.45 * raw.first);
+  ASSERT_GE(ver.first, 200);
+  EXPECT_GE(ver.second, 0.90 * ver.first);
+}
+
+}  // namespace
+}  // namespace sigma

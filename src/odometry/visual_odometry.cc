@@ -1,0 +1,181 @@
+#include "odometry/visual_odometry.h"
+
+#include <cmath>
+#include <string>
+
+#include "common/descriptor_index.h"
+
+namespace sigma {
+namespace {
+
+MotionEstimate failure(MotionEstimate m, MotionEstimate::Status s, const std::string& why) {
+  m.status = s;
+  m.message = why;
+  m.delta = Eigen::Isometry3d::Identity();
+  m.covariance = Matrix6d::Identity() * 1e6;
+  return m;
+}
+
+std::vector<int> usable(const StereoFrame& f, double max_depth) {
+  std::vector<int> idx;
+  for (size_t i = 0; i < f.features.size(); ++i) {
+    const StereoFeature& s = f.features[i];
+    if (!(s.P.z() > 0) || !s.P.allFinite()) continue;
+    if (max_depth > 0 && s.P.z() > max_depth) continue;
+    idx.push_back(static_cast<int>(i));
+  }
+  return idx;
+}
+
+}  // namespace
+
+const char* statusName(MotionEstimate::Status s) {
+  switch (s) {
+    case MotionEstimate::Status::kOk: return "ok";
+    case MotionEstimate::Status::kTooFewMatches: return "too_few_matches";
+    case MotionEstimate::Status::kTooFewInliers: return "too_few_inliers";
+    case MotionEstimate::Status::kDiverged: return "diverged";
+    case MotionEstimate::Status::kNoPrevious: return "no_previous";
+  }
+  return "unknown";
+}
+
+VisualOdometry::VisualOdometry(const StereoCamera& cam, const VisualOdometryParams& params)
+    : cam_(cam), params_(params) {}
+
+MotionEstimate VisualOdometry::estimate(const StereoFrame& prev, const StereoFrame& cur) const {
+  const VisualOdometryParams& p = params_;
+  MotionEstimate m;
+  const std::vector<int> ip = usable(prev, p.max_depth), ic = usable(cur, p.max_depth);
+  if (static_cast<int>(ip.size()) < p.min_matches || static_cast<int>(ic.size()) < p.min_matches)
+    return failure(m, MotionEstimate::Status::kTooFewMatches,
+                   "too few stereo features: " + std::to_string(ip.size()) + " previous, " +
+                       std::to_string(ic.size()) + " current (need " +
+                       std::to_string(p.min_matches) + ")");
+
+  // Frame-to-frame correspondences: current (query) -> previous (train) through the kd-tree.
+  std::vector<Descriptor> dp(ip.size()), dc(ic.size());
+  for (size_t i = 0; i < ip.size(); ++i) dp[i] = prev.features[ip[i]].descriptor;
+  for (size_t i = 0; i < ic.size(); ++i) dc[i] = cur.features[ic[i]].descriptor;
+  DescriptorIndex index_prev;
+  index_prev.build(dp);
+  std::vector<DescriptorMatch> matches =
+      index_prev.match(dc, p.match_ratio, p.max_descriptor_distance);
+  if (p.mutual) {
+    DescriptorIndex index_cur;
+    index_cur.build(dc);
+    matches = mutualBest(matches, index_cur, dp);
+  }
+  m.matches = static_cast<int>(matches.size());
+  if (m.matches < p.min_matches)
+    return failure(m, MotionEstimate::Status::kTooFewMatches,
+                   "only " + std::to_string(m.matches) + " frame-to-frame descriptor matches "
+                   "(need " + std::to_string(p.min_matches) + ")");
+
+  std::vector<StereoCorrespondence> corr(matches.size());
+  std::vector<Eigen::Vector2d> xp(matches.size()), xc(matches.size());
+  for (size_t k = 0; k < matches.size(); ++k) {
+    const StereoFeature& a = prev.features[ip[matches[k].train]];
+    const StereoFeature& b = cur.features[ic[matches[k].query]];
+    corr[k].P_prev = a.P;
+    corr[k].P_cur = b.P;
+    corr[k].uvd_prev = Eigen::Vector3d(a.u_left, a.v_left, a.u_left - a.u_right);
+    corr[k].uvd_cur = Eigen::Vector3d(b.u_left, b.v_left, b.u_left - b.u_right);
+    xp[k] = Eigen::Vector2d((a.u_left - cam_.cx) / cam_.fx, (a.v_left - cam_.cy) / cam_.fy);
+    xc[k] = Eigen::Vector2d((b.u_left - cam_.cx) / cam_.fx, (b.v_left - cam_.cy) / cam_.fy);
+  }
+
+  // Linear step: E in RANSAC -> inliers and rotation guess (T~ = 0).
+  std::vector<Eigen::Isometry3d> inits{Eigen::Isometry3d::Identity()};
+  std::vector<StereoCorrespondence> seed_corr = corr;
+  if (p.essential_init) {
+    EssentialRansacParams ep = p.essential;
+    ep.focal_px = cam_.fx;
+    const EssentialResult e = estimateEssentialRansac(xp, xc, ep);
+    if (!e.ok || e.num_inliers < p.min_inliers)
+      return failure(m, MotionEstimate::Status::kTooFewInliers,
+                     "essential-matrix RANSAC: " + std::to_string(e.num_inliers) + " of " +
+                         std::to_string(m.matches) + " matches consistent (need " +
+                         std::to_string(p.min_inliers) + ")");
+    seed_corr.clear();
+    for (size_t k = 0; k < corr.size(); ++k)
+      if (e.inliers[k]) seed_corr.push_back(corr[k]);
+    Eigen::Isometry3d guess = Eigen::Isometry3d::Identity();
+    guess.linear() = e.R.transpose();  // x_cur = R x_prev  ->  T_prev_cur rotation R^T
+    inits.insert(inits.begin(), guess);
+  }
+
+  // Nonlinear step from each initial guess; keep the lowest cost.
+  PoseRefinement best;
+  bool have = false;
+  for (const auto& init : inits) {
+    PoseRefinement r = refinePose(cam_, seed_corr, init, p.refiner);
+    if (r.converged && (!have || r.cost < best.cost)) {
+      best = r;
+      have = true;
+    }
+  }
+  if (!have)
+    return failure(m, MotionEstimate::Status::kDiverged, "Levenberg-Marquardt did not converge");
+
+  // Final inliers among all matches under the refined motion, then refine on them.
+  for (int round = 0; round < 2; ++round) {
+    const std::vector<double> err = reprojectionErrors(cam_, corr, best.delta, p.refiner);
+    std::vector<StereoCorrespondence> in;
+    for (size_t k = 0; k < corr.size(); ++k)
+      if (err[k] < p.inlier_px) in.push_back(corr[k]);
+    m.inliers = static_cast<int>(in.size());
+    if (m.inliers < p.min_inliers)
+      return failure(m, MotionEstimate::Status::kTooFewInliers,
+                     "only " + std::to_string(m.inliers) + " of " + std::to_string(m.matches) +
+                         " matches reproject within " + std::to_string(p.inlier_px) +
+                         " px (need " + std::to_string(p.min_inliers) + ")");
+    PoseRefinement r = refinePose(cam_, in, best.delta, p.refiner);
+    if (!r.converged)
+      return failure(m, MotionEstimate::Status::kDiverged,
+                     "Levenberg-Marquardt did not converge on the inliers");
+    best = r;
+  }
+  if (!best.covariance_ok)
+    return failure(m, MotionEstimate::Status::kDiverged,
+                   "motion covariance is singular (degenerate point configuration)");
+  const double dt = best.delta.translation().norm();
+  const double da = Eigen::AngleAxisd(best.delta.linear()).angle();
+  if (dt > p.max_translation || da > p.max_rotation)
+    return failure(m, MotionEstimate::Status::kDiverged,
+                   "implausible motion: " + std::to_string(dt) + " m, " +
+                       std::to_string(da * 180.0 / M_PI) + " deg in one frame");
+  m.status = MotionEstimate::Status::kOk;
+  m.delta = best.delta;
+  m.covariance = best.covariance;
+  return m;
+}
+
+MotionEstimate VisualOdometry::process(const StereoFrame& frame) {
+  if (!has_prev_) {
+    prev_ = frame;
+    has_prev_ = true;
+    MotionEstimate m;
+    m.status = MotionEstimate::Status::kNoPrevious;
+    m.message = "first frame";
+    return m;
+  }
+  MotionEstimate m = estimate(prev_, frame);
+  if (m.ok()) {
+    pose_ = pose_ * m.delta;
+    last_delta_ = m.delta;
+    prev_ = frame;
+  } else if (static_cast<int>(frame.features.size()) >= params_.min_matches) {
+    prev_ = frame;
+  }
+  return m;
+}
+
+void VisualOdometry::reset() {
+  has_prev_ = false;
+  prev_ = StereoFrame();
+  pose_ = Eigen::Isometry3d::Identity();
+  last_delta_ = Eigen::Isometry3d::Identity();
+}
+
+}  // namespace sigma

@@ -1,0 +1,70 @@
+// Stereo SIFT visual odometry (thesis §5.4, DIGEST §6.4): frame-to-frame descriptor matches
+// through a kd-tree (common/descriptor_index.h), the normalised 8-point essential matrix in
+// RANSAC for outlier removal and a rotation guess (translation guess T~ = 0, as the thesis),
+// then Levenberg-Marquardt on the reprojection error of the 3D points (Ceres, Huber loss) and
+// the 6x6 covariance of the result. ROS-free; deterministic for a given seed.
+#pragma once
+#include <vector>
+
+#include "common/stereo_camera.h"
+#include "common/stereo_frame.h"
+#include "odometry/essential_ransac.h"
+#include "odometry/pose_refiner.h"
+
+namespace sigma {
+
+struct VisualOdometryParams {
+  // --- frame-to-frame correspondences ---
+  float match_ratio = 0.8f;            // Lowe ratio of the kd-tree matches
+  float max_descriptor_distance = 0;   // absolute L2 cap (0 = off)
+  bool mutual = true;                  // mutual best matches only
+  double max_depth = 0;                // ignore features farther than this [m] (0 = off)
+  // --- linear step ---
+  bool essential_init = true;  // thesis σMCL: E-RANSAC outliers + rotation guess;
+                               // false = σSLAM: LM from zero motion, no E step
+  EssentialRansacParams essential{};   // threshold_px, iterations, seed (focal set from cam)
+  // --- nonlinear step ---
+  PoseRefinerParams refiner{};
+  double inlier_px = 2.0;      // after LM, a correspondence is an inlier if every
+                               // reprojection error is below this [px]; LM is re-run on them
+  // --- acceptance ---
+  int min_matches = 12;        // fewer descriptor matches -> kTooFewMatches
+  int min_inliers = 10;        // fewer final inliers -> kTooFewInliers
+  double max_translation = 1.0;  // |t| per frame above this -> kDiverged [m]
+  double max_rotation = 0.6;     // rotation per frame above this -> kDiverged [rad]
+};
+
+class VisualOdometry {
+ public:
+  explicit VisualOdometry(const StereoCamera& cam, const VisualOdometryParams& params = {});
+
+  const VisualOdometryParams& params() const { return params_; }
+  void setParams(const VisualOdometryParams& params) { params_ = params; }
+  const StereoCamera& camera() const { return cam_; }
+  void setCamera(const StereoCamera& cam) { cam_ = cam; }
+
+  // Motion of `cur` relative to `prev` (delta = current camera pose in the previous camera
+  // frame). Stateless.
+  MotionEstimate estimate(const StereoFrame& prev, const StereoFrame& cur) const;
+
+  // Stateful use: the motion since the last accepted frame; the first call returns
+  // kNoPrevious. After a failure the older frame is kept as reference if the new frame has
+  // fewer than min_matches features (black, saturated, blurred), else the new frame replaces
+  // it (the trajectory then has a gap of unknown motion, reported by the status).
+  MotionEstimate process(const StereoFrame& frame);
+  // Accumulated pose of the current camera in the first camera's frame.
+  const Eigen::Isometry3d& pose() const { return pose_; }
+  void reset();
+
+ private:
+  StereoCamera cam_;
+  VisualOdometryParams params_;
+  bool has_prev_ = false;
+  StereoFrame prev_;
+  Eigen::Isometry3d pose_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d last_delta_ = Eigen::Isometry3d::Identity();
+};
+
+const char* statusName(MotionEstimate::Status s);
+
+}  // namespace sigma

@@ -1,0 +1,136 @@
+// Visual odometry on synthetic stereo frames (known 3D points, SIFT-like descriptors, pixel
+// noise, wrong matches): motion accuracy, failure statuses and the stateful chain.
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+
+#include <random>
+
+#include "common/descriptor_index.h"
+#include "odometry/visual_odometry.h"
+
+namespace sigma {
+namespace {
+
+struct SyntheticWorld {
+  std::vector<Eigen::Vector3d> points;
+  std::vector<Descriptor> descs;
+};
+
+SyntheticWorld makeWorld(int n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> ux(-4, 4), uy(-1.5, 1.5), uz(1, 10);
+  std::uniform_int_distribution<int> byte(0, 40);
+  SyntheticWorld w;
+  for (int i = 0; i < n; ++i) {
+    w.points.emplace_back(ux(rng), uy(rng), uz(rng));
+    Descriptor d;
+    for (auto& b : d) b = static_cast<uint8_t>(byte(rng) * (byte(rng) > 30 ? 6 : 1));
+    w.descs.push_back(d);
+  }
+  return w;
+}
+
+// Frame seen by a camera at T_world_cam; pixel noise sigma_px, descriptor jitter.
+StereoFrame observe(const SyntheticWorld& w, const StereoCamera& cam,
+                    const Eigen::Isometry3d& T_world_cam, double sigma_px, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> noise(0, sigma_px);
+  std::uniform_int_distribution<int> jitter(-3, 3);
+  StereoFrame f;
+  for (size_t i = 0; i < w.points.size(); ++i) {
+    const Eigen::Vector3d P = T_world_cam.inverse() * w.points[i];
+    double u, v, d;
+    if (!cam.project(P, &u, &v, &d) || u < 0 || v < 0 || u >= cam.width || v >= cam.height)
+      continue;
+    StereoFeature s;
+    s.u_left = static_cast<float>(u + noise(rng));
+    s.v_left = static_cast<float>(v + noise(rng));
+    s.u_right = static_cast<float>(u - d + noise(rng));
+    s.v_right = s.v_left;
+    s.P = cam.triangulate(s.u_left, s.v_left, s.u_left - s.u_right);
+    s.descriptor = w.descs[i];
+    for (auto& b : s.descriptor) b = static_cast<uint8_t>(std::max(0, std::min(255, b + jitter(rng))));
+    f.features.push_back(s);
+  }
+  return f;
+}
+
+const StereoCamera kCam = StereoCamera::fromFov(320, 240, 66.0 * M_PI / 180, 0.12);
+
+TEST(VisualOdometry, RecoversMotionWithWrongDepthsAndMatches) {
+  const SyntheticWorld w = makeWorld(400, 1);
+  const Eigen::Isometry3d T0 = Eigen::Isometry3d::Identity();
+  const Eigen::Isometry3d delta =
+      poseFromRpyXyz((Vector6d() << 0.005, 0.05, -0.01, 0.02, 0.01, 0.12).finished());
+  StereoFrame a = observe(w, kCam, T0, 0.3, 2), b = observe(w, kCam, T0 * delta, 0.3, 3);
+  // 10 % of the current features get a wrong 3D point and pixel (bad stereo match): their
+  // descriptors still match, so they must be rejected geometrically.
+  for (size_t i = 0; i < b.features.size(); i += 10) {
+    b.features[i].u_left += 25;
+    b.features[i].u_right += 5;
+    b.features[i].P = kCam.triangulate(b.features[i].u_left, b.features[i].v_left,
+                                       b.features[i].u_left - b.features[i].u_right);
+  }
+  ASSERT_GT(a.features.size(), 100u);
+  VisualOdometry vo(kCam);
+  const MotionEstimate m = vo.estimate(a, b);
+  ASSERT_TRUE(m.ok()) << m.message;
+  EXPECT_LT((m.delta.translation() - delta.translation()).norm(), 0.01);
+  EXPECT_LT(rotationAngle(m.delta, delta) * 180 / M_PI, 0.1);
+  EXPECT_GT(m.inliers, 0.8 * m.matches);
+  EXPECT_LT(m.inliers, m.matches);  // the corrupted ones are out
+  // Covariance: positive definite, and the actual error within a few sigma.
+  const Vector6d e = rpyXyzFromPose(m.delta) - rpyXyzFromPose(delta);
+  EXPECT_GT(m.covariance.llt().matrixL().determinant(), 0);
+  EXPECT_LT(e.dot(m.covariance.inverse() * e), 40.0);
+}
+
+TEST(VisualOdometry, SlamModeWithoutEssentialStepAlsoWorks) {
+  const SyntheticWorld w = makeWorld(300, 8);
+  const Eigen::Isometry3d delta =
+      poseFromRpyXyz((Vector6d() << 0, 0.03, 0, 0.0, 0.0, 0.08).finished());
+  VisualOdometryParams p;
+  p.essential_init = false;
+  VisualOdometry vo(kCam, p);
+  const MotionEstimate m = vo.estimate(observe(w, kCam, Eigen::Isometry3d::Identity(), 0.3, 1),
+                                       observe(w, kCam, delta, 0.3, 2));
+  ASSERT_TRUE(m.ok()) << m.message;
+  EXPECT_LT((m.delta.translation() - delta.translation()).norm(), 0.01);
+}
+
+TEST(VisualOdometry, FailureStatusOnEmptyOrUnrelatedFrames) {
+  const SyntheticWorld w = makeWorld(300, 3), other = makeWorld(300, 99);
+  const StereoFrame a = observe(w, kCam, Eigen::Isometry3d::Identity(), 0.3, 1);
+  VisualOdometry vo(kCam);
+  const MotionEstimate empty = vo.estimate(a, StereoFrame());
+  EXPECT_EQ(empty.status, MotionEstimate::Status::kTooFewMatches);
+  EXPECT_FALSE(empty.message.empty());
+  const MotionEstimate unrelated =
+      vo.estimate(a, observe(other, kCam, Eigen::Isometry3d::Identity(), 0.3, 2));
+  EXPECT_FALSE(unrelated.ok());
+  EXPECT_TRUE(unrelated.delta.isApprox(Eigen::Isometry3d::Identity()));
+}
+
+TEST(VisualOdometry, ChainAccumulatesAndBridgesAnEmptyFrame) {
+  const SyntheticWorld w = makeWorld(600, 5);
+  const Eigen::Isometry3d step =
+      poseFromRpyXyz((Vector6d() << 0, 0.02, 0, 0.01, 0, 0.06).finished());
+  VisualOdometry vo(kCam);
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  EXPECT_EQ(vo.process(observe(w, kCam, T, 0.3, 0)).status, MotionEstimate::Status::kNoPrevious);
+  for (int k = 1; k <= 8; ++k) {
+    T = T * step;
+    if (k == 4) {  // a black frame: failure, the previous frame stays the reference
+      EXPECT_EQ(vo.process(StereoFrame()).status, MotionEstimate::Status::kTooFewMatches);
+      continue;
+    }
+    const MotionEstimate m = vo.process(observe(w, kCam, T, 0.3, k));
+    EXPECT_TRUE(m.ok()) << k << ": " << m.message;
+  }
+  EXPECT_LT((vo.pose().translation() - T.translation()).norm(), 0.03);
+  EXPECT_LT(rotationAngle(vo.pose(), T) * 180 / M_PI, 0.3);
+}
+
+}  // namespace
+}  // namespace sigma
