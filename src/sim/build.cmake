@@ -1,7 +1,24 @@
-# sim: headless stereo simulator (worlds, software stereo renderer, differential-drive base).
+# sim: headless stereo simulator (worlds, software stereo renderer, differential-drive base,
+# waypoint driver), its ROS shells (SimNodelet, sim_node) and tools (sim_record, ...).
 add_library(sigma_sim
-  src/sim/world.cc src/sim/stereo_renderer.cc)
+  src/sim/world.cc src/sim/stereo_renderer.cc src/sim/diff_drive.cc src/sim/sim_robot.cc
+  src/sim/waypoint_driver.cc)
 target_link_libraries(sigma_sim sigma_common ${OpenCV_LIBS} yaml-cpp)
 
 sigma_gtest(sim_world_test src/sim/world_test.cc LIBS sigma_sim)
 sigma_gtest(sim_stereo_renderer_test src/sim/stereo_renderer_test.cc LIBS sigma_sim)
+
+# ROS side: message builders + the nodelet (libsigma_sim_ros, see nodelet_plugins.xml).
+add_library(sigma_sim_ros src/sim/ros/sim_msgs.cc)
+target_link_libraries(sigma_sim_ros sigma_sim ${catkin_LIBRARIES})
+add_dependencies(sigma_sim_ros ${SIGMA_GEN_DEPS})
+
+add_executable(sim_record src/sim/tools/sim_record_main.cc)
+target_link_libraries(sim_record sigma_sim_ros sigma_sim ${catkin_LIBRARIES} roslib)
+
+add_executable(sim_render_bench bench/sim_render_bench.cc)
+target_link_libraries(sim_render_bench sigma_sim)
+target_compile_definitions(sim_render_bench PRIVATE SIGMA_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+add_executable(sim_snapshot src/sim/tools/sim_snapshot_main.cc)
+target_link_libraries(sim_snapshot sigma_sim)

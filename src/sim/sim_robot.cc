@@ -1,0 +1,82 @@
+#include "sim/sim_robot.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/pose.h"
+
+namespace sigma {
+namespace sim {
+
+SimRobot::SimRobot(const World& world, const StereoCamera& cam, const Eigen::Vector3d& start,
+                   const SimRobotParams& p, const RenderOptions& render)
+    : world_(world), cam_(cam), p_(p), base_(start, p.base),
+      renderer_(new StereoRenderer(world, cam, render)), render_opt_(render) {}
+
+SimRobot::~SimRobot() = default;
+
+void SimRobot::setTiltCommand(double tilt) {
+  tilt_cmd_ = std::max(p_.tilt_min, std::min(p_.tilt_max, tilt));
+}
+
+void SimRobot::step(double dt) {
+  if (dt <= 0) return;
+  const double dmax = p_.tilt_rate * dt;
+  tilt_ += std::max(-dmax, std::min(dmax, tilt_cmd_ - tilt_));
+  base_.step(dt);
+  bumped_ = false;
+  if (p_.collisions) {
+    const Eigen::Vector3d& q = base_.truePose();
+    if (world_.collides(q.x(), q.y(), p_.robot_radius)) {
+      base_.revertLastStep();
+      bumped_ = true;
+    }
+  }
+  t_ += dt;
+}
+
+Eigen::Isometry3d SimRobot::worldToBase() const {
+  const Eigen::Vector3d& q = base_.truePose();
+  return poseFromXYYaw(q.x(), q.y(), q.z());
+}
+
+Eigen::Isometry3d SimRobot::odomToBase() const {
+  const Eigen::Vector3d& q = base_.odomPose();
+  return poseFromXYYaw(q.x(), q.y(), q.z());
+}
+
+Eigen::Isometry3d SimRobot::baseToCameraLink() const {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(p_.camera_x, 0, p_.camera_z);
+  T.linear() = Eigen::AngleAxisd(tilt_, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  return T;
+}
+
+Eigen::Isometry3d SimRobot::cameraLinkToLeft() const {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = baseToOptical();
+  T.translation() = Eigen::Vector3d(0, 0.5 * cam_.baseline, 0);
+  return T;
+}
+
+Eigen::Isometry3d SimRobot::cameraLinkToRight() const {
+  Eigen::Isometry3d T = cameraLinkToLeft();
+  T.translation() = Eigen::Vector3d(0, -0.5 * cam_.baseline, 0);
+  return T;
+}
+
+Eigen::Isometry3d SimRobot::worldToLeftOptical() const {
+  return worldToBase() * baseToCameraLink() * cameraLinkToLeft();
+}
+
+void SimRobot::render(cv::Mat* left, cv::Mat* right, cv::Mat* left_depth) {
+  RenderOptions o = renderer_->options();
+  if (p_.exposure > 0) {
+    o.blur_px = render_opt_.blur_px + std::abs(base_.angularVelocity()) * cam_.fx * p_.exposure;
+    renderer_->setOptions(o);
+  }
+  renderer_->render(worldToLeftOptical(), t_, left, right, left_depth);
+}
+
+}  // namespace sim
+}  // namespace sigma
