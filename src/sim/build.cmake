@@ -22,3 +22,5 @@ target_compile_definitions(sim_render_bench PRIVATE SIGMA_SOURCE_DIR="${CMAKE_CU
 
 add_executable(sim_snapshot src/sim/tools/sim_snapshot_main.cc)
 target_link_libraries(sim_snapshot sigma_sim)
+sigma_gtest(sim_diff_drive_test src/sim/diff_drive_test.cc LIBS sigma_sim)
+sigma_gtest(sim_waypoint_driver_test src/sim/waypoint_driver_test.cc LIBS sigma_sim)
