@@ -1,0 +1,60 @@
+// sigma-MCL benchmark: ms per filter update (correspondences by kd-tree, dual proposal with
+// k = 100 candidates, motion/dual sampling, weighting, resampling, estimate; SIFT extraction
+// excluded) on a synthetic room map (3,600 landmarks, ~250 features/frame), tracking after
+// a global start, for 100 / 500 / 5,000 particles. One JSON object per line.
+//   rosrun sigma_robot mcl_bench [frames=60] [seed=1]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+#include "mcl/sigma_mcl.h"
+#include "mcl/synthetic_scene.h"
+
+using namespace sigma;
+using namespace sigma::mcl;
+
+int main(int argc, char** argv) {
+  const int frames = argc > 1 ? std::atoi(argv[1]) : 60;
+  const uint64_t seed = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 1;
+  std::mt19937_64 rng(seed);
+  SyntheticRoom room;
+  const auto lms = makeRoomLandmarks(room, rng);
+  auto map = LandmarkMap::fromLandmarks(lms, "synthetic room");
+  const auto traj = planarLoop(room, frames);
+  Matrix6d S = Matrix6d::Zero();
+  S.diagonal() << 3e-5, 3e-5, 3e-5, 1e-4, 1e-4, 1e-4;
+  std::vector<StereoFrame> fs;
+  std::vector<MotionInput> us;
+  for (int k = 0; k < frames; ++k) {
+    fs.push_back(renderSyntheticView(lms, traj[k].pose, SyntheticView{}, traj[k].t, rng));
+    us.push_back(motionFromVo(noisyVo(traj[k ? k - 1 : 0].pose, traj[k].pose, S, rng)));
+  }
+  for (int n : {100, 500, 5000}) {
+    MclParams p;
+    p.particles = n;
+    p.seed = seed;
+    SigmaMcl mcl(map, p);
+    std::vector<double> ms;
+    double err = 0;
+    for (int k = 0; k < frames; ++k) {
+      const auto t0 = std::chrono::steady_clock::now();
+      mcl.update(fs[k], us[k]);
+      const auto t1 = std::chrono::steady_clock::now();
+      if (k > 0) ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+      err = (mcl.meanPose().translation() - traj[k].pose.translation()).norm();
+    }
+    std::vector<double> sorted = ms;
+    std::sort(sorted.begin(), sorted.end());
+    double mean = 0;
+    for (double v : ms) mean += v / ms.size();
+    std::printf("{\"bench\": \"mcl_update\", \"particles\": %d, \"frames\": %zu, "
+                "\"features_per_frame\": %zu, \"map_landmarks\": %zu, \"ms_per_update_mean\": %.3f, "
+                "\"ms_per_update_p95\": %.3f, \"final_position_error_m\": %.4f}\n",
+                n, ms.size(), fs[0].features.size(), lms.size(), mean,
+                sorted[std::min(sorted.size() - 1, size_t(0.95 * sorted.size()))], err);
+    std::fflush(stdout);
+  }
+  return 0;
+}

@@ -1,0 +1,56 @@
+#include "mcl/correspondences.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace sigma {
+namespace mcl {
+
+std::vector<Correspondence> findCorrespondences(const LandmarkMap& map, const StereoFrame& frame,
+                                                const CorrespondenceParams& params) {
+  std::vector<Descriptor> queries;
+  std::vector<int> feature_of;
+  size_t bad = 0;
+  for (size_t j = 0; j < frame.features.size(); ++j) {
+    const auto& f = frame.features[j];
+    if (!f.P.allFinite() || f.P.z() <= 0) {
+      ++bad;
+      continue;
+    }
+    if (f.P.z() > params.max_depth || !f.C.allFinite()) continue;
+    queries.push_back(f.descriptor);
+    feature_of.push_back(static_cast<int>(j));
+  }
+  if (!frame.features.empty() && 2 * bad > frame.features.size())
+    throw std::runtime_error(
+        "sigma_mcl: " + std::to_string(bad) + " of " + std::to_string(frame.features.size()) +
+        " stereo features (stamp " + std::to_string(frame.stamp) + ") are behind the camera or "
+        "non-finite: the features are not in the left camera optical frame (z forward)");
+  std::vector<Correspondence> out;
+  if (queries.empty()) return out;
+  auto matches = map.index().match(queries, params.ratio, params.max_distance);
+  std::sort(matches.begin(), matches.end(),
+            [](const DescriptorMatch& a, const DescriptorMatch& b) { return a.distance < b.distance; });
+  // One view feature per landmark (the closest key wins).
+  std::vector<char> used(map.size(), 0);
+  for (const auto& m : matches) {
+    if (static_cast<int>(out.size()) >= params.max_correspondences) break;
+    if (used[m.train]) continue;
+    used[m.train] = 1;
+    Correspondence c;
+    c.feature = feature_of[m.query];
+    c.landmark = m.train;
+    const auto& f = frame.features[c.feature];
+    c.P_obs = f.P;
+    c.C_obs = f.C;
+    c.P_map = map[m.train].P;
+    c.C_map = map[m.train].C;
+    c.distance = m.distance;
+    out.push_back(c);
+  }
+  return out;
+}
+
+}  // namespace mcl
+}  // namespace sigma

@@ -1,0 +1,202 @@
+#include "mcl/sigma_mcl.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+
+#include "mcl/resampling.h"
+
+namespace sigma {
+namespace mcl {
+
+SigmaMcl::SigmaMcl(std::shared_ptr<const LandmarkMap> map, const MclParams& params)
+    : map_(std::move(map)),
+      params_(params),
+      obs_(params.observation),
+      motion_(params.motion),
+      rng_(params.seed) {
+  if (!map_) throw std::invalid_argument("sigma_mcl: no landmark map");
+  if (params_.particles < 1) throw std::invalid_argument("sigma_mcl: particles must be >= 1");
+  if (!(params_.mixing_ratio >= 0 && params_.mixing_ratio <= 1))
+    throw std::invalid_argument("sigma_mcl: mixing_ratio must be in [0, 1]");
+}
+
+void SigmaMcl::initializeAround(const Eigen::Isometry3d& pose, const Matrix6d& covariance) {
+  particles_.clear();
+  for (int i = 0; i < params_.particles; ++i) particles_.push_back(perturbPose(pose, covariance, rng_));
+  weights_.assign(particles_.size(), 1.0 / particles_.size());
+  initialized_ = true;
+  lost_count_ = 0;
+  estimate();
+}
+
+void SigmaMcl::seedFromDual(const DualProposal& dual) {
+  particles_.clear();
+  for (int i = 0; i < params_.particles; ++i) particles_.push_back(dual.sample(rng_));
+  // Drawn from q~ = p(y|s)/pi(y): already distributed as the observation says; equal weights.
+  weights_.assign(particles_.size(), 1.0 / particles_.size());
+  initialized_ = true;
+  lost_count_ = 0;
+  estimate();
+}
+
+void SigmaMcl::predict(const MotionInput& u) {
+  if (!initialized_) return;
+  Eigen::LLT<Matrix6d> llt(motion_.noiseCovariance(u));
+  const Matrix6d L = llt.matrixL();
+  for (auto& p : particles_) p = MotionModel::sample(p, u, L, rng_);
+  estimate();
+}
+
+MclUpdateReport SigmaMcl::update(const StereoFrame& frame, const MotionInput& u) {
+  MclUpdateReport rep;
+  const auto corr = findCorrespondences(*map_, frame, params_.correspondences);
+  rep.correspondences = static_cast<int>(corr.size());
+  DualProposal dual(params_.dual, obs_);
+  dual.generate(corr, rng_);
+  rep.candidates = static_cast<int>(dual.candidates().size());
+  if (!dual.empty()) {
+    rep.best_candidate_inliers = dual.best().inliers;
+    rep.log_pi = dual.logPi();
+  }
+  if (!initialized_) {
+    if (dual.empty()) return rep;
+    seedFromDual(dual);
+    rep.initialized_now = true;
+    return rep;
+  }
+  if (corr.size() < static_cast<size_t>(params_.dual.min_correspondences)) {
+    predict(u);
+    return rep;
+  }
+  const int N = params_.particles;
+  const int n_motion = dual.empty() ? N : static_cast<int>(std::lround(params_.mixing_ratio * N));
+  const int n_dual = N - n_motion;
+  const Matrix6d S = motion_.noiseCovariance(u);
+  const Matrix6d L = Eigen::LLT<Matrix6d>(S).matrixL();
+
+  std::vector<Eigen::Isometry3d> next;
+  next.reserve(N);
+  const auto parents = lowVarianceResample(weights_, n_motion, rng_);
+  for (int i : parents) next.push_back(MotionModel::sample(particles_[i], u, L, rng_));
+  for (int j = 0; j < n_dual; ++j) next.push_back(dual.sample(rng_));
+  rep.motion_samples = n_motion;
+  rep.dual_samples = n_dual;
+
+  // Importance weights on one scale (balance heuristic of the mixture q = phi b + (1-phi) q~):
+  //   w(s) = p(y|s) b(s) / (phi b(s) + (1 - phi) q~(s)),  b(s) = p(s | u_t, Bel(s_{t-1})).
+  // Where b dominates this is MCL's p(y|s)/phi; where q~ = p(y|s)/pi(y) dominates it is the
+  // dual weight pi(y) b(s~)/(1 - phi) of Eq. 5.3.
+  std::vector<double> lw(N);
+  std::unique_ptr<PropagatedBelief> belief;
+  if (n_dual > 0)
+    belief.reset(new PropagatedBelief(particles_, weights_, u, S, params_.kde_bandwidth,
+                                      params_.kde_max_centers, rng_));
+  const double phi = params_.mixing_ratio;
+  // Samples near the previous mean rotation share precomputed information matrices.
+  const Eigen::Matrix3d R_ref = (mean_ * u.delta).linear();
+  const auto W_ref = obs_.informationAt(R_ref, corr);
+  for (int i = 0; i < N; ++i) {
+    const bool near_ref =
+        Eigen::AngleAxisd(next[i].linear() * R_ref.transpose()).angle() < params_.shared_information_angle;
+    const ObservationScore sc = near_ref ? obs_.score(next[i], corr, W_ref) : obs_.score(next[i], corr);
+    if (i < n_motion) rep.best_particle_inliers = std::max(rep.best_particle_inliers, sc.inliers);
+    lw[i] = sc.log_likelihood;
+    if (belief) {
+      const double lb = belief->logDensity(next[i]);
+      const double lq = dual.logDensity(next[i]);
+      const double hi = std::max(std::log(phi) + lb, std::log(1 - phi) + lq);
+      const double lmix = hi + std::log(std::exp(std::log(phi) + lb - hi) +
+                                        std::exp(std::log(1 - phi) + lq - hi));
+      lw[i] += lb - lmix;
+      if (i >= n_motion && std::isfinite(lb) && lb - lmix > std::log(1e-6)) ++rep.dual_accepted;
+    }
+    if (!std::isfinite(lw[i])) lw[i] = -std::numeric_limits<double>::infinity();
+  }
+
+  // Weight collapse -> lost track -> re-seed from the dual proposal.
+  rep.lost = !dual.empty() && dual.best().inliers >= params_.lost_min_inliers &&
+             rep.best_particle_inliers < params_.lost_inlier_ratio * dual.best().inliers;
+  lost_count_ = rep.lost ? lost_count_ + 1 : 0;
+  if (lost_count_ >= params_.lost_frames) {
+    seedFromDual(dual);
+    rep.reseeded = true;
+    return rep;
+  }
+
+  const auto w = normalizeLogWeights(lw);
+  rep.ess = effectiveSampleSize(w);
+  const auto idx = lowVarianceResample(w, N, rng_);
+  particles_.clear();
+  for (int i : idx) particles_.push_back(next[i]);
+  weights_.assign(N, 1.0 / N);
+  estimate();
+  return rep;
+}
+
+RansacResult SigmaMcl::localizeOnce(const StereoFrame& frame) {
+  const auto corr = findCorrespondences(*map_, frame, params_.correspondences);
+  return localizeSingleFrame(corr, obs_, params_.ransac, rng_);
+}
+
+void SigmaMcl::estimate() {
+  const size_t n = particles_.size();
+  if (n == 0) return;
+  // Densest particle among a systematic subsample (by weight within the cluster gates).
+  const double r2 = params_.cluster_radius * params_.cluster_radius;
+  auto near = [&](const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+    return (a.translation() - b.translation()).squaredNorm() < r2 &&
+           rotationAngle(a, b) < params_.cluster_angle;
+  };
+  const size_t stride = std::max<size_t>(1, n / 64);
+  size_t best = 0;
+  double best_w = -1;
+  for (size_t c = 0; c < n; c += stride) {
+    double w = 0;
+    for (size_t i = 0; i < n; ++i)
+      if (near(particles_[c], particles_[i])) w += weights_[i];
+    if (w > best_w) {
+      best_w = w;
+      best = c;
+    }
+  }
+  const Eigen::Isometry3d& ref = particles_[best];
+  const Eigen::Quaterniond qref(ref.linear());
+  Eigen::Vector3d t = Eigen::Vector3d::Zero();
+  Eigen::Matrix4d Q = Eigen::Matrix4d::Zero();
+  double ws = 0;
+  std::vector<size_t> members;
+  for (size_t i = 0; i < n; ++i) {
+    if (!near(ref, particles_[i])) continue;
+    members.push_back(i);
+    const double w = weights_[i];
+    t += w * particles_[i].translation();
+    Eigen::Quaterniond q(particles_[i].linear());
+    if (q.dot(qref) < 0) q.coeffs() *= -1;
+    Q += w * q.coeffs() * q.coeffs().transpose();
+    ws += w;
+  }
+  t /= ws;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> es(Q);
+  Eigen::Quaterniond qm;
+  qm.coeffs() = es.eigenvectors().col(3);
+  qm.normalize();
+  mean_.setIdentity();
+  mean_.linear() = qm.toRotationMatrix();
+  mean_.translation() = t;
+  cov_.setZero();
+  for (size_t i : members) {
+    Vector6d v;
+    v.head<3>() = particles_[i].translation() - t;
+    const Eigen::AngleAxisd aa(particles_[i].linear() * mean_.linear().transpose());
+    v.tail<3>() = aa.angle() * aa.axis();
+    cov_ += weights_[i] * v * v.transpose();
+  }
+  cov_ /= ws;
+}
+
+}  // namespace mcl
+}  // namespace sigma

@@ -1,0 +1,120 @@
+// sigma-MCL (thesis chapter 5): a particle filter over the full 6-DoF pose of the camera (left
+// optical frame) in a 3D SIFT landmark map, with the mixture proposal of §5.5:
+//   q = (1 - phi) q~ + phi q,   phi = mixing_ratio = 0.8 weighting the MOTION model
+// (DIGEST §12: sigma-MCL's phi is on the motion model; sigma-SLAM's is on the other side).
+// Per update, round(phi * N) particles are motion samples s ~ p(s | s_{t-1}, u_t) (parents
+// drawn from Bel(s_{t-1}) by low-variance resampling) and N - round(phi * N) are dual samples
+// s~ ~ q~ = p(y|s~)/pi(y) (dual_proposal.h). All are weighted on one scale by the mixture
+// ("balance heuristic") importance weight
+//   w(s) = p(y|s) b(s) / (phi b(s) + (1 - phi) q~(s)),   b(s) = p(s | u_t, Bel(s_{t-1})),
+// which is MCL's p(y|s) (up to 1/phi) for samples where the motion model dominates and the
+// dual weight of Eq. 5.3, pi(y) b(s~) / (1 - phi), where q~ dominates. b is evaluated as a
+// Gaussian kernel density over (up to kde_max_centers of) the particles moved by the mean
+// motion, kernel covariance = motion noise + bandwidth^2 (motion_model.h); q~ is the exact
+// candidate mixture density the dual samples are drawn from. (Normalising the two sets
+// separately, as in [TF00], lets a wrong-but-confident motion set keep phi of the mass.)
+// Then low-variance resampling. The initial belief (global localization) and the re-seed after
+// a lost track both draw all particles from the dual proposal. A lost track = weight collapse:
+// the best motion sample explains fewer than lost_inlier_ratio of the correspondences the best
+// dual candidate explains, for lost_frames consecutive frames.
+#pragma once
+#include <memory>
+#include <random>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "common/pose.h"
+#include "common/stereo_frame.h"
+#include "mcl/correspondences.h"
+#include "mcl/dual_proposal.h"
+#include "mcl/landmark_map.h"
+#include "mcl/motion_model.h"
+#include "mcl/observation_model.h"
+#include "mcl/ransac_localizer.h"
+
+namespace sigma {
+namespace mcl {
+
+struct MclParams {
+  int particles = 500;
+  double mixing_ratio = 0.8;  // phi, share of motion samples
+  uint64_t seed = 0;
+  CorrespondenceParams correspondences;
+  ObservationParams observation;
+  DualProposalParams dual;
+  MotionParams motion;
+  RansacParams ransac;
+  Vector6d kde_bandwidth = (Vector6d() << 0.01, 0.01, 0.01, 0.02, 0.02, 0.02).finished();
+  // Samples within this angle of the predicted mean rotation are scored with information
+  // matrices computed once at that rotation (observation_model.h) [rad]; 0 = always exact.
+  double shared_information_angle = 0.05;
+  int kde_max_centers = 64;    // kernel centres of p(s|u,Bel) (subsampled by weight)
+  int lost_min_inliers = 10;         // the best candidate must explain at least this many
+  double lost_inlier_ratio = 0.5;    // ... and the best particle fewer than this share of it
+  int lost_frames = 2;               // consecutive frames before re-seeding
+  double cluster_radius = 0.5;       // [m] particles within this and cluster_angle of the
+  double cluster_angle = 0.35;       // [rad] densest particle make up the mean pose
+};
+
+struct MclUpdateReport {
+  int correspondences = 0;
+  int candidates = 0;
+  int best_candidate_inliers = 0;
+  int best_particle_inliers = 0;
+  int motion_samples = 0, dual_samples = 0;
+  int dual_accepted = 0;  // dual samples the prior b(s~) does not suppress (w factor > 1e-6)
+  bool initialized_now = false;  // this frame seeded the filter (global start)
+  bool lost = false;             // weight collapse seen this frame
+  bool reseeded = false;         // particles re-drawn from the dual proposal
+  double log_pi = 0;             // log pi(y_t)
+  double ess = 0;                // effective sample size before resampling
+};
+
+class SigmaMcl {
+ public:
+  SigmaMcl(std::shared_ptr<const LandmarkMap> map, const MclParams& params);
+
+  const MclParams& params() const { return params_; }
+  const LandmarkMap& map() const { return *map_; }
+  bool initialized() const { return initialized_; }
+
+  // Global localization: the next update() seeds all particles from that frame's dual
+  // proposal (and keeps trying on later frames until one has enough correspondences).
+  void requestGlobalLocalization() { initialized_ = false; }
+  // Re-initialises around pose (T_map_cam) with covariance in the tangent [dT, w] (ROS order).
+  void initializeAround(const Eigen::Isometry3d& pose, const Matrix6d& covariance);
+  // One filter step: motion u_t (from the previous update's frame to this frame) then the
+  // observation. Throws std::runtime_error for features not in a camera optical frame.
+  MclUpdateReport update(const StereoFrame& frame, const MotionInput& u);
+  // Motion only (a frame without observations).
+  void predict(const MotionInput& u);
+  // Single-frame adaptive-RANSAC answer (§5.6); does not touch the particles.
+  RansacResult localizeOnce(const StereoFrame& frame);
+
+  const std::vector<Eigen::Isometry3d>& particles() const { return particles_; }
+  const std::vector<double>& weights() const { return weights_; }
+  // Weighted mean of the densest cluster (T_map_cam) and its covariance in the tangent
+  // [x, y, z, rot_x, rot_y, rot_z] at the mean (map frame; ROS PoseWithCovariance order).
+  Eigen::Isometry3d meanPose() const { return mean_; }
+  const Matrix6d& covariance() const { return cov_; }
+
+ private:
+  void seedFromDual(const DualProposal& dual);
+  void estimate();
+
+  std::shared_ptr<const LandmarkMap> map_;
+  MclParams params_;
+  ObservationModel obs_;
+  MotionModel motion_;
+  std::mt19937_64 rng_;
+  bool initialized_ = false;
+  int lost_count_ = 0;
+  std::vector<Eigen::Isometry3d> particles_;
+  std::vector<double> weights_;
+  Eigen::Isometry3d mean_ = Eigen::Isometry3d::Identity();
+  Matrix6d cov_ = Matrix6d::Identity();
+};
+
+}  // namespace mcl
+}  // namespace sigma

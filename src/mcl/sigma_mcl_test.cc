@@ -1,0 +1,189 @@
+// End-to-end sigma-MCL on synthetic worlds (no images): global localization, kidnapping,
+// hand-held 3-D motion, VO failure with the wheel-odometry fallback. The same numbers on the
+// simulator's office world come from test/test_mcl_sim.py (mcl_offline on rendered bags).
+#include "mcl/sigma_mcl.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include <gtest/gtest.h>
+
+#include "mcl/synthetic_scene.h"
+
+using namespace sigma;
+using namespace sigma::mcl;
+
+namespace {
+
+struct FilterRun {
+  std::vector<double> pos_err, rot_err_deg;
+  int reseeds = 0;
+};
+
+Matrix6d voCov() {
+  Matrix6d S = Matrix6d::Zero();
+  const double r = std::pow(0.3 * M_PI / 180, 2), t = 0.01 * 0.01;
+  S.diagonal() << r, r, r, t, t, t;
+  return S;
+}
+
+// Runs the filter along `traj`, teleporting the camera to `kidnap_to` at frame `kidnap_at`.
+FilterRun runFilter(const std::vector<StampedPose>& traj, uint64_t seed, int particles,
+              int kidnap_at = -1, int kidnap_shift = 0, int vo_fail_from = -1,
+              int vo_fail_to = -1, bool wheel_fallback = false) {
+  std::mt19937_64 rng(seed);
+  SyntheticRoom room;
+  auto lms = makeRoomLandmarks(room, rng);
+  auto map = LandmarkMap::fromLandmarks(lms, "synthetic room");
+  MclParams p;
+  p.particles = particles;
+  p.seed = seed;
+  SigmaMcl mcl(map, p);
+  SyntheticView view;
+  FilterRun run;
+  Eigen::Isometry3d prev = traj[0].pose;
+  for (size_t k = 0; k < traj.size(); ++k) {
+    // After the kidnap the camera continues along the path `kidnap_shift` frames further on,
+    // while VO reports the ordinary small step.
+    const size_t src = (kidnap_at >= 0 && static_cast<int>(k) >= kidnap_at)
+                           ? (k + kidnap_shift) % traj.size() : k;
+    const Eigen::Isometry3d T = traj[src].pose;
+    const size_t src_prev = (kidnap_at >= 0 && static_cast<int>(k) > kidnap_at)
+                                ? (k - 1 + kidnap_shift) % traj.size() : (k ? k - 1 : 0);
+    const StereoFrame f = renderSyntheticView(lms, T, view, traj[k].t, rng);
+    MotionInput u;
+    const bool vo_ok = !(static_cast<int>(k) >= vo_fail_from && static_cast<int>(k) < vo_fail_to);
+    if (vo_ok) {
+      u = motionFromVo(noisyVo(traj[src_prev].pose, T, voCov(), rng));
+    } else if (wheel_fallback) {
+      // Wheel odometry of a base carrying the camera (T_base_cam = the optical rotation).
+      Eigen::Isometry3d T_base_cam = Eigen::Isometry3d::Identity();
+      T_base_cam.linear() = baseToOptical();
+      const Eigen::Isometry3d o0 = traj[src_prev].pose * T_base_cam.inverse();
+      const Eigen::Isometry3d o1 = T * T_base_cam.inverse();
+      u = motionFromWheel(o0, o1, T_base_cam, p.motion);
+    } else {
+      u = unknownMotion(p.motion);  // no VO and no wheels: the filter must still hold on
+    }
+    if (static_cast<int>(k) == kidnap_at) u = motionFromVo(noisyVo(prev, prev, voCov(), rng));
+    const auto rep = mcl.update(f, u);
+    run.reseeds += rep.reseeded;
+    run.pos_err.push_back((mcl.meanPose().translation() - T.translation()).norm());
+    run.rot_err_deg.push_back(rotationAngle(mcl.meanPose(), T) * 180 / M_PI);
+    if (std::getenv("MCL_TEST_VERBOSE"))
+      std::printf("frame %zu corr %d cand %d best_cand_in %d best_part_in %d dual_acc %d lost %d "
+                  "reseed %d ess %.1f err %.3f m %.2f deg\n", k, rep.correspondences,
+                  rep.candidates, rep.best_candidate_inliers, rep.best_particle_inliers,
+                  rep.dual_accepted, rep.lost, rep.reseeded, rep.ess, run.pos_err.back(),
+                  run.rot_err_deg.back());
+    prev = T;
+  }
+  return run;
+}
+
+// First frame from which the error stays below the bounds until `until` (exclusive).
+int convergedAt(const FilterRun& r, double pos, double deg, size_t from = 0, size_t until = 0) {
+  if (!until) until = r.pos_err.size();
+  int first = -1;
+  for (size_t k = from; k < until; ++k) {
+    const bool ok = r.pos_err[k] < pos && r.rot_err_deg[k] < deg;
+    if (ok && first < 0) first = static_cast<int>(k);
+    if (!ok) first = -1;
+  }
+  return first;
+}
+
+}  // namespace
+
+TEST(SigmaMcl, GlobalLocalizationConvergesAndStays) {
+  SyntheticRoom room;
+  const auto traj = planarLoop(room, 80);
+  for (uint64_t seed : {1, 2, 3}) {
+    const FilterRun r = runFilter(traj, seed, 500);
+    const int k = convergedAt(r, 0.10, 2.0);
+    EXPECT_GE(k, 0) << "seed " << seed;
+    EXPECT_LE(k, 15) << "seed " << seed << " (aim: 0.10 m / 2 deg within 15 frames)";
+    EXPECT_EQ(r.reseeds, 0) << "seed " << seed;
+    double mean = 0;
+    for (size_t i = 15; i < r.pos_err.size(); ++i) mean += r.pos_err[i] / (r.pos_err.size() - 15);
+    EXPECT_LT(mean, 0.05) << "seed " << seed;
+  }
+}
+
+TEST(SigmaMcl, RecoversFromKidnapping) {
+  SyntheticRoom room;
+  const auto traj = planarLoop(room, 110);
+  for (uint64_t seed : {4, 5}) {
+    const FilterRun r = runFilter(traj, seed, 500, /*kidnap_at=*/40, /*kidnap_shift=*/200);
+    EXPECT_LE(convergedAt(r, 0.10, 2.0, 0, 40), 15) << "seed " << seed;
+    EXPECT_GE(r.reseeds, 1) << "seed " << seed;
+    const int k = convergedAt(r, 0.20, 6.0, 40);
+    ASSERT_GE(k, 40) << "seed " << seed;
+    EXPECT_LE(k - 40, 30) << "seed " << seed << ": re-localized " << k - 40 << " frames after";
+    // Immediately after the kidnap the estimate is wrong (the test can fail).
+    EXPECT_GT(r.pos_err[40], 0.5) << "seed " << seed;
+  }
+}
+
+TEST(SigmaMcl, TracksHandHeld3dMotion) {
+  SyntheticRoom room;
+  const auto traj = handHeld3d(room, 120);
+  // The trajectory really leaves the plane.
+  double zmin = 1e9, zmax = -1e9;
+  for (const auto& s : traj) {
+    zmin = std::min(zmin, s.pose.translation().z());
+    zmax = std::max(zmax, s.pose.translation().z());
+  }
+  ASSERT_GT(zmax - zmin, 0.8);
+  const FilterRun r = runFilter(traj, 6, 500);
+  const int k = convergedAt(r, 0.10, 2.0);
+  EXPECT_GE(k, 0);
+  EXPECT_LE(k, 15);
+}
+
+TEST(SigmaMcl, FallsBackToWheelOdometryWhenVoFails) {
+  SyntheticRoom room;
+  const auto traj = planarLoop(room, 70);
+  const FilterRun r =
+      runFilter(traj, 7, 500, -1, 0, /*vo_fail_from=*/30, /*vo_fail_to=*/45, /*wheel=*/true);
+  const int k = convergedAt(r, 0.10, 2.0);
+  EXPECT_GE(k, 0);
+  EXPECT_LE(k, 15);
+  EXPECT_EQ(r.reseeds, 0);
+}
+
+TEST(SigmaMcl, HoldsOnWithoutAnyMotionInformation) {
+  SyntheticRoom room;
+  const auto traj = planarLoop(room, 70);
+  const FilterRun r = runFilter(traj, 8, 500, -1, 0, /*vo_fail_from=*/30, /*vo_fail_to=*/40);
+  // Within the acceptance bounds throughout (lost-track re-seeding may kick in), back to
+  // 0.10 m / 2 deg right after the outage.
+  const int k = convergedAt(r, 0.20, 6.0);
+  EXPECT_GE(k, 0);
+  EXPECT_LE(k, 15);
+  EXPECT_LE(convergedAt(r, 0.10, 2.0, 40), 42);
+}
+
+TEST(SigmaMcl, InitialPoseAndSingleFrameLocalization) {
+  std::mt19937_64 rng(9);
+  SyntheticRoom room;
+  auto lms = makeRoomLandmarks(room, rng);
+  auto map = LandmarkMap::fromLandmarks(lms, "synthetic room");
+  MclParams p;
+  p.particles = 200;
+  SigmaMcl mcl(map, p);
+  const auto traj = planarLoop(room, 10);
+  Matrix6d cov = Matrix6d::Zero();
+  cov.diagonal() << 0.04, 0.04, 0.01, 0.003, 0.003, 0.01;
+  mcl.initializeAround(traj[0].pose, cov);
+  EXPECT_TRUE(mcl.initialized());
+  EXPECT_EQ(mcl.particles().size(), 200u);
+  EXPECT_LT((mcl.meanPose().translation() - traj[0].pose.translation()).norm(), 0.1);
+  const auto f = renderSyntheticView(lms, traj[5].pose, SyntheticView{}, 0.5, rng);
+  const auto r = mcl.localizeOnce(f);
+  ASSERT_TRUE(r.success) << r.message;
+  EXPECT_LT((r.pose.translation() - traj[5].pose.translation()).norm(), 0.10);
+  EXPECT_LT(rotationAngle(r.pose, traj[5].pose) * 180 / M_PI, 2.0);
+  EXPECT_GT(r.support, 50);
+}
