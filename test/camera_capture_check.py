@@ -26,6 +26,15 @@ TOPICS = ['stereo/left/image_raw', 'stereo/right/image_raw',
           'stereo/left/camera_info', 'stereo/right/camera_info']
 
 
+def _read_calibration(path):
+    import yaml
+    y = yaml.safe_load(open(path))
+    return {'K': np.array(y['camera_matrix']['data'], float).reshape(3, 3),
+            'D': np.array(y['distortion_coefficients']['data'], float),
+            'R': np.array(y['rectification_matrix']['data'], float).reshape(3, 3),
+            'P': np.array(y['projection_matrix']['data'], float).reshape(3, 4)}
+
+
 class Recorder:
     def __init__(self, ns):
         self.lock = threading.Lock()
@@ -87,6 +96,37 @@ class TestCameraCapture(unittest.TestCase):
         self.assertEqual(li.P[2], 31.5)
         self.assertEqual(ri.P[3], -4.8)  # -fx * 0.12 m baseline
         print('stamps:', [m.header.stamp.to_sec() for m in rec.msgs[TOPICS[0]]])
+
+    def test_distorted_calibration_is_rectified(self):
+        rec = Recorder('/cam_rect')
+        deadline = time.time() + 30
+        while rec.count() < 5 and time.time() < deadline and not rospy.is_shutdown():
+            time.sleep(0.05)
+        rec.close()
+        for t in TOPICS:
+            self.assertGreaterEqual(len(rec.msgs[t]), 5, t)
+        li, ri = rec.msgs[TOPICS[2]][0], rec.msgs[TOPICS[3]][0]
+        for info in (li, ri):  # the rectified calibration: D = 0, R = I, K = P[:, :3]
+            self.assertEqual(list(info.D), [0.0] * 5)
+            self.assertEqual(list(info.R), [1.0, 0, 0, 0, 1.0, 0, 0, 0, 1.0])
+            self.assertEqual([info.K[0], info.K[2], info.K[4], info.K[5]], [40.0, 31.5, 40.0, 23.5])
+        self.assertEqual(ri.P[3], -4.8)
+        bridge = CvBridge()
+        seq = os.path.join(self.data, 'seq')
+        worst = 0.0
+        for side, topic in (('left', TOPICS[0]), ('right', TOPICS[1])):
+            calib = _read_calibration(os.path.join(self.data, '%s_distorted.yaml' % side))
+            m1, m2 = cv2.initUndistortRectifyMap(calib['K'], calib['D'], calib['R'],
+                                                 calib['P'][:, :3], (64, 48), cv2.CV_32FC1)
+            for k in range(5):
+                raw = cv2.imread(os.path.join(seq, side, '%06d.png' % k), cv2.IMREAD_GRAYSCALE)
+                want = cv2.remap(raw, m1, m2, cv2.INTER_LINEAR, borderMode=cv2.BORDER_CONSTANT)
+                got = bridge.imgmsg_to_cv2(rec.msgs[topic][k], 'mono8')
+                diff = np.abs(got.astype(int) - want.astype(int))
+                self.assertLessEqual(np.percentile(diff, 99), 1, '%s %d' % (side, k))
+                self.assertGreater(np.mean(got != raw), 0.3)  # really remapped
+                worst = max(worst, float(np.mean(diff)))
+        print('rectified vs OpenCV python remap: worst mean abs diff %.3f grey levels' % worst)
 
     def run_broken(self, name, params, expect):
         """Starts stereo_capture_node with params; returns after asserting it exits with a

@@ -27,7 +27,11 @@
 //   ~mono (true)            publish mono8 (else bgr8)
 //   ~wait_for_subscribers (false)  folders: start only once both images and both
 //                           camera_infos have a subscriber (so none of the sequence is lost)
+//   ~rectify (true)         calibrations with distortion / rectification rotation: publish
+//                           rectified images and the rectified camera_info (D = 0, R = I,
+//                           K = P); false: publish the raw images with the raw camera_info
 //   ~exit_on_error (false)  request shutdown of the process after a fatal error
+// Calibrations are read once at start-up (set_camera_info writes the YAML for the next start).
 #include <atomic>
 #include <memory>
 #include <stdexcept>
@@ -44,10 +48,45 @@
 #include <boost/filesystem.hpp>
 
 #include "camera/stereo_device.h"
+#include "camera/stereo_rectifier.h"
 #include "camera/stereo_sequence.h"
 #include "common/ros/conversions.h"
 
 namespace sigma_robot {
+namespace {
+
+sigma::CameraCalibration calibrationFromInfo(const sensor_msgs::CameraInfo& info) {
+  sigma::CameraCalibration c;
+  c.width = static_cast<int>(info.width);
+  c.height = static_cast<int>(info.height);
+  for (int i = 0; i < 9; ++i) {
+    c.K(i / 3, i % 3) = info.K[i];
+    c.R(i / 3, i % 3) = info.R[i];
+  }
+  for (int i = 0; i < 12; ++i) c.P(i / 4, i % 4) = info.P[i];
+  c.D = info.D;
+  return c;
+}
+
+void infoFromCalibration(const sigma::CameraCalibration& c, sensor_msgs::CameraInfo* info) {
+  info->width = c.width;
+  info->height = c.height;
+  for (int i = 0; i < 9; ++i) {
+    info->K[i] = c.K(i / 3, i % 3);
+    info->R[i] = c.R(i / 3, i % 3);
+  }
+  for (int i = 0; i < 12; ++i) info->P[i] = c.P(i / 4, i % 4);
+  info->D = c.D;
+  info->distortion_model = "plumb_bob";
+}
+
+sensor_msgs::CameraInfo infoFromCalibrationCopy(const sigma::CameraCalibration& c) {
+  sensor_msgs::CameraInfo info;
+  infoFromCalibration(c, &info);
+  return info;
+}
+
+}  // namespace
 
 class StereoCaptureNodelet : public nodelet::Nodelet {
  public:
@@ -80,12 +119,15 @@ class StereoCaptureNodelet : public nodelet::Nodelet {
   std::string folder_, left_frame_, right_frame_;
   double rate_ = 15.0;
   bool loop_ = false, file_stamps_ = false, mono_ = true, wait_ = false, exit_on_error_ = false;
+  bool rectify_ = true;
   sigma::StereoDeviceConfig device_config_;
 
   std::unique_ptr<sigma::StereoSequence> sequence_;
   std::unique_ptr<sigma::StereoDevice> device_;
   std::unique_ptr<camera_info_manager::CameraInfoManager> left_cim_, right_cim_;
   std::string left_url_, right_url_;
+  sensor_msgs::CameraInfo left_info_, right_info_;  // what is published
+  std::unique_ptr<sigma::StereoRectifier> rectifier_;
   std::unique_ptr<image_transport::ImageTransport> it_;
   image_transport::Publisher left_pub_, right_pub_;
   ros::Publisher left_info_pub_, right_info_pub_;
@@ -163,13 +205,34 @@ void StereoCaptureNodelet::setup() {
   pnh.param("mono", mono_, true);
   pnh.param("wait_for_subscribers", wait_, false);
   pnh.param("exit_on_error", exit_on_error_, false);
+  pnh.param("rectify", rectify_, true);
 
   // Calibration: both present, loadable, rectified and consistent.
   loadCalibration("left_camera_info_url", "left_camera_name", &left_cim_, &left_url_);
   loadCalibration("right_camera_info_url", "right_camera_name", &right_cim_, &right_url_);
   const sensor_msgs::CameraInfo li = left_cim_->getCameraInfo(), ri = right_cim_->getCameraInfo();
-  try {
-    sigma::stereoCameraFromInfo(li, ri);
+  const sigma::CameraCalibration lc = calibrationFromInfo(li), rc = calibrationFromInfo(ri);
+  left_info_ = li;
+  right_info_ = ri;
+  if (!lc.isRectified() || !rc.isRectified()) {
+    if (lc.width != rc.width || lc.height != rc.height) {
+      throw std::runtime_error("calibrations " + left_url_ + " and " + right_url_ +
+                               " are for different image sizes");
+    }
+    if (rectify_) {
+      rectifier_.reset(new sigma::StereoRectifier(lc, rc));
+      infoFromCalibration(lc.rectified(), &left_info_);
+      infoFromCalibration(rc.rectified(), &right_info_);
+      NODELET_INFO("stereo capture: calibrations have distortion/rotation; publishing rectified "
+                   "images");
+    } else {
+      NODELET_WARN("stereo capture: ~rectify is false; publishing raw images with the raw "
+                   "(distorted) calibration");
+    }
+  }
+  try {  // the rectified geometry (P matrices) must be one stereo camera
+    sigma::stereoCameraFromInfo(infoFromCalibrationCopy(calibrationFromInfo(left_info_).rectified()),
+                                infoFromCalibrationCopy(calibrationFromInfo(right_info_).rectified()));
   } catch (const std::runtime_error& e) {
     throw std::runtime_error("calibrations " + left_url_ + " and " + right_url_ + ": " + e.what());
   }
@@ -213,11 +276,13 @@ void StereoCaptureNodelet::publish(const cv::Mat& left, const cv::Mat& right,
   hl.stamp = hr.stamp = stamp;
   hl.frame_id = left_frame_;
   hr.frame_id = right_frame_;
-  sensor_msgs::CameraInfo li = left_cim_->getCameraInfo(), ri = right_cim_->getCameraInfo();
+  sensor_msgs::CameraInfo li = left_info_, ri = right_info_;
   li.header = hl;
   ri.header = hr;
-  left_pub_.publish(cv_bridge::CvImage(hl, enc, left).toImageMsg());
-  right_pub_.publish(cv_bridge::CvImage(hr, enc, right).toImageMsg());
+  cv::Mat l = left, r = right;
+  if (rectifier_) rectifier_->rectify(left, right, &l, &r);
+  left_pub_.publish(cv_bridge::CvImage(hl, enc, l).toImageMsg());
+  right_pub_.publish(cv_bridge::CvImage(hr, enc, r).toImageMsg());
   left_info_pub_.publish(li);
   right_info_pub_.publish(ri);
 }
