@@ -1,0 +1,46 @@
+#include "pomdp/simulator.h"
+
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+namespace sigma {
+namespace pomdp {
+
+EvaluationResult evaluatePolicy(const Model& m, const ValueFunction& policy, int runs,
+                                int horizon, uint64_t seed) {
+  if (runs <= 0 || horizon <= 0) throw std::invalid_argument("evaluatePolicy: runs, horizon > 0");
+  if (policy.numStates() != m.num_states)
+    throw std::invalid_argument("evaluatePolicy: policy has " +
+                                std::to_string(policy.numStates()) + " states, model " +
+                                std::to_string(m.num_states));
+  std::mt19937_64 rng(seed);
+  double sum = 0, sum2 = 0;
+  Eigen::VectorXd b, next;
+  for (int r = 0; r < runs; ++r) {
+    b = m.b0;
+    int s = m.sampleState(b, rng);
+    double ret = 0, disc = 1;
+    for (int t = 0; t < horizon; ++t) {
+      int a = policy.action(b);
+      ret += disc * m.R(s, a);
+      disc *= m.discount;
+      int sn = m.sampleNext(s, a, rng);
+      int z = m.sampleObservation(a, sn, rng);
+      if (m.updateBelief(b, a, z, &next) <= 0) next = m.T[a].transpose() * b;  // numerics
+      b.swap(next);
+      s = sn;
+    }
+    sum += ret;
+    sum2 += ret * ret;
+  }
+  EvaluationResult res;
+  res.runs = runs;
+  res.mean_discounted_reward = sum / runs;
+  double var = runs > 1 ? (sum2 - sum * sum / runs) / (runs - 1) : 0.0;
+  res.stderr_ = std::sqrt(std::max(0.0, var) / runs);
+  return res;
+}
+
+}  // namespace pomdp
+}  // namespace sigma

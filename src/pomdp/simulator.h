@@ -1,0 +1,23 @@
+// Monte-Carlo evaluation of an alpha-vector policy: s0 ~ b0, at each step the policy's action
+// at the tracked belief, reward R(s,a) (the expected immediate reward), s' ~ T, z ~ O, belief
+// update. The discounted return over `horizon` steps is averaged over `runs` runs.
+#pragma once
+#include <cstdint>
+
+#include "pomdp/model.h"
+#include "pomdp/value_function.h"
+
+namespace sigma {
+namespace pomdp {
+
+struct EvaluationResult {
+  double mean_discounted_reward = 0;
+  double stderr_ = 0;  // standard error of the mean
+  int runs = 0;
+};
+
+EvaluationResult evaluatePolicy(const Model& m, const ValueFunction& policy, int runs,
+                                int horizon, uint64_t seed);
+
+}  // namespace pomdp
+}  // namespace sigma
