@@ -32,12 +32,15 @@
   <arg name="left_camera_info_url" default="file://$(env HOME)/.ros/camera_info/left.yaml"/>
   <arg name="right_camera_info_url" default="file://$(env HOME)/.ros/camera_info/right.yaml"/>
 
-  <!-- camera mount on the base (base_link -> camera_link), metres / radians -->
+  <!-- camera mount on the base (base_link -> camera_link, camera_link at the middle of the
+       stereo head, as in the simulator), metres / radians -->
   <arg name="camera_x" default="0.10"/>
-  <arg name="camera_y" default="0.06"/>   <!-- left camera: half the 12 cm baseline to the left -->
-  <arg name="camera_z" default="1.20"/>
+  <arg name="camera_y" default="0.0"/>
+  <arg name="camera_z" default="1.00"/>
   <arg name="camera_tilt" default="0.0"/> <!-- pitch, positive looks down -->
-  <arg name="baseline" default="0.12"/>
+  <arg name="baseline" default="0.12"/>   <!-- left/right optical frames at +/- baseline/2 -->
+  <arg name="left_y" value="$(eval 0.5 * float(arg('baseline')))"/>
+  <arg name="right_y" value="$(eval -0.5 * float(arg('baseline')))"/>
 
   <!-- pipeline stages (pipeline.launch) -->
   <arg name="manager" default="sigma_manager"/>
@@ -57,10 +60,10 @@
   <!-- camera mount: base_link -> camera_link -> left/right optical frames (REP 103) -->
   <node pkg="tf2_ros" type="static_transform_publisher" name="camera_link_tf"
         args="$(arg camera_x) $(arg camera_y) $(arg camera_z) 0 $(arg camera_tilt) 0 base_link camera_link"/>
-  <node pkg="tf2_ros" type="static_transform_publisher" name="camera_optical_tf"
-        args="0 0 0 -1.5707963 0 -1.5707963 camera_link camera_left_optical_frame"/>
-  <node pkg="tf2_ros" type="static_transform_publisher" name="camera_right_tf"
-        args="$(arg baseline) 0 0 0 0 0 camera_left_optical_frame camera_right_optical_frame"/>
+  <node pkg="tf2_ros" type="static_transform_publisher" name="camera_left_optical_tf"
+        args="0 $(arg left_y) 0 -1.5707963 0 -1.5707963 camera_link camera_left_optical_frame"/>
+  <node pkg="tf2_ros" type="static_transform_publisher" name="camera_right_optical_tf"
+        args="0 $(arg right_y) 0 -1.5707963 0 -1.5707963 camera_link camera_right_optical_frame"/>
 
   <!-- the pipeline, with its manager -->
   <include file="$(find sigma_robot)/launch/pipeline.launch">
