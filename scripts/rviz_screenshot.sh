@@ -81,7 +81,14 @@ rostopic list >/dev/null 2>&1 || fail "ROS master did not start (see $LOG/launch
 timeout 60 rostopic echo -n 1 /stereo/left/image_raw/header >/dev/null 2>&1 ||
   fail "no image on /stereo/left/image_raw within 60 s (see $LOG/launch.log)"
 
-rviz -d "$PKG/rviz/sigma.rviz" >"$LOG/rviz.log" 2>&1 &
+# The world's start pose places the ground truth (frame world) in odom (see rviz.launch).
+START="$(sed -n 's/^start:[[:space:]]*\[\(.*\)\].*/\1/p' "$PKG/worlds/$WORLD.yaml" 2>/dev/null | tr -d ' ')"
+WORLD_TF=()
+if [ -n "$START" ] && [ "${LAUNCH_FILE}" = sim.launch ]; then
+  IFS=, read -r SX SY SYAW <<<"$START"
+  WORLD_TF=(world_tf:=true start_x:=$SX start_y:=$SY start_yaw_deg:=${SYAW:-0})
+fi
+roslaunch sigma_robot rviz.launch "${WORLD_TF[@]}" >"$LOG/rviz.log" 2>&1 &
 RVIZ=$!
 PIDS+=($RVIZ)
 sleep 8
