@@ -17,6 +17,7 @@ PKGS=(
   # algorithms
   libopencv-dev libeigen3-dev libceres-dev liboctomap-dev libompl-dev libnanoflann-dev
   libyaml-cpp-dev pybind11-dev python3-numpy python3-scipy python3-yaml
+  libclang-rt-14-dev  # libFuzzer + ASan runtimes for clang (pomdp_reader_fuzz, src/pomdp)
   # textures for the simulator worlds and test images (OpenCV samples)
   opencv-doc
   # headless rviz screenshots

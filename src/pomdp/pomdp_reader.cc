@@ -22,12 +22,9 @@ std::vector<Token> tokenize(const std::string& text) {
   size_t i = 0, n = text.size();
   while (i < n) {
     char c = text[i];
-    if (c == '\n') { ++line; ++i; continue; }
-    if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v') { ++i; continue; }
-    if (c == '#') {
-      while (i < n && text[i] != '\n') ++i;
-      continue;
-    }
+    if (c == '\n') ++line;
+    if (std::isspace(static_cast<unsigned char>(c))) { ++i; continue; }
+    if (c == '#') { while (i < n && text[i] != '\n') ++i; continue; }
     if (c == ':') { out.push_back({":", line}); ++i; continue; }
     size_t j = i;
     while (j < n && !std::isspace(static_cast<unsigned char>(text[j])) && text[j] != ':' &&
@@ -70,10 +67,7 @@ struct RowStore {
     auto& row = rows[r];
     line[r] = ln;
     auto it = std::lower_bound(row.begin(), row.end(), std::make_pair(c, -HUGE_VAL));
-    if (it != row.end() && it->first == c) {
-      it->second = v;
-      return true;
-    }
+    if (it != row.end() && it->first == c) { it->second = v; return true; }
     if (v == 0.0) return true;
     if (--*budget < 0) return false;
     row.insert(it, {c, v});
@@ -121,7 +115,6 @@ class Parser {
     static const std::string kEnd;
     return atEnd(k) ? kEnd : toks_[pos_ + k].text;
   }
-  int curLine() const { return atEnd() ? (toks_.empty() ? 1 : toks_.back().line) : toks_[pos_].line; }
   void expectColon(const char* after) {
     if (peek() != ":") fail(std::string("expected ':' after '") + after + "'", pos_);
     ++pos_;
@@ -318,7 +311,8 @@ void Parser::parseTransition() {
     }
     std::vector<double> row;
     if (peek() == "uniform") { ++pos_; row.assign(nS_, 1.0 / nS_); }
-    else if (peek() == "reset") { ++pos_; row = have_start_ ? start_ : std::vector<double>(nS_, 1.0 / nS_); }
+    else if (peek() == "reset")  // back to the start distribution
+      ++pos_, row = have_start_ ? start_ : std::vector<double>(nS_, 1.0 / nS_);
     else row = numbers(nS_, true, "T row");
     for (int ai : as)
       for (int si : ss)

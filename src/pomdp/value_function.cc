@@ -17,10 +17,21 @@ int ValueFunction::bestIndex(const Eigen::VectorXd& b) const {
   if (b.size() != alphas_[0].values.size())
     throw std::logic_error("ValueFunction: belief has " + std::to_string(b.size()) +
                            " entries, alpha-vectors " + std::to_string(alphas_[0].values.size()));
+  // Sparse beliefs (e.g. Tag's, with the robot's cell known) only touch their support.
+  std::vector<int> nz;
+  for (int s = 0; s < b.size(); ++s)
+    if (b[s] != 0) nz.push_back(s);
+  const bool sparse = nz.size() * 4 < static_cast<size_t>(b.size());
   int best = 0;
   double bv = -HUGE_VAL;
   for (size_t i = 0; i < alphas_.size(); ++i) {
-    double v = b.dot(alphas_[i].values);
+    double v = 0;
+    if (sparse) {
+      const Eigen::VectorXd& a = alphas_[i].values;
+      for (int s : nz) v += b[s] * a[s];
+    } else {
+      v = b.dot(alphas_[i].values);
+    }
     if (v > bv) { bv = v; best = static_cast<int>(i); }
   }
   return best;
