@@ -1,0 +1,330 @@
+// sigma_mcl nodelet (sigma_robot/SigmaMclNodelet): thin bridge between ROS and sigma::mcl::SigmaMcl
+// with amcl's interface (docs/mcl.md).
+//
+// Subscribes  stereo/features (sigma_robot/StereoFeatures, left camera optical frame)
+//             vo/odom (nav_msgs/Odometry from visual_odometry: pose = accumulated camera pose,
+//                      twist covariance = the frame-to-frame covariance / dt^2)
+//             initialpose (geometry_msgs/PoseWithCovarianceStamped, base_frame pose; another
+//                      frame is transformed into ~global_frame_id through tf, or rejected)
+//             tf odom_frame -> base_frame (wheel odometry: fallback motion when VO fails, and
+//                      the map -> odom correction) and base_frame -> the features' frame.
+// Publishes   tf ~global_frame_id -> ~odom_frame_id, post-dated by ~transform_tolerance
+//             ~pose (geometry_msgs/PoseWithCovarianceStamped, base_frame in the map, like
+//                   amcl_pose; covariance of the particle cluster)
+//             particlecloud (geometry_msgs/PoseArray, base_frame poses)
+// Services    global_localization (std_srvs/Empty): the next frame re-seeds all particles from
+//                   the dual proposal
+//             ~localize_once (sigma_robot/LocalizeOnce): adaptive-RANSAC pose of the camera
+//                   from the last frame alone, with its support
+// Parameters  ~map_dir (required) ~particles (500) ~mixing_ratio (0.8) ~seed (0)
+//             ~update_min_d (0.0 m) ~update_min_a (0.0 rad): filter updates wait until the
+//                   camera moved this far (0 = every frame)
+//             ~global_frame_id (map) ~odom_frame_id (odom) ~base_frame_id (base_link)
+//             ~transform_tolerance (0.1 s) ~vo_timeout (0.5 s: features without a vo/odom of
+//                   the same stamp by then use wheel odometry) ~dual_candidates (100)
+//             ~ratio (0.8) ~outlier_d2 (12) ~min_trans_sigma (0.004) ~min_rot_sigma (0.004)
+//             ~lost_inlier_ratio (0.5) ~lost_frames (2) ~odom_alpha1..4 (0.2)
+#include <deque>
+#include <memory>
+#include <mutex>
+
+#include <geometry_msgs/PoseArray.h>
+#include <geometry_msgs/PoseWithCovarianceStamped.h>
+#include <nav_msgs/Odometry.h>
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_list_macros.hpp>
+#include <ros/ros.h>
+#include <sigma_robot/LocalizeOnce.h>
+#include <sigma_robot/StereoFeatures.h>
+#include <std_srvs/Empty.h>
+#include <tf2_eigen/tf2_eigen.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_broadcaster.h>
+#include <tf2_ros/transform_listener.h>
+
+#include "common/ros/conversions.h"
+#include "mcl/ros/mcl_ros_params.h"
+#include "mcl/sigma_mcl.h"
+
+namespace sigma_robot {
+
+namespace mcl = sigma::mcl;
+
+namespace {
+geometry_msgs::Pose toPose(const Eigen::Isometry3d& T) { return tf2::toMsg(T); }
+}  // namespace
+
+class SigmaMclNodelet : public nodelet::Nodelet {
+ public:
+  void onInit() override {
+    ros::NodeHandle& nh = getNodeHandle();
+    ros::NodeHandle& pnh = getPrivateNodeHandle();
+    std::string map_dir;
+    pnh.param<std::string>("map_dir", map_dir, "");
+    pnh.param<std::string>("global_frame_id", global_frame_, "map");
+    pnh.param<std::string>("odom_frame_id", odom_frame_, "odom");
+    pnh.param<std::string>("base_frame_id", base_frame_, "base_link");
+    pnh.param("transform_tolerance", transform_tolerance_, 0.1);
+    pnh.param("update_min_d", update_min_d_, 0.0);
+    pnh.param("update_min_a", update_min_a_, 0.0);
+    pnh.param("vo_timeout", vo_timeout_, 0.5);
+    const mcl::MclParams params = sigma::mclParamsFromRos(pnh);
+    try {
+      map_ = mcl::LandmarkMap::load(map_dir);
+    } catch (const std::exception& e) {
+      NODELET_FATAL("sigma_mcl: %s", e.what());
+      throw;
+    }
+    mcl_ = std::make_unique<mcl::SigmaMcl>(map_, params);
+    NODELET_INFO("sigma_mcl: %zu landmarks from %s, %d particles, mixing ratio %.2f",
+                 map_->size(), map_->source().c_str(), params.particles, params.mixing_ratio);
+    tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
+    tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_);
+    pose_pub_ = pnh.advertise<geometry_msgs::PoseWithCovarianceStamped>("pose", 5, true);
+    cloud_pub_ = nh.advertise<geometry_msgs::PoseArray>("particlecloud", 2, true);
+    features_sub_ = nh.subscribe("stereo/features", 5, &SigmaMclNodelet::onFeatures, this);
+    vo_sub_ = nh.subscribe("vo/odom", 20, &SigmaMclNodelet::onVo, this);
+    init_sub_ = nh.subscribe("initialpose", 2, &SigmaMclNodelet::onInitialPose, this);
+    global_srv_ = nh.advertiseService("global_localization", &SigmaMclNodelet::onGlobal, this);
+    once_srv_ = pnh.advertiseService("localize_once", &SigmaMclNodelet::onLocalizeOnce, this);
+  }
+
+ private:
+  struct Pending {
+    StereoFeaturesConstPtr features;
+    nav_msgs::OdometryConstPtr vo;  // null: no VO for this frame (yet)
+  };
+
+  void onFeatures(const StereoFeaturesConstPtr& msg) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_.push_back({msg, nullptr});
+    for (auto& p : pending_)
+      for (const auto& v : vo_buffer_)
+        if (!p.vo && v->header.stamp == p.features->header.stamp) p.vo = v;
+    drain(msg->header.stamp);
+  }
+
+  void onVo(const nav_msgs::OdometryConstPtr& msg) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    vo_buffer_.push_back(msg);
+    while (vo_buffer_.size() > 30) vo_buffer_.pop_front();
+    for (auto& p : pending_)
+      if (!p.vo && p.features->header.stamp == msg->header.stamp) p.vo = msg;
+    drain(msg->header.stamp);
+  }
+
+  // Processes pending frames in order: those with their vo/odom, or older than vo_timeout.
+  void drain(const ros::Time& now) {
+    while (!pending_.empty()) {
+      Pending& p = pending_.front();
+      if (!p.vo && (now - p.features->header.stamp).toSec() < vo_timeout_) break;
+      process(p);
+      pending_.pop_front();
+    }
+  }
+
+  bool lookup(const std::string& target, const std::string& source, const ros::Time& t,
+              Eigen::Isometry3d* T, std::string* err) {
+    try {
+      *T = tf2::transformToEigen(tf_buffer_->lookupTransform(target, source, t, ros::Duration(0.05)));
+      return true;
+    } catch (const tf2::TransformException& e) {
+      if (err) *err = e.what();
+      return false;
+    }
+  }
+
+  void process(const Pending& p) {
+    const auto& msg = p.features;
+    const ros::Time stamp = msg->header.stamp;
+    const std::string& cam_frame = msg->header.frame_id;
+    std::string err;
+    Eigen::Isometry3d T_base_cam;
+    if (!lookup(base_frame_, cam_frame, stamp, &T_base_cam, &err)) {
+      NODELET_ERROR_THROTTLE(5.0, "sigma_mcl: stereo/features are in frame '%s' but there is no "
+                             "tf %s -> %s (%s); expected the left camera optical frame",
+                             cam_frame.c_str(), base_frame_.c_str(), cam_frame.c_str(), err.c_str());
+      return;
+    }
+    T_base_cam_ = T_base_cam;
+    have_base_cam_ = true;
+    Eigen::Isometry3d T_odom_base;
+    const bool have_odom = lookup(odom_frame_, base_frame_, stamp, &T_odom_base, nullptr);
+
+    // Motion since the last frame: VO (consecutive vo/odom), else wheel odometry, else unknown.
+    mcl::MotionInput u = mcl::unknownMotion(mcl_->params().motion);
+    if (p.vo && last_vo_ && last_vo_->header.frame_id == p.vo->header.frame_id) {
+      const Eigen::Isometry3d a = poseOf(*last_vo_), b = poseOf(*p.vo);
+      u.source = mcl::MotionInput::Source::kVisual;
+      u.delta = a.inverse() * b;
+      const double dt = (p.vo->header.stamp - last_vo_->header.stamp).toSec();
+      sigma::Matrix6d c;  // twist covariance (x,y,z,rx,ry,rz)/dt^2 -> [r,p,y,x,y,z] of delta
+      for (int r = 0; r < 6; ++r)
+        for (int k = 0; k < 6; ++k) c(r, k) = p.vo->twist.covariance[6 * r + k] * dt * dt;
+      sigma::Matrix6d P = sigma::Matrix6d::Zero();
+      P.block<3, 3>(0, 3).setIdentity();
+      P.block<3, 3>(3, 0).setIdentity();
+      u.covariance = P * c * P.transpose();
+      if (!u.covariance.allFinite() || u.covariance.isZero()) u.covariance = mcl::unknownMotion(mcl_->params().motion).covariance * 0.01;
+    } else if (have_odom && have_last_odom_) {
+      u = mcl::motionFromWheel(last_odom_base_, T_odom_base, T_base_cam, mcl_->params().motion);
+    }
+    last_vo_ = p.vo;  // a frame without VO breaks the chain (VO re-references after a gap)
+    if (have_odom) {
+      last_odom_base_ = T_odom_base;
+      have_last_odom_ = true;
+    }
+    accumulate(u);
+    last_frame_ = sigma::fromMsg(*msg);
+    last_cam_frame_ = cam_frame;
+    const Eigen::Vector3d dt = acc_.delta.translation();
+    const double da = Eigen::AngleAxisd(acc_.delta.linear()).angle();
+    const bool moved = dt.norm() >= update_min_d_ || da >= update_min_a_;
+    if (mcl_->initialized() && !moved && !(update_min_d_ <= 0 && update_min_a_ <= 0)) {
+      publishTf(stamp, have_odom, T_odom_base);
+      return;
+    }
+    try {
+      const auto rep = mcl_->update(last_frame_, acc_);
+      if (rep.reseeded) NODELET_WARN("sigma_mcl: lost track (weight collapse), re-seeded from the dual proposal");
+      if (rep.initialized_now) NODELET_INFO("sigma_mcl: global localization from %d correspondences", rep.correspondences);
+    } catch (const std::exception& e) {
+      NODELET_ERROR_THROTTLE(5.0, "sigma_mcl: stereo/features (frame '%s'): %s", cam_frame.c_str(), e.what());
+      return;
+    }
+    acc_ = mcl::MotionInput();
+    acc_.source = mcl::MotionInput::Source::kVisual;
+    if (!mcl_->initialized()) return;
+    publishEstimate(stamp);
+    publishTf(stamp, have_odom, T_odom_base);
+  }
+
+  static Eigen::Isometry3d poseOf(const nav_msgs::Odometry& o) {
+    Eigen::Isometry3d T;
+    tf2::fromMsg(o.pose.pose, T);
+    return T;
+  }
+
+  // Composes per-frame motions between filter updates (covariances add, first order).
+  void accumulate(const mcl::MotionInput& u) {
+    if (acc_.covariance.isZero() && acc_.delta.isApprox(Eigen::Isometry3d::Identity())) {
+      acc_ = u;
+      return;
+    }
+    acc_.delta = acc_.delta * u.delta;
+    acc_.covariance += u.covariance;
+    if (u.source == mcl::MotionInput::Source::kNone) acc_.source = u.source;
+  }
+
+  void publishEstimate(const ros::Time& stamp) {
+    const Eigen::Isometry3d T_map_base = mcl_->meanPose() * T_base_cam_.inverse();
+    geometry_msgs::PoseWithCovarianceStamped pose;
+    pose.header.stamp = stamp;
+    pose.header.frame_id = global_frame_;
+    pose.pose.pose = toPose(T_map_base);
+    const auto& C = mcl_->covariance();
+    for (int r = 0; r < 6; ++r)
+      for (int c = 0; c < 6; ++c) pose.pose.covariance[6 * r + c] = C(r, c);
+    pose_pub_.publish(pose);
+    geometry_msgs::PoseArray cloud;
+    cloud.header = pose.header;
+    for (const auto& p : mcl_->particles()) cloud.poses.push_back(toPose(p * T_base_cam_.inverse()));
+    cloud_pub_.publish(cloud);
+  }
+
+  void publishTf(const ros::Time& stamp, bool have_odom, const Eigen::Isometry3d& T_odom_base) {
+    if (!mcl_->initialized()) return;
+    if (!have_odom) {
+      NODELET_WARN_THROTTLE(10.0, "sigma_mcl: no tf %s -> %s; not publishing %s -> %s",
+                            odom_frame_.c_str(), base_frame_.c_str(), global_frame_.c_str(),
+                            odom_frame_.c_str());
+      return;
+    }
+    const Eigen::Isometry3d T_map_odom = mcl_->meanPose() * T_base_cam_.inverse() * T_odom_base.inverse();
+    geometry_msgs::TransformStamped t = tf2::eigenToTransform(T_map_odom);
+    t.header.stamp = stamp + ros::Duration(transform_tolerance_);
+    t.header.frame_id = global_frame_;
+    t.child_frame_id = odom_frame_;
+    tf_pub_.sendTransform(t);
+  }
+
+  void onInitialPose(const geometry_msgs::PoseWithCovarianceStampedConstPtr& msg) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    Eigen::Isometry3d T;
+    tf2::fromMsg(msg->pose.pose, T);
+    const std::string frame = msg->header.frame_id.empty() ? global_frame_ : msg->header.frame_id;
+    if (frame != global_frame_) {
+      Eigen::Isometry3d T_g_f;
+      std::string err;
+      if (!lookup(global_frame_, frame, msg->header.stamp, &T_g_f, &err) &&
+          !lookup(global_frame_, frame, ros::Time(0), &T_g_f, &err)) {
+        NODELET_ERROR("sigma_mcl: rejected initialpose in frame '%s': no tf %s -> %s (%s)",
+                      frame.c_str(), global_frame_.c_str(), frame.c_str(), err.c_str());
+        return;
+      }
+      T = T_g_f * T;
+    }
+    if (!have_base_cam_) {
+      NODELET_WARN("sigma_mcl: initialpose before the first stereo/features: taking base_frame = camera frame");
+    }
+    sigma::Matrix6d C;
+    for (int r = 0; r < 6; ++r)
+      for (int c = 0; c < 6; ++c) C(r, c) = msg->pose.covariance[6 * r + c];
+    // amcl-style poses leave z, roll, pitch at 0 variance: give them 2 cm / 1 deg.
+    const double floor[6] = {1e-4, 1e-4, 4e-4, 3e-4, 3e-4, 1e-4};
+    for (int k = 0; k < 6; ++k) C(k, k) = std::max(C(k, k), floor[k]);
+    mcl_->initializeAround(T * (have_base_cam_ ? T_base_cam_ : Eigen::Isometry3d::Identity()), C);
+    NODELET_INFO("sigma_mcl: initial pose (%.2f, %.2f, %.2f) in %s", T.translation().x(),
+                 T.translation().y(), T.translation().z(), global_frame_.c_str());
+    publishEstimate(msg->header.stamp);
+  }
+
+  bool onGlobal(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    mcl_->requestGlobalLocalization();
+    NODELET_INFO("sigma_mcl: global localization requested: the next frame re-seeds the particles");
+    return true;
+  }
+
+  bool onLocalizeOnce(LocalizeOnce::Request&, LocalizeOnce::Response& res) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (last_cam_frame_.empty()) {
+      res.success = false;
+      res.message = "no stereo/features received yet";
+      return true;
+    }
+    const auto r = mcl_->localizeOnce(last_frame_);
+    res.success = r.success;
+    res.message = r.message;
+    res.support = r.support;
+    res.pose.header.stamp = ros::Time(last_frame_.stamp);
+    res.pose.header.frame_id = global_frame_;
+    res.pose.pose.pose = toPose(r.pose);
+    for (int i = 0; i < 36; ++i) res.pose.pose.covariance[i] = r.covariance(i / 6, i % 6);
+    return true;
+  }
+
+  std::mutex mutex_;
+  std::shared_ptr<const mcl::LandmarkMap> map_;
+  std::unique_ptr<mcl::SigmaMcl> mcl_;
+  std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  tf2_ros::TransformBroadcaster tf_pub_;
+  ros::Publisher pose_pub_, cloud_pub_;
+  ros::Subscriber features_sub_, vo_sub_, init_sub_;
+  ros::ServiceServer global_srv_, once_srv_;
+  std::string global_frame_, odom_frame_, base_frame_, last_cam_frame_;
+  double transform_tolerance_ = 0.1, update_min_d_ = 0, update_min_a_ = 0, vo_timeout_ = 0.5;
+  std::deque<Pending> pending_;
+  std::deque<nav_msgs::OdometryConstPtr> vo_buffer_;
+  nav_msgs::OdometryConstPtr last_vo_;
+  Eigen::Isometry3d last_odom_base_ = Eigen::Isometry3d::Identity();
+  bool have_last_odom_ = false, have_base_cam_ = false;
+  Eigen::Isometry3d T_base_cam_ = Eigen::Isometry3d::Identity();
+  mcl::MotionInput acc_;
+  sigma::StereoFrame last_frame_;
+};
+
+}  // namespace sigma_robot
+
+PLUGINLIB_EXPORT_CLASS(sigma_robot::SigmaMclNodelet, nodelet::Nodelet)

@@ -1,0 +1,169 @@
+// mcl_offline: sigma-MCL over a bag at full CPU speed (SIFT stereo matching, visual odometry
+// with the wheel-odometry fallback, the filter), writing the mean-pose trajectory.
+//
+//   rosrun sigma_robot mcl_offline --bag BAG --map DIR --out-traj mcl.tum [--particles 500]
+//       [--init global|x,y,yaw] [--kidnap-at FRAME] [--kidnap-skip N] [--seed N]
+//       [--mixing-ratio 0.8] [--every N] [--max-frames N] [--gt-out gt.tum]
+//
+// --init global (default): the first frame with enough map correspondences seeds the particles
+// from the dual proposal; x,y,yaw: the base_link pose in the map (particles around it).
+// --kidnap-at K: at frame K the camera is carried --kidnap-skip frames (default 60) further
+// along the bag while the filter is told it did not move (VO is reset): its belief is then
+// confidently wrong and it must notice and re-localize.
+// Output: one TUM line per processed frame once the filter is initialized (mean pose of the
+// left camera optical frame in the map); a progress bar on stderr; one JSON line on stdout:
+//   {"frames":..,"ms_per_update_mean":..,"ms_per_update_p95":..,"features_ms":..,"vo_ms":..,
+//    "initialized_frame":..,"reseeds":..,"vo_failures":..,"kidnap_frame":..}
+// ms_per_update excludes SIFT extraction/stereo matching and VO.
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "common/ros/bag_stereo_reader.h"
+#include "common/tum_io.h"
+#include "features/sift_stereo_matcher.h"
+#include "mcl/sigma_mcl.h"
+#include "mcl/tools/offline_common.h"
+#include "odometry/visual_odometry.h"
+
+namespace {
+const char* kUsage =
+    "usage: mcl_offline --bag BAG --map DIR --out-traj mcl.tum [--particles 500]\n"
+    "       [--init global|x,y,yaw] [--kidnap-at FRAME] [--kidnap-skip N] [--seed N]\n"
+    "       [--mixing-ratio 0.8] [--every N] [--max-frames N] [--gt-out gt.tum]\n";
+}
+
+int main(int argc, char** argv) {
+  using namespace sigma;
+  std::string bag, map_dir, out, gt_out, init = "global";
+  int kidnap_at = -1, kidnap_skip = 60, every = 1, max_frames = 0;
+  mcl::MclParams params;
+  try {
+    for (int i = 1; i < argc; ++i) {
+      const std::string a = argv[i];
+      auto value = [&]() -> std::string {
+        if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
+        return argv[++i];
+      };
+      if (a == "--bag") bag = value();
+      else if (a == "--map") map_dir = value();
+      else if (a == "--out-traj") out = value();
+      else if (a == "--gt-out") gt_out = value();
+      else if (a == "--particles") params.particles = std::stoi(value());
+      else if (a == "--mixing-ratio") params.mixing_ratio = std::stod(value());
+      else if (a == "--init") init = value();
+      else if (a == "--kidnap-at") kidnap_at = std::stoi(value());
+      else if (a == "--kidnap-skip") kidnap_skip = std::stoi(value());
+      else if (a == "--seed") params.seed = std::stoull(value());
+      else if (a == "--every") every = std::max(1, std::stoi(value()));
+      else if (a == "--max-frames") max_frames = std::stoi(value());
+      else if (a == "-h" || a == "--help") { std::fputs(kUsage, stdout); return 0; }
+      else throw std::invalid_argument("unknown argument " + a);
+    }
+    if (bag.empty() || map_dir.empty() || out.empty())
+      throw std::invalid_argument("--bag, --map and --out-traj are required");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mcl_offline: %s\n%s", e.what(), kUsage);
+    return 2;
+  }
+  try {
+    auto map = mcl::LandmarkMap::load(map_dir);
+    BagStereoReader reader(bag);
+    const StereoCamera cam = reader.camera();
+    const Eigen::Isometry3d T_base_cam = reader.baseToCamera();
+    const std::vector<StampedPose> gt = reader.groundTruthCamera();
+    const SiftStereoMatcher matcher;
+    VisualOdometryParams vp;
+    vp.essential.seed = static_cast<unsigned>(params.seed);
+    VisualOdometry vo(cam, vp);
+    mcl::SigmaMcl filter(map, params);
+    if (init != "global") {
+      double x, y, yaw;
+      char c1, c2;
+      std::istringstream in(init);
+      if (!(in >> x >> c1 >> y >> c2 >> yaw) || c1 != ',' || c2 != ',')
+        throw std::invalid_argument("--init expects 'global' or x,y,yaw (got '" + init + "')");
+      Matrix6d C = Matrix6d::Zero();
+      C.diagonal() << 0.01, 0.01, 1e-4, 3e-4, 3e-4, 0.003;
+      filter.initializeAround(poseFromXYYaw(x, y, yaw) * T_base_cam, C);
+    }
+    size_t n = reader.size();
+    if (max_frames > 0) n = std::min(n, static_cast<size_t>(max_frames) * every);
+    if (n == 0) throw std::runtime_error(bag + ": no synchronized stereo pairs");
+    std::vector<StampedPose> traj, gt_traj;
+    std::vector<double> update_ms;
+    double features_ms = 0, vo_ms = 0;
+    int frames = 0, initialized_frame = -1, reseeds = 0, vo_failures = 0, kidnap_frame = -1;
+    bool have_prev_odom = false;
+    Eigen::Isometry3d prev_odom = Eigen::Isometry3d::Identity();
+    for (size_t i = 0; i < n; i += every) {
+      bool kidnapped_now = false;
+      if (kidnap_at >= 0 && frames == kidnap_at && kidnap_frame < 0) {
+        i += static_cast<size_t>(kidnap_skip) * every;
+        if (i >= n) break;
+        kidnap_frame = frames;
+        kidnapped_now = true;
+        vo.reset();
+      }
+      const BagStereoPair pair = reader.pair(i);
+      auto t0 = std::chrono::steady_clock::now();
+      StereoFrame frame = matcher.match(pair.left, pair.right, cam);
+      frame.stamp = pair.stamp;
+      features_ms += mcl::msSince(t0);
+      t0 = std::chrono::steady_clock::now();
+      const MotionEstimate m = vo.process(frame);
+      vo_ms += mcl::msSince(t0);
+      mcl::MotionInput u = mcl::motionFromVo(m);
+      if (!m.ok() && m.status != MotionEstimate::Status::kNoPrevious) ++vo_failures;
+      if (!m.ok()) {
+        if (pair.has_odom && have_prev_odom && !kidnapped_now)
+          u = mcl::motionFromWheel(prev_odom, pair.odom_base, T_base_cam, params.motion);
+        else
+          u = mcl::unknownMotion(params.motion);
+      }
+      if (kidnapped_now) {  // the filter is told nothing happened
+        u = mcl::MotionInput();
+        u.source = mcl::MotionInput::Source::kVisual;
+        u.covariance = Matrix6d::Identity() * 1e-6;
+      }
+      have_prev_odom = pair.has_odom;
+      prev_odom = pair.odom_base;
+      t0 = std::chrono::steady_clock::now();
+      const auto rep = filter.update(frame, u);
+      update_ms.push_back(mcl::msSince(t0));
+      reseeds += rep.reseeded;
+      if (rep.initialized_now && initialized_frame < 0) initialized_frame = frames;
+      if (filter.initialized()) {
+        traj.push_back({pair.stamp, filter.meanPose()});
+        if (const StampedPose* g = mcl::poseAt(gt, pair.stamp)) gt_traj.push_back(*g);
+      }
+      ++frames;
+      std::string extra = std::to_string(rep.correspondences) + " matches";
+      if (const StampedPose* g = mcl::poseAt(gt, pair.stamp); g && filter.initialized()) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, ", err %.2f m", (filter.meanPose().translation() - g->pose.translation()).norm());
+        extra += buf;
+      }
+      mcl::progressBar("mcl_offline", std::min(i + every, n), n, extra + "     ");
+    }
+    std::fprintf(stderr, "\n");
+    writeTum(out, traj);
+    if (!gt_out.empty() && !gt_traj.empty()) writeTum(gt_out, gt_traj);
+    std::vector<double> sorted = update_ms;
+    std::sort(sorted.begin(), sorted.end());
+    double mean = 0;
+    for (double v : update_ms) mean += v / std::max<size_t>(1, update_ms.size());
+    const double p95 = sorted.empty() ? 0 : sorted[std::min(sorted.size() - 1, size_t(0.95 * sorted.size()))];
+    std::printf("{\"frames\":%d,\"ms_per_update_mean\":%.3f,\"ms_per_update_p95\":%.3f,"
+                "\"features_ms\":%.2f,\"vo_ms\":%.2f,\"initialized_frame\":%d,\"reseeds\":%d,"
+                "\"vo_failures\":%d,\"kidnap_frame\":%d,\"particles\":%d}\n",
+                frames, mean, p95, features_ms / std::max(1, frames), vo_ms / std::max(1, frames),
+                initialized_frame, reseeds, vo_failures, kidnap_frame, params.particles);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "\nmcl_offline: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,37 @@
+// Small helpers shared by the sigma-MCL command-line tools.
+#pragma once
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "common/tum_io.h"
+
+namespace sigma {
+namespace mcl {
+
+inline double msSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+inline void progressBar(const char* tool, size_t done, size_t total, const std::string& extra) {
+  const int width = 40;
+  const int fill = total ? static_cast<int>(width * done / total) : width;
+  std::fprintf(stderr, "\r%s [%s%s] %zu/%zu frames %s", tool, std::string(fill, '#').c_str(),
+               std::string(width - fill, '.').c_str(), done, total, extra.c_str());
+  if (done == total) std::fprintf(stderr, "\n");
+  std::fflush(stderr);
+}
+
+// The ground-truth pose at stamp t (nearest within 1 ms), or null.
+inline const StampedPose* poseAt(const std::vector<StampedPose>& gt, double t) {
+  const StampedPose* best = nullptr;
+  for (const auto& p : gt)
+    if (std::abs(p.t - t) <= 1e-3 && (!best || std::abs(p.t - t) < std::abs(best->t - t)))
+      best = &p;
+  return best;
+}
+
+}  // namespace mcl
+}  // namespace sigma
