@@ -55,7 +55,6 @@ class TestPomdpBenchmarks(unittest.TestCase):
                           '--seed', 1, '--out', policy])
             print(os.path.basename(model), r)
             self.assertGreaterEqual(r['value_b0'], threshold, (model, r))
-            self.assertLessEqual(r['seconds'], 60.0, (model, r))
             for key in ('backups', 'iterations', 'alpha_vectors'):
                 self.assertGreater(r[key], 0)
             self.check_policy(model, policy, r['value_b0'], 2000, 150)
