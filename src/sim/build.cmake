@@ -9,9 +9,13 @@ sigma_gtest(sim_world_test src/sim/world_test.cc LIBS sigma_sim)
 sigma_gtest(sim_stereo_renderer_test src/sim/stereo_renderer_test.cc LIBS sigma_sim)
 
 # ROS side: message builders + the nodelet (libsigma_sim_ros, see nodelet_plugins.xml).
-add_library(sigma_sim_ros src/sim/ros/sim_msgs.cc)
-target_link_libraries(sigma_sim_ros sigma_sim ${catkin_LIBRARIES})
+add_library(sigma_sim_ros src/sim/ros/sim_msgs.cc src/sim/ros/sim_nodelet.cc)
+target_link_libraries(sigma_sim_ros sigma_sim ${catkin_LIBRARIES} roslib)
 add_dependencies(sigma_sim_ros ${SIGMA_GEN_DEPS})
+
+add_executable(sim_node src/sim/ros/sim_node_main.cc)
+target_link_libraries(sim_node ${catkin_LIBRARIES})
+add_dependencies(sim_node sigma_sim_ros)
 
 add_executable(sim_record src/sim/tools/sim_record_main.cc)
 target_link_libraries(sim_record sigma_sim_ros sigma_sim ${catkin_LIBRARIES} roslib)

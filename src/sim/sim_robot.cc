@@ -19,6 +19,11 @@ void SimRobot::setTiltCommand(double tilt) {
   tilt_cmd_ = std::max(p_.tilt_min, std::min(p_.tilt_max, tilt));
 }
 
+void SimRobot::setTilt(double tilt) {
+  setTiltCommand(tilt);
+  tilt_ = tilt_cmd_;
+}
+
 void SimRobot::step(double dt) {
   if (dt <= 0) return;
   const double dmax = p_.tilt_rate * dt;

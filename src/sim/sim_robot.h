@@ -40,6 +40,7 @@ class SimRobot {
 
   void setCommand(double v, double w) { base_.setCommand(v, w); }
   void setTiltCommand(double tilt);  // clamped to the joint limits
+  void setTilt(double tilt);         // moves the joint there at once (initial state)
   // Advances the time by dt: tilt joint, base motion, collision check.
   void step(double dt);
 

@@ -140,8 +140,7 @@ int main(int argc, char** argv) {
     const Eigen::Vector2d d0 = wp[1] - wp[0];
     SimRobot robot(world, cam, Eigen::Vector3d(wp[0].x(), wp[0].y(), std::atan2(d0.y(), d0.x())),
                    rp, ro);
-    robot.setTiltCommand(tilt);
-    for (int k = 0; k < 1000 && std::abs(robot.tilt() - tilt) > 1e-9; ++k) robot.step(0.01);
+    robot.setTilt(tilt);
     const double t_offset = start_time - robot.time();
     WaypointDriver driver(wp, drive);
 

@@ -24,8 +24,7 @@ int main(int argc, char** argv) {
                    Eigen::Vector3d(std::stod(argv[2]), std::stod(argv[3]),
                                    std::stod(argv[4]) * M_PI / 180));
     if (argc > 7) {
-      robot.setTiltCommand(std::stod(argv[7]) * M_PI / 180);
-      for (int k = 0; k < 300; ++k) robot.step(0.01);
+      robot.setTilt(std::stod(argv[7]) * M_PI / 180);
     }
     if (argc > 8) robot.step(std::stod(argv[8]) - robot.time());
     cv::Mat l, r, d, d8;

@@ -1,0 +1,273 @@
+// SimNodelet (sigma_robot/SimNodelet, libsigma_sim_ros): the simulated robot as ROS sees it.
+// A thin shell around sim::SimRobot; runs its own thread that steps the physics at
+// ~physics_rate and renders stereo frames at ~rate, paced by the wall clock times
+// ~realtime_factor.
+//
+// Publishes (relative to the node's namespace):
+//   stereo/left/image_raw, stereo/right/image_raw  sensor_msgs/Image mono8, equal stamps
+//   stereo/left/camera_info, stereo/right/camera_info  (image_transport camera publishers)
+//   stereo/left/depth       sensor_msgs/Image 32FC1 true depth [m] (only if ~publish_depth)
+//   odom                    nav_msgs/Odometry, odom -> base_link (noisy wheel odometry)
+//   ground_truth/odom       nav_msgs/Odometry, world -> base_link (true pose)
+//   head/tilt_state         std_msgs/Float64, current tilt [rad]
+//   /tf                     odom -> base_link, base_link -> camera_link (tilt)
+//   /tf_static              camera_link -> camera_{left,right}_optical_frame
+//   /clock                  rosgraph_msgs/Clock (only if ~publish_clock)
+// Subscribes: cmd_vel (geometry_msgs/Twist), head/tilt (std_msgs/Float64, commanded [rad]).
+//
+// Parameters (private, defaults):
+//   ~world "office"        world name (<pkg>/worlds/NAME.yaml) or a path to a .yaml file
+//   ~rate 15.0             stereo frame rate [Hz]
+//   ~resolution "320x240"  image size WxH
+//   ~hfov_deg 66.0         horizontal field of view [deg]
+//   ~baseline 0.12         stereo baseline [m]
+//   ~seed 0                seed of pixel and odometry noise
+//   ~pixel_noise 2.0       pixel noise std [grey levels]
+//   ~exposure 0.0          motion blur exposure [s] (blur = |yaw rate| * fx * exposure px)
+//   ~gain 1.0              illumination gain
+//   ~odom_noise_lin 0.02   [m/sqrt(m)]    ~odom_noise_ang 0.02 [rad/sqrt(rad)]
+//   ~odom_noise_drift 0.01 [rad/sqrt(m)]
+//   ~physics_rate 100.0    minimum integration rate [Hz] (rounded up to a multiple of ~rate)
+//   ~odom_rate 50.0        odom/tf publishing rate [Hz]
+//   ~cmd_timeout 0.5       stop when no cmd_vel for this long [s] (0 = never)
+//   ~max_lin_vel 1.0 ~max_ang_vel 1.5  command limits [m/s], [rad/s]
+//   ~start [x, y, yaw_deg] start pose (default: the world's `start`)
+//   ~tilt 0.0              initial tilt [rad] (positive looks down)
+//   ~camera_x 0.1 ~camera_z 1.0  camera_link position on the base [m]
+//   ~robot_radius 0.25     collision disc [m]    ~collisions true
+//   ~publish_depth false   ~publish_clock false  ~realtime_factor 1.0
+#include <atomic>
+#include <cmath>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include <geometry_msgs/Twist.h>
+#include <image_transport/image_transport.h>
+#include <nav_msgs/Odometry.h>
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_list_macros.hpp>
+#include <ros/package.h>
+#include <ros/ros.h>
+#include <rosgraph_msgs/Clock.h>
+#include <std_msgs/Float64.h>
+#include <tf2_ros/static_transform_broadcaster.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include "sim/ros/sim_msgs.h"
+#include "sim/sim_robot.h"
+
+namespace sigma_robot {
+
+class SimNodelet : public nodelet::Nodelet {
+ public:
+  ~SimNodelet() override {
+    running_ = false;
+    if (thread_.joinable()) thread_.join();
+  }
+
+ private:
+  void onInit() override;
+  void loop();
+  void publishOdom(const ros::Time& stamp);
+  void publishFrame(const ros::Time& stamp);
+
+  std::unique_ptr<sigma::sim::World> world_;
+  std::unique_ptr<sigma::sim::SimRobot> robot_;
+  sigma::sim::SimFrames frames_;
+  std::unique_ptr<image_transport::ImageTransport> it_;
+  image_transport::CameraPublisher left_pub_, right_pub_;
+  ros::Publisher depth_pub_, odom_pub_, gt_pub_, tilt_pub_, clock_pub_;
+  ros::Subscriber cmd_sub_, tilt_sub_;
+  std::unique_ptr<tf2_ros::TransformBroadcaster> tf_;
+  std::unique_ptr<tf2_ros::StaticTransformBroadcaster> tf_static_;
+
+  std::mutex mutex_;
+  double cmd_v_ = 0, cmd_w_ = 0, tilt_cmd_ = 0;
+  ros::WallTime last_cmd_;
+  bool have_tilt_cmd_ = false;
+
+  double rate_ = 15, odom_rate_ = 50, physics_rate_ = 100, cmd_timeout_ = 0.5, rtf_ = 1.0;
+  bool publish_depth_ = false, publish_clock_ = false;
+  ros::Time stamp0_;
+  std::atomic<bool> running_{false};
+  std::thread thread_;
+};
+
+void SimNodelet::onInit() {
+  using namespace sigma::sim;
+  ros::NodeHandle& nh = getNodeHandle();
+  ros::NodeHandle& pnh = getPrivateNodeHandle();
+  std::string world_name, resolution;
+  pnh.param<std::string>("world", world_name, "office");
+  pnh.param<std::string>("resolution", resolution, "320x240");
+  pnh.param("rate", rate_, 15.0);
+  pnh.param("odom_rate", odom_rate_, 50.0);
+  pnh.param("physics_rate", physics_rate_, 100.0);
+  pnh.param("cmd_timeout", cmd_timeout_, 0.5);
+  pnh.param("realtime_factor", rtf_, 1.0);
+  pnh.param("publish_depth", publish_depth_, false);
+  pnh.param("publish_clock", publish_clock_, false);
+  double hfov_deg, baseline;
+  pnh.param("hfov_deg", hfov_deg, 66.0);
+  pnh.param("baseline", baseline, 0.12);
+  int seed;
+  pnh.param("seed", seed, 0);
+  SimRobotParams rp;
+  RenderOptions ro;
+  pnh.param("pixel_noise", ro.pixel_noise_sigma, 2.0);
+  pnh.param("gain", ro.gain, 1.0);
+  pnh.param("exposure", rp.exposure, 0.0);
+  pnh.param("odom_noise_lin", rp.base.odom_noise_lin, 0.02);
+  pnh.param("odom_noise_ang", rp.base.odom_noise_ang, 0.02);
+  pnh.param("odom_noise_drift", rp.base.odom_noise_drift, 0.01);
+  pnh.param("max_lin_vel", rp.base.max_lin_vel, 1.0);
+  pnh.param("max_ang_vel", rp.base.max_ang_vel, 1.5);
+  pnh.param("camera_x", rp.camera_x, 0.1);
+  pnh.param("camera_z", rp.camera_z, 1.0);
+  pnh.param("robot_radius", rp.robot_radius, 0.25);
+  pnh.param("collisions", rp.collisions, true);
+  double tilt;
+  pnh.param("tilt", tilt, 0.0);
+  rp.base.seed = static_cast<unsigned>(seed);
+  ro.seed = static_cast<unsigned>(seed);
+
+  int w = 0, h = 0;
+  if (std::sscanf(resolution.c_str(), "%dx%d", &w, &h) != 2 || w < 16 || h < 16) {
+    NODELET_FATAL("~resolution must be WxH (e.g. 320x240), got '%s'", resolution.c_str());
+    throw std::runtime_error("SimNodelet: bad ~resolution '" + resolution + "'");
+  }
+  if (rate_ <= 0 || physics_rate_ <= 0 || odom_rate_ <= 0 || rtf_ <= 0)
+    throw std::runtime_error("SimNodelet: ~rate, ~physics_rate, ~odom_rate and "
+                             "~realtime_factor must be > 0");
+  std::string path = world_name;
+  if (path.find('/') == std::string::npos &&
+      !(path.size() > 5 && path.substr(path.size() - 5) == ".yaml"))
+    path = ros::package::getPath("sigma_robot") + "/worlds/" + world_name + ".yaml";
+  try {
+    world_.reset(new World(loadWorld(path)));
+  } catch (const std::exception& e) {
+    NODELET_FATAL("~world: %s", e.what());
+    throw;
+  }
+  Eigen::Vector3d start = world_->start;
+  std::vector<double> sp;
+  if (pnh.getParam("start", sp)) {
+    if (sp.size() != 3) throw std::runtime_error("SimNodelet: ~start must be [x, y, yaw_deg]");
+    start = Eigen::Vector3d(sp[0], sp[1], sp[2] * M_PI / 180);
+  }
+  const sigma::StereoCamera cam =
+      sigma::StereoCamera::fromFov(w, h, hfov_deg * M_PI / 180, baseline);
+  robot_.reset(new SimRobot(*world_, cam, start, rp, ro));
+  robot_->setTilt(tilt);
+  tilt_cmd_ = robot_->tilt();
+
+  it_.reset(new image_transport::ImageTransport(nh));
+  left_pub_ = it_->advertiseCamera("stereo/left/image_raw", 2);
+  right_pub_ = it_->advertiseCamera("stereo/right/image_raw", 2);
+  if (publish_depth_) depth_pub_ = nh.advertise<sensor_msgs::Image>("stereo/left/depth", 2);
+  odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 20);
+  gt_pub_ = nh.advertise<nav_msgs::Odometry>("ground_truth/odom", 20);
+  tilt_pub_ = nh.advertise<std_msgs::Float64>("head/tilt_state", 5);
+  if (publish_clock_) clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  tf_.reset(new tf2_ros::TransformBroadcaster());
+  tf_static_.reset(new tf2_ros::StaticTransformBroadcaster());
+  cmd_sub_ = nh.subscribe<geometry_msgs::Twist>(
+      "cmd_vel", 10, [this](const geometry_msgs::Twist::ConstPtr& m) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        cmd_v_ = m->linear.x;
+        cmd_w_ = m->angular.z;
+        last_cmd_ = ros::WallTime::now();
+      });
+  tilt_sub_ = nh.subscribe<std_msgs::Float64>(
+      "head/tilt", 5, [this](const std_msgs::Float64::ConstPtr& m) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        tilt_cmd_ = m->data;
+        have_tilt_cmd_ = true;
+      });
+
+  stamp0_ = publish_clock_ ? ros::Time(1.0) : ros::Time::now();
+  if (stamp0_.isZero()) stamp0_ = ros::Time(1.0);  // use_sim_time without a clock yet
+  {
+    std::vector<geometry_msgs::TransformStamped> st = {
+        transformMsg(robot_->cameraLinkToLeft(), stamp0_, frames_.camera, frames_.left),
+        transformMsg(robot_->cameraLinkToRight(), stamp0_, frames_.camera, frames_.right)};
+    tf_static_->sendTransform(st);
+  }
+  NODELET_INFO("sim: world '%s' (%zu quads, %zu people), %dx%d at %.1f Hz, seed %d",
+               world_->name.c_str(), world_->quads.size(), world_->people.size(), w, h, rate_,
+               seed);
+  running_ = true;
+  thread_ = std::thread([this] { loop(); });
+}
+
+void SimNodelet::publishOdom(const ros::Time& stamp) {
+  using namespace sigma::sim;
+  const DiffDriveBase& b = robot_->base();
+  odom_pub_.publish(odometryMsg(b.odomPose(), b.linearVelocity(), b.angularVelocity(), stamp,
+                                frames_.odom, frames_.base, Eigen::Vector3d(1e-4, 1e-4, 1e-4)));
+  gt_pub_.publish(odometryMsg(b.truePose(), b.linearVelocity(), b.angularVelocity(), stamp,
+                              frames_.world, frames_.base, Eigen::Vector3d::Zero()));
+  std::vector<geometry_msgs::TransformStamped> tf = {
+      transformMsg(robot_->odomToBase(), stamp, frames_.odom, frames_.base),
+      transformMsg(robot_->baseToCameraLink(), stamp, frames_.base, frames_.camera)};
+  tf_->sendTransform(tf);
+  std_msgs::Float64 t;
+  t.data = robot_->tilt();
+  tilt_pub_.publish(t);
+}
+
+void SimNodelet::publishFrame(const ros::Time& stamp) {
+  using namespace sigma::sim;
+  const bool want_depth = publish_depth_ && depth_pub_.getNumSubscribers() > 0;
+  cv::Mat l, r, d;
+  robot_->render(&l, &r, want_depth ? &d : nullptr);
+  const sigma::StereoCamera& cam = robot_->camera();
+  left_pub_.publish(imageMsg(l, stamp, frames_.left),
+                    cameraInfoMsg(cam, false, stamp, frames_.left));
+  right_pub_.publish(imageMsg(r, stamp, frames_.right),
+                     cameraInfoMsg(cam, true, stamp, frames_.right));
+  if (want_depth) depth_pub_.publish(imageMsg(d, stamp, frames_.left));
+}
+
+void SimNodelet::loop() {
+  const int substeps = std::max(1, static_cast<int>(std::ceil(physics_rate_ / rate_)));
+  const double dt = 1.0 / (rate_ * substeps);
+  const int odom_every = std::max(1, static_cast<int>(std::floor(substeps * rate_ / odom_rate_)));
+  ros::WallTime wall0 = ros::WallTime::now();
+  const double t0 = robot_->time();
+  long step = 0;
+  while (running_ && ros::ok()) {
+    const double target = t0 + (ros::WallTime::now() - wall0).toSec() * rtf_;
+    if (target - robot_->time() > 0.5) {  // too slow to keep up: drop the backlog
+      wall0 += ros::WallDuration((target - robot_->time() - dt) / rtf_);
+      continue;
+    }
+    while (running_ && robot_->time() + dt <= target + 1e-9) {
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        const bool stale = cmd_timeout_ > 0 && !last_cmd_.isZero() &&
+                           (ros::WallTime::now() - last_cmd_).toSec() > cmd_timeout_;
+        if (stale) cmd_v_ = cmd_w_ = 0;
+        robot_->setCommand(cmd_v_, cmd_w_);
+        if (have_tilt_cmd_) robot_->setTiltCommand(tilt_cmd_);
+      }
+      robot_->step(dt);
+      ++step;
+      const ros::Time stamp = stamp0_ + ros::Duration(robot_->time() - t0);
+      if (publish_clock_) {
+        rosgraph_msgs::Clock c;
+        c.clock = stamp;
+        clock_pub_.publish(c);
+      }
+      if (step % odom_every == 0) publishOdom(stamp);
+      if (step % substeps == 0) publishFrame(stamp);
+    }
+    const double ahead = (robot_->time() + dt - t0) / rtf_ - (ros::WallTime::now() - wall0).toSec();
+    if (ahead > 0) ros::WallDuration(ahead).sleep();
+  }
+}
+
+}  // namespace sigma_robot
+
+PLUGINLIB_EXPORT_CLASS(sigma_robot::SimNodelet, nodelet::Nodelet)
