@@ -5,6 +5,8 @@ target_link_libraries(sigma_features sigma_common ${OpenCV_LIBS})
 
 sigma_gtest(features_matcher_test src/features/sift_stereo_matcher_test.cc
   LIBS sigma_features)
+sigma_gtest(features_sim_test src/features/sift_stereo_sim_test.cc
+  LIBS sigma_features sigma_sim)
 sigma_gtest(features_calibration_test src/features/stereo_calibration_test.cc
   LIBS sigma_features)
 
@@ -15,3 +17,16 @@ target_link_libraries(stereo_match sigma_features)
 # bench/features_bench: extraction + matching ms/frame (JSON lines).
 add_executable(features_bench bench/features_bench.cc)
 target_link_libraries(features_bench sigma_features)
+
+# ROS bridge: sigma_robot/SiftStereoNodelet (nodelet_plugins.xml) and sift_stereo_node.
+add_library(sigma_features_ros src/features/ros/sift_stereo_nodelet.cc)
+target_link_libraries(sigma_features_ros sigma_features sigma_common_ros ${catkin_LIBRARIES})
+add_dependencies(sigma_features_ros ${SIGMA_GEN_DEPS})
+add_executable(sift_stereo_node src/features/ros/sift_stereo_node_main.cc)
+target_link_libraries(sift_stereo_node ${catkin_LIBRARIES})
+add_dependencies(sift_stereo_node sigma_features_ros)
+
+install(TARGETS sigma_features sigma_features_ros stereo_match sift_stereo_node features_bench
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

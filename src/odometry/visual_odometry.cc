@@ -85,56 +85,73 @@ MotionEstimate VisualOdometry::estimate(const StereoFrame& prev, const StereoFra
     xc[k] = Eigen::Vector2d((b.u_left - cam_.cx) / cam_.fx, (b.v_left - cam_.cy) / cam_.fy);
   }
 
-  // Linear step: E in RANSAC -> inliers and rotation guess (T~ = 0).
-  std::vector<Eigen::Isometry3d> inits{Eigen::Isometry3d::Identity()};
-  std::vector<StereoCorrespondence> seed_corr = corr;
+  // Linear step: E in RANSAC -> inliers and rotation guess (T~ = 0). Without parallax (robot
+  // standing, pure rotation) E is not determined; the zero-motion start on all matches (the
+  // sigma-SLAM variant) is always tried too, and the hypothesis explaining more matches wins.
+  struct Hypothesis {
+    std::vector<StereoCorrespondence> seed;
+    Eigen::Isometry3d init = Eigen::Isometry3d::Identity();
+  };
+  std::vector<Hypothesis> hyps;
+  int essential_inliers = -1;
   if (p.essential_init) {
     EssentialRansacParams ep = p.essential;
     ep.focal_px = cam_.fx;
     const EssentialResult e = estimateEssentialRansac(xp, xc, ep);
-    if (!e.ok || e.num_inliers < p.min_inliers)
-      return failure(m, MotionEstimate::Status::kTooFewInliers,
-                     "essential-matrix RANSAC: " + std::to_string(e.num_inliers) + " of " +
-                         std::to_string(m.matches) + " matches consistent (need " +
-                         std::to_string(p.min_inliers) + ")");
-    seed_corr.clear();
-    for (size_t k = 0; k < corr.size(); ++k)
-      if (e.inliers[k]) seed_corr.push_back(corr[k]);
-    Eigen::Isometry3d guess = Eigen::Isometry3d::Identity();
-    guess.linear() = e.R.transpose();  // x_cur = R x_prev  ->  T_prev_cur rotation R^T
-    inits.insert(inits.begin(), guess);
-  }
-
-  // Nonlinear step from each initial guess; keep the lowest cost.
-  PoseRefinement best;
-  bool have = false;
-  for (const auto& init : inits) {
-    PoseRefinement r = refinePose(cam_, seed_corr, init, p.refiner);
-    if (r.converged && (!have || r.cost < best.cost)) {
-      best = r;
-      have = true;
+    essential_inliers = e.num_inliers;
+    if (e.ok && e.num_inliers >= p.min_inliers) {
+      Hypothesis h;
+      for (size_t k = 0; k < corr.size(); ++k)
+        if (e.inliers[k]) h.seed.push_back(corr[k]);
+      h.init.linear() = e.R.transpose();  // x_cur = R x_prev  ->  T_prev_cur rotation R^T
+      hyps.push_back(h);
     }
   }
-  if (!have)
+  hyps.push_back({corr, Eigen::Isometry3d::Identity()});
+
+  // Nonlinear step from each hypothesis; keep the one with most reprojection inliers.
+  auto inliersOf = [&](const Eigen::Isometry3d& T, std::vector<StereoCorrespondence>* in) {
+    const std::vector<double> err = reprojectionErrors(cam_, corr, T, p.refiner);
+    in->clear();
+    for (size_t k = 0; k < corr.size(); ++k)
+      if (err[k] < p.inlier_px) in->push_back(corr[k]);
+    return static_cast<int>(in->size());
+  };
+  PoseRefinement best;
+  std::vector<StereoCorrespondence> best_in;
+  int best_count = -1;
+  for (const Hypothesis& h : hyps) {
+    PoseRefinement r = refinePose(cam_, h.seed, h.init, p.refiner);
+    if (!r.converged) continue;
+    std::vector<StereoCorrespondence> in;
+    const int c = inliersOf(r.delta, &in);
+    if (c > best_count || (c == best_count && r.cost < best.cost)) {
+      best = r;
+      best_in.swap(in);
+      best_count = c;
+    }
+  }
+  if (best_count < 0)
     return failure(m, MotionEstimate::Status::kDiverged, "Levenberg-Marquardt did not converge");
 
-  // Final inliers among all matches under the refined motion, then refine on them.
+  // Refine on the inliers among all matches (twice: the inlier set can grow).
   for (int round = 0; round < 2; ++round) {
-    const std::vector<double> err = reprojectionErrors(cam_, corr, best.delta, p.refiner);
-    std::vector<StereoCorrespondence> in;
-    for (size_t k = 0; k < corr.size(); ++k)
-      if (err[k] < p.inlier_px) in.push_back(corr[k]);
-    m.inliers = static_cast<int>(in.size());
-    if (m.inliers < p.min_inliers)
-      return failure(m, MotionEstimate::Status::kTooFewInliers,
-                     "only " + std::to_string(m.inliers) + " of " + std::to_string(m.matches) +
-                         " matches reproject within " + std::to_string(p.inlier_px) +
-                         " px (need " + std::to_string(p.min_inliers) + ")");
-    PoseRefinement r = refinePose(cam_, in, best.delta, p.refiner);
+    m.inliers = static_cast<int>(best_in.size());
+    if (m.inliers < p.min_inliers) {
+      std::string why = "only " + std::to_string(m.inliers) + " of " +
+                        std::to_string(m.matches) + " matches reproject within " +
+                        std::to_string(p.inlier_px) + " px (need " +
+                        std::to_string(p.min_inliers) + ")";
+      if (essential_inliers >= 0)
+        why += "; essential-matrix RANSAC kept " + std::to_string(essential_inliers);
+      return failure(m, MotionEstimate::Status::kTooFewInliers, why);
+    }
+    PoseRefinement r = refinePose(cam_, best_in, best.delta, p.refiner);
     if (!r.converged)
       return failure(m, MotionEstimate::Status::kDiverged,
                      "Levenberg-Marquardt did not converge on the inliers");
     best = r;
+    if (round == 0) inliersOf(best.delta, &best_in);
   }
   if (!best.covariance_ok)
     return failure(m, MotionEstimate::Status::kDiverged,

@@ -1,0 +1,148 @@
+// vo_offline: SIFT stereo matching + visual odometry over a bag at full CPU speed.
+//
+//   rosrun sigma_robot vo_offline --bag BAG --out vo.tum [--gt-out gt.tum] [--every N]
+//       [--max-frames N] [--max-keypoints N] [--seed N] [--no-anchor] [--essential-init 0|1]
+//       [--left-topic T] [--right-topic T] [--left-info T] [--right-info T]
+//
+// Writes a TUM trajectory of the left camera optical frame (one row for the first frame and
+// for every frame whose motion was estimated; frames with a failure status are left out).
+// With ground truth in the bag (simulator) the trajectory starts at the ground-truth pose of
+// the first frame (--no-anchor: at the identity); --gt-out writes the ground-truth camera
+// poses of the same frames. A progress bar goes to stderr; one JSON summary line to stdout:
+//   {"frames":..,"ok":..,"failed":..,"features_ms":..,"vo_ms":..,"statuses":{..}}
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "common/ros/bag_stereo_reader.h"
+#include "common/tum_io.h"
+#include "features/sift_stereo_matcher.h"
+#include "odometry/visual_odometry.h"
+
+namespace {
+
+const char* kUsage =
+    "usage: vo_offline --bag BAG --out vo.tum [--gt-out gt.tum] [--every N] [--max-frames N]\n"
+    "       [--max-keypoints N] [--seed N] [--no-anchor] [--essential-init 0|1]\n"
+    "       [--left-topic T] [--right-topic T] [--left-info T] [--right-info T]\n";
+
+double msSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void progress(size_t done, size_t total, int ok) {
+  const int width = 40;
+  const int fill = total ? static_cast<int>(width * done / total) : width;
+  std::fprintf(stderr, "\rvo_offline [%s%s] %zu/%zu frames, %d ok", std::string(fill, '#').c_str(),
+               std::string(width - fill, '.').c_str(), done, total, ok);
+  if (done == total) std::fprintf(stderr, "\n");
+  std::fflush(stderr);
+}
+
+// The ground-truth pose at stamp t (nearest within 1 ms), if any.
+const sigma::StampedPose* findPose(const std::vector<sigma::StampedPose>& gt, double t) {
+  const sigma::StampedPose* best = nullptr;
+  for (const auto& p : gt)
+    if (std::abs(p.t - t) <= 1e-3 && (!best || std::abs(p.t - t) < std::abs(best->t - t)))
+      best = &p;
+  return best;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string bag, out, gt_out;
+  int every = 1, max_frames = 0;
+  bool anchor = true;
+  sigma::BagStereoTopics topics;
+  sigma::SiftStereoParams fp;
+  sigma::VisualOdometryParams vp;
+  try {
+    for (int i = 1; i < argc; ++i) {
+      const std::string a = argv[i];
+      auto value = [&]() -> std::string {
+        if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
+        return argv[++i];
+      };
+      if (a == "--bag") bag = value();
+      else if (a == "--out") out = value();
+      else if (a == "--gt-out") gt_out = value();
+      else if (a == "--every") every = std::max(1, std::stoi(value()));
+      else if (a == "--max-frames") max_frames = std::stoi(value());
+      else if (a == "--max-keypoints") fp.max_keypoints = std::stoi(value());
+      else if (a == "--seed") vp.essential.seed = static_cast<unsigned>(std::stoul(value()));
+      else if (a == "--no-anchor") anchor = false;
+      else if (a == "--essential-init") vp.essential_init = std::stoi(value()) != 0;
+      else if (a == "--left-topic") topics.left_image = value();
+      else if (a == "--right-topic") topics.right_image = value();
+      else if (a == "--left-info") topics.left_info = value();
+      else if (a == "--right-info") topics.right_info = value();
+      else if (a == "-h" || a == "--help") { std::fputs(kUsage, stdout); return 0; }
+      else throw std::invalid_argument("unknown argument " + a);
+    }
+    if (bag.empty() || out.empty()) throw std::invalid_argument("--bag and --out are required");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "vo_offline: %s\n%s", e.what(), kUsage);
+    return 2;
+  }
+  try {
+    sigma::BagStereoReader reader(bag, topics);
+    const sigma::StereoCamera cam = reader.camera();
+    const std::vector<sigma::StampedPose> gt = reader.groundTruthCamera();
+    const sigma::SiftStereoMatcher matcher(fp);
+    sigma::VisualOdometry vo(cam, vp);
+    size_t n = reader.size();
+    if (max_frames > 0) n = std::min(n, static_cast<size_t>(max_frames) * every);
+    if (n == 0) throw std::runtime_error(bag + ": no synchronized stereo pairs on " +
+                                         topics.left_image + " / " + topics.right_image);
+    std::vector<sigma::StampedPose> traj, gt_traj;
+    Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
+    std::map<std::string, int> statuses;
+    double features_ms = 0, vo_ms = 0;
+    int frames = 0, ok = 0;
+    for (size_t i = 0; i < n; i += every) {
+      const sigma::BagStereoPair pair = reader.pair(i);
+      auto t0 = std::chrono::steady_clock::now();
+      sigma::StereoFrame frame = matcher.match(pair.left, pair.right, cam);
+      frame.stamp = pair.stamp;
+      features_ms += msSince(t0);
+      t0 = std::chrono::steady_clock::now();
+      const sigma::MotionEstimate m = vo.process(frame);
+      vo_ms += msSince(t0);
+      ++frames;
+      ++statuses[sigma::statusName(m.status)];
+      const sigma::StampedPose* g = findPose(gt, pair.stamp);
+      if (m.status == sigma::MotionEstimate::Status::kNoPrevious && traj.empty()) {
+        if (anchor && g) origin = g->pose;
+      }
+      if (m.ok() || (m.status == sigma::MotionEstimate::Status::kNoPrevious && traj.empty())) {
+        ok += m.ok();
+        traj.push_back({pair.stamp, origin * vo.pose()});
+        if (g) gt_traj.push_back(*g);
+      } else if (m.status != sigma::MotionEstimate::Status::kNoPrevious) {
+        std::fprintf(stderr, "\nvo_offline: frame %zu (t=%.3f): %s: %s\n", i, pair.stamp,
+                     sigma::statusName(m.status), m.message.c_str());
+      }
+      progress(std::min(i + every, n), n, ok);
+    }
+    sigma::writeTum(out, traj);
+    if (!gt_out.empty()) {
+      if (gt_traj.empty())
+        std::fprintf(stderr, "vo_offline: %s has no ground truth; %s not written\n", bag.c_str(),
+                     gt_out.c_str());
+      else
+        sigma::writeTum(gt_out, gt_traj);
+    }
+    std::string st;
+    for (const auto& [k, v] : statuses) st += (st.empty() ? "\"" : ",\"") + k + "\":" + std::to_string(v);
+    std::printf("{\"frames\":%d,\"ok\":%d,\"failed\":%d,\"features_ms\":%.2f,\"vo_ms\":%.2f,"
+                "\"statuses\":{%s}}\n", frames, ok, frames - 1 - ok, features_ms / frames,
+                vo_ms / frames, st.c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "\nvo_offline: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
