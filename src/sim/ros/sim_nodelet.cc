@@ -260,7 +260,7 @@ void SimNodelet::loop() {
         c.clock = stamp;
         clock_pub_.publish(c);
       }
-      if (step % odom_every == 0) publishOdom(stamp);
+      if (step % odom_every == 0 || step % substeps == 0) publishOdom(stamp);  // + frame stamps
       if (step % substeps == 0) publishFrame(stamp);
     }
     const double ahead = (robot_->time() + dt - t0) / rtf_ - (ros::WallTime::now() - wall0).toSec();

@@ -171,7 +171,7 @@ int main(int argc, char** argv) {
     const ros::WallTime wall0 = ros::WallTime::now();
     while (true) {
       const ros::Time stamp = stampOf(robot.time());
-      if (step % odom_every == 0) {
+      if (step % odom_every == 0 || step % substeps == 0) {  // also at every frame stamp
         const DiffDriveBase& b = robot.base();
         bag.write("/odom", stamp, odometryMsg(b.odomPose(), b.linearVelocity(),
                                                b.angularVelocity(), stamp, F.odom, F.base,
