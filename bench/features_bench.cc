@@ -4,8 +4,11 @@
 //
 // Input: the rectified Middlebury "aloe" pair shipped by Debian's opencv-doc (aloeL/aloeR.jpg),
 // resized to 320x240 and 640x480; keypoint budgets 600 (default) and unlimited.
+// ms_per_frame is wall time (both images are processed concurrently); cpu_ms_per_frame is the
+// process CPU time, which does not depend on what else runs on the machine.
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -44,6 +47,7 @@ int main(int argc, char** argv) {
       std::vector<double> total, extract, match;
       size_t matches = 0;
       int kl = 0;
+      const std::clock_t c0 = std::clock();
       for (int f = 0; f < frames; ++f) {
         sigma::StereoMatchStats st;
         const auto t0 = std::chrono::steady_clock::now();
@@ -55,6 +59,7 @@ int main(int argc, char** argv) {
         matches = fr.features.size();
         kl = fr.left_keypoints;
       }
+      const double cpu_ms = 1000.0 * (std::clock() - c0) / CLOCKS_PER_SEC / frames;
       auto mean = [](const std::vector<double>& v) {
         double s = 0;
         for (double x : v) s += x;
@@ -64,9 +69,9 @@ int main(int argc, char** argv) {
       std::printf("{\"bench\":\"features_sift_stereo\",\"width\":%d,\"height\":%d,"
                   "\"max_keypoints\":%d,\"frames\":%d,\"left_keypoints\":%d,\"matches\":%zu,"
                   "\"extract_ms\":%.2f,\"match_ms\":%.2f,\"ms_per_frame\":%.2f,"
-                  "\"median_ms\":%.2f}\n",
+                  "\"median_ms\":%.2f,\"cpu_ms_per_frame\":%.2f}\n",
                   size.width, size.height, budget, frames, kl, matches, mean(extract),
-                  mean(match), mean(total), total[total.size() / 2]);
+                  mean(match), mean(total), total[total.size() / 2], cpu_ms);
       std::fflush(stdout);
     }
   }

@@ -44,8 +44,8 @@ struct Candidate {
   float dist;
 };
 
-// Lowe ratio test (left side) + absolute cap + mutual best. Returns accepted (left, right).
-std::vector<std::pair<int, int>> selectMatches(const std::vector<Candidate>& cands, int n_left,
+// Lowe ratio test (left side) + absolute cap + mutual best. Returns the accepted pairs.
+std::vector<Candidate> selectMatches(const std::vector<Candidate>& cands, int n_left,
                                                int n_right, const SiftStereoParams& p,
                                                StereoMatchStats* st) {
   constexpr float kInf = 1e30f;
@@ -64,7 +64,7 @@ std::vector<std::pair<int, int>> selectMatches(const std::vector<Candidate>& can
       arg_r[c.right] = c.left;
     }
   }
-  std::vector<std::pair<int, int>> out;
+  std::vector<Candidate> out;
   for (int i = 0; i < n_left; ++i) {
     if (arg_l[i] < 0) continue;
     ++st->candidates;
@@ -78,7 +78,25 @@ std::vector<std::pair<int, int>> selectMatches(const std::vector<Candidate>& can
       ++st->mutual_rejected;
       continue;
     }
-    out.emplace_back(i, arg_l[i]);
+    out.push_back({i, arg_l[i], best_l[i]});
+  }
+  return out;
+}
+
+// SIFT emits one keypoint per dominant orientation, so one image location can be matched
+// several times; keep the closest descriptor pair per left location (one 3D point each).
+std::vector<std::pair<int, int>> uniqueLocations(std::vector<Candidate> m,
+                                                 const std::vector<cv::KeyPoint>& kl) {
+  std::sort(m.begin(), m.end(), [&](const Candidate& a, const Candidate& b) {
+    const cv::Point2f &pa = kl[a.left].pt, &pb = kl[b.left].pt;
+    if (pa.y != pb.y) return pa.y < pb.y;
+    if (pa.x != pb.x) return pa.x < pb.x;
+    return a.dist < b.dist || (a.dist == b.dist && a.left < b.left);
+  });
+  std::vector<std::pair<int, int>> out;
+  for (size_t k = 0; k < m.size(); ++k) {
+    if (k > 0 && kl[m[k].left].pt == kl[m[k - 1].left].pt) continue;
+    out.emplace_back(m[k].left, m[k].right);
   }
   return out;
 }
@@ -210,8 +228,8 @@ StereoFrame SiftStereoMatcher::match(const cv::Mat& left_in, const cv::Mat& righ
                        descriptorDistance(dl.ptr<float>(static_cast<int>(i)), dr.ptr<float>(j))});
     }
   }
-  const auto pairs = selectMatches(cands, static_cast<int>(kl.size()),
-                                   static_cast<int>(kr.size()), p, &st);
+  const auto pairs = uniqueLocations(
+      selectMatches(cands, static_cast<int>(kl.size()), static_cast<int>(kr.size()), p, &st), kl);
 
   StereoFrame frame;
   frame.left_keypoints = static_cast<int>(kl.size());
@@ -283,8 +301,8 @@ StereoFrame SiftStereoMatcher::matchUnrectified(const cv::Mat& left_in, const cv
                                           dr.ptr<float>(static_cast<int>(j)))});
     }
   }
-  const auto pairs = selectMatches(cands, static_cast<int>(kl.size()),
-                                   static_cast<int>(kr.size()), p, &st);
+  const auto pairs = uniqueLocations(
+      selectMatches(cands, static_cast<int>(kl.size()), static_cast<int>(kr.size()), p, &st), kl);
   StereoFrame frame;
   frame.left_keypoints = static_cast<int>(kl.size());
   frame.right_keypoints = static_cast<int>(kr.size());

@@ -130,9 +130,14 @@ TEST(SiftStereoMatcher, SlantedPlaneWithinClaimedCovariance) {
   EXPECT_LT(e.outliers, 0.05 * e.n);
   EXPECT_GE(e.inside3, 0.90 * e.n);
   EXPECT_LT(e.median_depth_error, 0.05);
-  for (const StereoFeature& f : frame.features) {
+  for (size_t i = 0; i < frame.features.size(); ++i) {
+    const StereoFeature& f = frame.features[i];
     EXPECT_LE(std::abs(f.v_left - f.v_right), matcher.params().row_tolerance);
     EXPECT_GT(f.P.z(), 0);
+    if (i > 0) {  // one feature per left image location (sorted by v, u)
+      const StereoFeature& g = frame.features[i - 1];
+      EXPECT_FALSE(f.u_left == g.u_left && f.v_left == g.v_left) << "duplicate at " << f.u_left;
+    }
   }
 }
 

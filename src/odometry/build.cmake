@@ -28,3 +28,8 @@ install(TARGETS sigma_odometry sigma_odometry_ros visual_odometry_node vo_offlin
 # Simulator frames: motion against the renderer's ground truth, black/blurred failures.
 sigma_gtest(odometry_sim_test src/odometry/visual_odometry_sim_test.cc
   LIBS sigma_odometry sigma_features sigma_sim)
+
+# bench/odometry_bench: VO ms/frame and the whole front end on simulator frames (JSON lines).
+add_executable(odometry_bench bench/odometry_bench.cc)
+target_link_libraries(odometry_bench sigma_odometry sigma_features sigma_sim)
+target_compile_definitions(odometry_bench PRIVATE SIGMA_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
