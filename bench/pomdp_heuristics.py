@@ -35,6 +35,8 @@ def main():
     ap.add_argument('--seeds', type=int, default=10)
     ap.add_argument('--runs', type=int, default=1000, help='simulations per policy')
     ap.add_argument('--horizon', type=int, default=100)
+    ap.add_argument('--improvement', default='perseus', choices=['perseus', 'strict'],
+                    help="B~ rule (default: Spaan & Vlassis' original, as in the thesis)")
     ap.add_argument('--table', default=os.path.join(REPO, 'docs', 'pomdp_heuristics.md'))
     args = ap.parse_args()
     rows = []
@@ -46,7 +48,8 @@ def main():
                 pol = os.path.join(tmp, '%s_%s_%d.alpha' % (name, sel, seed))
                 r = run_json(['solve', model, '--selection', sel, '--beliefs', beliefs,
                               '--target', target, '--time-limit', cap, '--seed', seed,
-                              '--out', pol], timeout=cap + 600)
+                              '--improvement', args.improvement, '--out', pol],
+                             timeout=cap + 600)
                 ev = run_json(['evaluate', model, pol, '--runs', args.runs, '--horizon',
                                args.horizon, '--seed', seed], timeout=3600)
                 r.update(problem=name, seed=seed, reached=r['value_b0'] >= target,
@@ -65,13 +68,14 @@ def main():
             rows.append(summ)
     with open(args.table + '.tmp', 'w') as f:
         f.write('# Perseus belief-selection heuristics (thesis Table 4.1 reproduced)\n\n'
-                'Made by `bench/pomdp_heuristics.py --seeds %d --runs %d --horizon %d`. Each run:\n'
+                'Made by `bench/pomdp_heuristics.py --seeds %d --runs %d --horizon %d '
+                '--improvement %s`. Each run:\n'
                 'Perseus until V(b0) >= target (or the time cap), then %d simulations of the\n'
                 'written policy. Mean (sd) over seeds 1..%d. Thesis: Tag SU 1198 / SM 1030 /\n'
                 'HM 2487 backups, reward -6.9 / -6.4 / -8.5 (20,000 beliefs).\n\n'
                 '| problem | beliefs | target V(b0) | heuristic | reached | backups | V(b0) |'
                 ' simulated reward | seconds |\n|---|---|---|---|---|---|---|---|---|\n'
-                % (args.seeds, args.runs, args.horizon, args.runs, args.seeds))
+                % (args.seeds, args.runs, args.horizon, args.improvement, args.runs, args.seeds))
         for r in rows:
             f.write('| %s | %d | %g | %s | %d/%d | %.0f (%.0f) | %.3f | %.3f (%.3f) | %.1f |\n'
                     % (r['problem'], r['beliefs'], r['target'], r['selection'].upper(),

@@ -17,7 +17,7 @@ CASES = [  # file, threshold (0.95 x SARSOP 60 s), beliefs
     (os.path.join(BENCH, 'hallway.POMDP'), 0.944, 1000),
     (os.path.join(BENCH, 'hallway2.POMDP'), 0.338, 1000),
     (os.path.join(BENCH, 'tiger-grid.POMDP'), 2.142, 1000),
-    (os.path.join(REPO, 'models', 'tag.pomdp'), -6.5, 10000),
+    (os.path.join(REPO, 'models', 'tag.pomdp'), -6.5, 5000),
 ]
 
 

@@ -173,7 +173,15 @@ PerseusResult Perseus::operator()(const Model& m, const std::vector<SparseBelief
     std::vector<int> addedOld(V.size(), -1);
     std::fill(vnext.begin(), vnext.end(), -HUGE_VAL);
     std::fill(open.begin(), open.end(), 1);
+    std::vector<char> backedUp(opts_.strict_improvement ? nB : 0, 0);
     int numOpen = nB;
+    // Original Perseus: b leaves B~ once V_{n+1}(b) >= V_n(b). Strict: only once V_{n+1}(b)
+    // exceeds V_n(b), or b had its own backup in this stage.
+    auto improved = [&](int i) {
+      if (vnext[i] < vn[i]) return false;
+      if (!opts_.strict_improvement || backedUp[i]) return true;
+      return vnext[i] > vn[i] + 1e-10 * (1.0 + std::abs(vn[i]));
+    };
 
     // Selection state for this stage.
     std::vector<int> pool(nB), order;
@@ -215,7 +223,7 @@ PerseusResult Perseus::operator()(const Model& m, const std::vector<SparseBelief
       for (int i = 0; i < nB; ++i) {
         double v = B[i].dot(alpha.values);
         if (v > vnext[i]) { vnext[i] = v; bestnext[i] = idx; }
-        if (open[i] && vnext[i] >= vn[i]) {
+        if (open[i] && improved(i)) {
           open[i] = 0;
           --numOpen;
           if (opts_.selection == Selection::SM) fw.set(i, 0.0);
@@ -229,6 +237,7 @@ PerseusResult Perseus::operator()(const Model& m, const std::vector<SparseBelief
       int b = select();
       AlphaVector alpha = backup(B[b], At, V);
       ++res.backups;
+      if (opts_.strict_improvement) backedUp[b] = 1;
       if (B[b].dot(alpha.values) >= vn[b]) {
         addVector(std::move(alpha));
       } else {

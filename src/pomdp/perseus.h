@@ -43,6 +43,10 @@ struct PerseusOptions {
   double target_value = std::numeric_limits<double>::quiet_NaN();  // stop once V(b0) >= it
   double sm_epsilon = 0.01;       // zero-score weight for SM, relative to the best score
   uint64_t seed = 1;              // selection randomness
+  // false: Spaan & Vlassis' rule, b leaves B~ once V_{n+1}(b) >= V_n(b) (ties count as
+  // improved). true: b leaves B~ only when V_{n+1}(b) > V_n(b) or after its own backup in the
+  // stage; avoids stalls when many points tie (e.g. min reward 0 and rewards only at a goal).
+  bool strict_improvement = true;
 };
 
 struct PerseusStage {

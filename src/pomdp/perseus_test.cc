@@ -142,3 +142,22 @@ TEST(ValueFunction, AlphaFileRoundTripAndErrors) {
   EXPECT_THROW(ValueFunction::parse("7\n1 2\n", "bad.alpha", 2, 3), std::runtime_error);
   std::remove(path.c_str());
 }
+
+TEST(Perseus, StrictImprovementAvoidsTheZeroRewardStall) {
+  // cheese.95: min reward 0, so V_0 = 0 and backups far from the goal tie with V_0; with the
+  // original rule one tying vector closes every point of B~ and the stage gains nothing.
+  Model m = readPomdpFile(bench("cheese.95.POMDP"));
+  PerseusOptions o;
+  o.beliefs.num_beliefs = 200;
+  o.epsilon = 1e-7;
+  o.time_limit = 1e9;
+  o.strict_improvement = false;
+  PerseusResult original = Perseus(o)(m);
+  o.strict_improvement = true;
+  PerseusResult strict = Perseus(o)(m);
+  EXPECT_LT(original.value_b0, 0.5);
+  EXPECT_GT(strict.value_b0, 3.4);
+  EXPECT_LT(strict.value_b0, qmdp(m).value(m.b0));  // 3.79, the QMDP upper bound
+  EvaluationResult e = evaluatePolicy(m, strict.value_function, 5000, 150, 2);
+  EXPECT_NEAR(e.mean_discounted_reward, strict.value_b0, 4 * e.stderr_ + 0.05);
+}

@@ -100,7 +100,7 @@ PYBIND11_MODULE(_pomdp, mod) {
 
   mod.def("solve_perseus",
           [](const Model& m, int beliefs, double time_limit, const std::string& selection,
-             uint64_t seed, int max_iterations) {
+             uint64_t seed, int max_iterations, bool strict) {
             PerseusOptions o;
             o.selection = parseSelection(selection);
             o.beliefs.num_beliefs = beliefs;
@@ -108,6 +108,7 @@ PYBIND11_MODULE(_pomdp, mod) {
             o.seed = seed;
             o.time_limit = time_limit;
             o.max_iterations = max_iterations;
+            o.strict_improvement = strict;
             PerseusResult r;
             {
               py::gil_scoped_release release;
@@ -122,7 +123,8 @@ PYBIND11_MODULE(_pomdp, mod) {
           },
           py::arg("model"), py::arg("beliefs") = 1000, py::arg("time_limit") = 60.0,
           py::arg("selection") = "su", py::arg("seed") = 1, py::arg("max_iterations") = 1000,
-          "Perseus; returns (Policy, stats dict)");
+          py::arg("strict") = true,
+          "Perseus (strict=False: the original B~ rule); returns (Policy, stats dict)");
   mod.def("solve_qmdp", [](const Model& m) { return qmdp(m); }, py::arg("model"));
   mod.def("evaluate",
           [](const Model& m, const ValueFunction& v, int runs, int horizon, uint64_t seed) {

@@ -1,7 +1,8 @@
 // pomdp: command-line POMDP/MDP toolkit.
 //   pomdp solve MODEL [--algorithm perseus|qmdp] [--selection su|sm|hm] [--beliefs N]
 //         [--time-limit S] [--iterations N] [--epsilon E] [--target V] [--seed N]
-//         [--trajectory-length L] [--explore EPS] [--out POLICY.alpha] [--history]
+//         [--trajectory-length L] [--explore EPS] [--improvement strict|perseus]
+//         [--out POLICY.alpha] [--history]
 //     prints {"value_b0","backups","iterations","alpha_vectors","seconds","beliefs"}
 //     (--history: one extra JSON line per Perseus stage first).
 //   pomdp evaluate MODEL POLICY.alpha [--runs N] [--horizon H] [--seed N]
@@ -64,7 +65,7 @@ int usage() {
   std::cerr << "usage: pomdp solve MODEL [--algorithm perseus|qmdp] [--selection su|sm|hm]\n"
                "         [--beliefs N] [--time-limit S] [--iterations N] [--epsilon E]\n"
                "         [--target V] [--seed N] [--trajectory-length L] [--explore EPS]\n"
-               "         [--out POLICY.alpha] [--history]\n"
+               "         [--improvement strict|perseus] [--out POLICY.alpha] [--history]\n"
                "       pomdp evaluate MODEL POLICY.alpha [--runs N] [--horizon H] [--seed N]\n"
                "       pomdp mdp MODEL [--algorithm vi|pi] [--epsilon E]\n"
                "       pomdp info MODEL\n";
@@ -101,6 +102,10 @@ int solve(const Args& args) {
   o.time_limit = args.num("time-limit", 60);
   o.max_iterations = static_cast<int>(args.num("iterations", 1000));
   o.epsilon = args.num("epsilon", 0.0);
+  const std::string rule = args.get("improvement", "strict");
+  if (rule != "strict" && rule != "perseus")
+    throw std::invalid_argument("--improvement: strict or perseus, not " + rule);
+  o.strict_improvement = rule == "strict";
   o.target_value = args.num("target", std::numeric_limits<double>::quiet_NaN());
   auto t0 = std::chrono::steady_clock::now();
   ValueFunction guide;
