@@ -2,7 +2,7 @@
 # waypoint driver), its ROS shells (SimNodelet, sim_node) and tools (sim_record, ...).
 add_library(sigma_sim
   src/sim/world.cc src/sim/stereo_renderer.cc src/sim/diff_drive.cc src/sim/sim_robot.cc
-  src/sim/waypoint_driver.cc)
+  src/sim/waypoint_driver.cc src/sim/true_grid.cc)
 target_link_libraries(sigma_sim sigma_common ${OpenCV_LIBS} yaml-cpp)
 
 sigma_gtest(sim_world_test src/sim/world_test.cc LIBS sigma_sim)
@@ -28,3 +28,7 @@ add_executable(sim_snapshot src/sim/tools/sim_snapshot_main.cc)
 target_link_libraries(sim_snapshot sigma_sim)
 sigma_gtest(sim_diff_drive_test src/sim/diff_drive_test.cc LIBS sigma_sim)
 sigma_gtest(sim_waypoint_driver_test src/sim/waypoint_driver_test.cc LIBS sigma_sim)
+sigma_gtest(sim_true_grid_test src/sim/true_grid_test.cc LIBS sigma_sim)
+
+add_executable(sim_export_grid src/sim/tools/sim_export_grid_main.cc)
+target_link_libraries(sim_export_grid sigma_sim)
