@@ -87,6 +87,11 @@ class SigmaMclNodelet : public nodelet::Nodelet {
     init_sub_ = nh.subscribe("initialpose", 2, &SigmaMclNodelet::onInitialPose, this);
     global_srv_ = nh.advertiseService("global_localization", &SigmaMclNodelet::onGlobal, this);
     once_srv_ = pnh.advertiseService("localize_once", &SigmaMclNodelet::onLocalizeOnce, this);
+    // Frames whose vo/odom never comes are processed with wheel odometry after vo_timeout.
+    drain_timer_ = nh.createTimer(ros::Duration(0.1), [this](const ros::TimerEvent&) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      drain(ros::Time::now());
+    });
   }
 
  private:
@@ -313,6 +318,7 @@ class SigmaMclNodelet : public nodelet::Nodelet {
   ros::Publisher pose_pub_, cloud_pub_;
   ros::Subscriber features_sub_, vo_sub_, init_sub_;
   ros::ServiceServer global_srv_, once_srv_;
+  ros::Timer drain_timer_;
   std::string global_frame_, odom_frame_, base_frame_, last_cam_frame_;
   double transform_tolerance_ = 0.1, update_min_d_ = 0, update_min_a_ = 0, vo_timeout_ = 0.5;
   std::deque<Pending> pending_;
