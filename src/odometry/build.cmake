@@ -5,7 +5,8 @@ add_library(sigma_odometry
 target_link_libraries(sigma_odometry sigma_common Ceres::ceres)
 
 sigma_gtest(odometry_core_test src/odometry/essential_ransac_test.cc
-  src/odometry/pose_refiner_test.cc src/odometry/visual_odometry_test.cc LIBS sigma_odometry)
+  src/odometry/pose_refiner_test.cc src/odometry/visual_odometry_test.cc
+  src/odometry/trajectory_covariance_test.cc LIBS sigma_odometry)
 
 # ROS bridge: sigma_robot/VisualOdometryNodelet (nodelet_plugins.xml) and visual_odometry_node.
 add_library(sigma_odometry_ros src/odometry/ros/visual_odometry_nodelet.cc)
