@@ -38,13 +38,24 @@ def main():
     ap.add_argument('--improvement', default='perseus', choices=['perseus', 'strict'],
                     help="B~ rule (default: Spaan & Vlassis' original, as in the thesis)")
     ap.add_argument('--table', default=os.path.join(REPO, 'docs', 'pomdp_heuristics.md'))
+    ap.add_argument('--from-jsonl', help='only rebuild the table from this run log '
+                    '(the JSON lines an earlier, possibly interrupted, run printed)')
     args = ap.parse_args()
     rows = []
     tmp = tempfile.mkdtemp(prefix='pomdp_heur_')
+    logged = {}
+    if args.from_jsonl:
+        with open(args.from_jsonl) as f:
+            for line in f:
+                r = json.loads(line)
+                if 'seed' in r:
+                    logged.setdefault((r['problem'], r['selection']), []).append(r)
     for name, model, beliefs, target, cap in PROBLEMS:
         for sel in ('su', 'hm', 'sm'):
-            runs = []
-            for seed in range(1, args.seeds + 1):
+            runs = logged.get((name, sel), [])
+            if args.from_jsonl and not runs:
+                continue
+            for seed in ([] if args.from_jsonl else range(1, args.seeds + 1)):
                 pol = os.path.join(tmp, '%s_%s_%d.alpha' % (name, sel, seed))
                 r = run_json(['solve', model, '--selection', sel, '--beliefs', beliefs,
                               '--target', target, '--time-limit', cap, '--seed', seed,
@@ -60,6 +71,7 @@ def main():
             rw, rwsd = mean_sd([r['reward'] for r in runs])
             v, _ = mean_sd([r['value_b0'] for r in runs])
             s, _ = mean_sd([r['seconds'] for r in runs])
+            args.seeds = max(args.seeds, len(runs)) if not args.from_jsonl else len(runs)
             summ = dict(problem=name, selection=sel, beliefs=beliefs, target=target,
                         seeds=len(runs), reached=sum(r['reached'] for r in runs),
                         backups_mean=b, backups_sd=bsd, value_b0_mean=v,
