@@ -1,7 +1,8 @@
 // sigma-MCL benchmark: ms per filter update (correspondences by kd-tree, dual proposal with
 // k = 100 candidates, motion/dual sampling, weighting, resampling, estimate; SIFT extraction
-// excluded) on a synthetic room map (3,600 landmarks, ~250 features/frame), tracking after
-// a global start, for 100 / 500 / 5,000 particles. One JSON object per line.
+// excluded) on a synthetic room map (15,000 landmarks like the office truth maps, ~280
+// features/frame, 20 % wrong correspondences), tracking after a global start, for 100 / 500 /
+// 5,000 particles, with the time per stage. One JSON object per line.
 //   rosrun sigma_robot mcl_bench [frames=60] [seed=1]
 #include <algorithm>
 #include <chrono>
@@ -20,6 +21,8 @@ int main(int argc, char** argv) {
   const uint64_t seed = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 1;
   std::mt19937_64 rng(seed);
   SyntheticRoom room;
+  room.wall_landmarks = 12000;
+  room.furniture_landmarks = 3000;
   const auto lms = makeRoomLandmarks(room, rng);
   auto map = LandmarkMap::fromLandmarks(lms, "synthetic room");
   const auto traj = planarLoop(room, frames);
@@ -37,12 +40,17 @@ int main(int argc, char** argv) {
     p.seed = seed;
     SigmaMcl mcl(map, p);
     std::vector<double> ms;
-    double err = 0;
+    double err = 0, ms_corr = 0, ms_dual = 0, ms_filter = 0;
     for (int k = 0; k < frames; ++k) {
       const auto t0 = std::chrono::steady_clock::now();
-      mcl.update(fs[k], us[k]);
+      const auto rep = mcl.update(fs[k], us[k]);
       const auto t1 = std::chrono::steady_clock::now();
-      if (k > 0) ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+      if (k > 0) {
+        ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+        ms_corr += rep.ms_correspondences / (frames - 1);
+        ms_dual += rep.ms_dual / (frames - 1);
+        ms_filter += rep.ms_filter / (frames - 1);
+      }
       err = (mcl.meanPose().translation() - traj[k].pose.translation()).norm();
     }
     std::vector<double> sorted = ms;
@@ -51,9 +59,11 @@ int main(int argc, char** argv) {
     for (double v : ms) mean += v / ms.size();
     std::printf("{\"bench\": \"mcl_update\", \"particles\": %d, \"frames\": %zu, "
                 "\"features_per_frame\": %zu, \"map_landmarks\": %zu, \"ms_per_update_mean\": %.3f, "
-                "\"ms_per_update_p95\": %.3f, \"final_position_error_m\": %.4f}\n",
+                "\"ms_per_update_p95\": %.3f, \"ms_correspondences\": %.3f, \"ms_dual_proposal\": %.3f, "
+                "\"ms_filter\": %.3f, \"final_position_error_m\": %.4f}\n",
                 n, ms.size(), fs[0].features.size(), lms.size(), mean,
-                sorted[std::min(sorted.size() - 1, size_t(0.95 * sorted.size()))], err);
+                sorted[std::min(sorted.size() - 1, size_t(0.95 * sorted.size()))], ms_corr,
+                ms_dual, ms_filter, err);
     std::fflush(stdout);
   }
   return 0;

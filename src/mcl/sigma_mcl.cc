@@ -1,6 +1,7 @@
 #include "mcl/sigma_mcl.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
@@ -53,10 +54,19 @@ void SigmaMcl::predict(const MotionInput& u) {
 
 MclUpdateReport SigmaMcl::update(const StereoFrame& frame, const MotionInput& u) {
   MclUpdateReport rep;
+  using Clock = std::chrono::steady_clock;
+  auto ms = [](Clock::time_point a) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - a).count();
+  };
+  auto t0 = Clock::now();
   const auto corr = findCorrespondences(*map_, frame, params_.correspondences);
   rep.correspondences = static_cast<int>(corr.size());
+  rep.ms_correspondences = ms(t0);
+  t0 = Clock::now();
   DualProposal dual(params_.dual, obs_);
   dual.generate(corr, rng_);
+  rep.ms_dual = ms(t0);
+  t0 = Clock::now();
   rep.candidates = static_cast<int>(dual.candidates().size());
   if (!dual.empty()) {
     rep.best_candidate_inliers = dual.best().inliers;
@@ -134,6 +144,7 @@ MclUpdateReport SigmaMcl::update(const StereoFrame& frame, const MotionInput& u)
   for (int i : idx) particles_.push_back(next[i]);
   weights_.assign(N, 1.0 / N);
   estimate();
+  rep.ms_filter = ms(t0);
   return rep;
 }
 

@@ -69,6 +69,9 @@ struct MclUpdateReport {
   bool reseeded = false;         // particles re-drawn from the dual proposal
   double log_pi = 0;             // log pi(y_t)
   double ess = 0;                // effective sample size before resampling
+  // Wall time of the stages [ms]: map correspondences (kd-tree), dual proposal (k LM fits),
+  // sampling + weighting + resampling + estimate.
+  double ms_correspondences = 0, ms_dual = 0, ms_filter = 0;
 };
 
 class SigmaMcl {

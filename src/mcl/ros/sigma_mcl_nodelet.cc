@@ -12,6 +12,7 @@
 //             ~pose (geometry_msgs/PoseWithCovarianceStamped, base_frame in the map, like
 //                   amcl_pose; covariance of the particle cluster)
 //             particlecloud (geometry_msgs/PoseArray, base_frame poses)
+//             ~landmarks (sensor_msgs/PointCloud2, latched: the map's landmark positions)
 // Services    global_localization (std_srvs/Empty): the next frame re-seeds all particles from
 //                   the dual proposal
 //             ~localize_once (sigma_robot/LocalizeOnce): adaptive-RANSAC pose of the camera
@@ -34,6 +35,8 @@
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <ros/ros.h>
+#include <sensor_msgs/PointCloud2.h>
+#include <sensor_msgs/point_cloud2_iterator.h>
 #include <sigma_robot/LocalizeOnce.h>
 #include <sigma_robot/StereoFeatures.h>
 #include <std_srvs/Empty.h>
@@ -82,6 +85,8 @@ class SigmaMclNodelet : public nodelet::Nodelet {
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_);
     pose_pub_ = pnh.advertise<geometry_msgs::PoseWithCovarianceStamped>("pose", 5, true);
     cloud_pub_ = nh.advertise<geometry_msgs::PoseArray>("particlecloud", 2, true);
+    landmarks_pub_ = pnh.advertise<sensor_msgs::PointCloud2>("landmarks", 1, true);
+    publishLandmarks();
     features_sub_ = nh.subscribe("stereo/features", 5, &SigmaMclNodelet::onFeatures, this);
     vo_sub_ = nh.subscribe("vo/odom", 20, &SigmaMclNodelet::onVo, this);
     init_sub_ = nh.subscribe("initialpose", 2, &SigmaMclNodelet::onInitialPose, this);
@@ -221,6 +226,23 @@ class SigmaMclNodelet : public nodelet::Nodelet {
     if (u.source == mcl::MotionInput::Source::kNone) acc_.source = u.source;
   }
 
+  void publishLandmarks() {
+    sensor_msgs::PointCloud2 cloud;
+    cloud.header.stamp = ros::Time::now();
+    cloud.header.frame_id = global_frame_;
+    sensor_msgs::PointCloud2Modifier mod(cloud);
+    mod.setPointCloud2FieldsByString(1, "xyz");
+    mod.resize(map_->size());
+    sensor_msgs::PointCloud2Iterator<float> x(cloud, "x"), y(cloud, "y"), z(cloud, "z");
+    for (const auto& l : map_->landmarks()) {
+      *x = static_cast<float>(l.P.x());
+      *y = static_cast<float>(l.P.y());
+      *z = static_cast<float>(l.P.z());
+      ++x, ++y, ++z;
+    }
+    landmarks_pub_.publish(cloud);
+  }
+
   void publishEstimate(const ros::Time& stamp) {
     const Eigen::Isometry3d T_map_base = mcl_->meanPose() * T_base_cam_.inverse();
     geometry_msgs::PoseWithCovarianceStamped pose;
@@ -315,7 +337,7 @@ class SigmaMclNodelet : public nodelet::Nodelet {
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   tf2_ros::TransformBroadcaster tf_pub_;
-  ros::Publisher pose_pub_, cloud_pub_;
+  ros::Publisher pose_pub_, cloud_pub_, landmarks_pub_;
   ros::Subscriber features_sub_, vo_sub_, init_sub_;
   ros::ServiceServer global_srv_, once_srv_;
   ros::Timer drain_timer_;
