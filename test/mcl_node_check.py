@@ -4,7 +4,7 @@
 Asserts (numbers against the synthetic ground truth): global localization from stereo/features
 (~pose within 5 cm of the true base pose, particlecloud with ~particles poses), tf map -> odom
 post-dated by ~transform_tolerance, ~localize_once (RANSAC pose and support), initialpose in
-an unknown frame rejected naming the frames, a wrong initialpose in `map` followed by
+an unknown frame rejected naming the frames, one in another tf frame transformed, a wrong initialpose in `map` followed by
 re-localization, global_localization, features in a frame without tf
 reported, and a missing map directory making the node exit with a message naming it."""
 import math
@@ -111,7 +111,12 @@ class TestMclNode(unittest.TestCase):
         st.transform.translation.z = CAM_Z
         (st.transform.rotation.x, st.transform.rotation.y, st.transform.rotation.z,
          st.transform.rotation.w) = quat_of(R_BC)
-        cls.static.sendTransform(st)
+        fl = TransformStamped()  # a second fixed frame for initialpose: floor = map + 1 m in x
+        fl.header.stamp = st.header.stamp
+        fl.header.frame_id, fl.child_frame_id = 'map', 'floor'
+        fl.transform.translation.x = 1.0
+        fl.transform.rotation.w = 1.0
+        cls.static.sendTransform([st, fl])
         cls.node = subprocess.Popen([exe('sigma_mcl_node'), '_map_dir:=' + cls.map_dir,
                                      '_particles:=200', '_seed:=1', '_transform_tolerance:=0.1'])
         cls.k = 0
@@ -249,10 +254,11 @@ class TestMclNode(unittest.TestCase):
         m.pose.pose.orientation.w = 1
         self.init_pub.publish(m)
         self.assertTrue(self.wait_log("rejected initialpose in frame 'nowhere'"))
-        # A wrong pose in the map frame is accepted (the estimate jumps there) ...
-        m.header.frame_id = 'map'
+        # A (wrong) pose in another frame with a tf to `map` is transformed and accepted: the
+        # estimate jumps to floor (1, 6) = map (2, 6) ...
+        m.header.frame_id = 'floor'
         m.header.stamp = rospy.Time.now()
-        m.pose.pose.position.x, m.pose.pose.position.y = 2.0, 6.0
+        m.pose.pose.position.x, m.pose.pose.position.y = 1.0, 6.0
         m.pose.covariance[0] = m.pose.covariance[7] = 0.01
         n0 = len(self.poses)
         self.init_pub.publish(m)
