@@ -1,7 +1,9 @@
 // Stereo render rate of the simulator (one core): renders stereo pairs (with noise, 8-bit
 // output, as sim_record does) at poses spread over a world and prints one JSON line per
-// resolution.   sim_render_bench [WORLD.yaml] [PAIRS]   (default: <pkg>/worlds/office.yaml, 300)
+// resolution (wall-clock and CPU-time rates; the CPU rate is the one-core figure on a
+// loaded machine).   sim_render_bench [WORLD.yaml] [PAIRS]   (default: <pkg>/worlds/office.yaml, 300)
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -33,12 +35,16 @@ int main(int argc, char** argv) {
       };
       for (int k = 0; k < 10; ++k) r.render(pose(k), 0.1 * k, &L, &R, &D);  // warm-up
       const auto t0 = std::chrono::steady_clock::now();
+      const std::clock_t c0 = std::clock();
       for (int k = 0; k < pairs; ++k) r.render(pose(k), 0.1 * k, &L, &R, nullptr);
       const double sec =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
       std::printf("{\"bench\": \"sim_render\", \"world\": \"%s\", \"width\": %d, \"height\": %d, "
-                  "\"pairs\": %d, \"seconds\": %.3f, \"pairs_per_s\": %.1f, \"quads\": %zu}\n",
-                  world.name.c_str(), s[0], s[1], pairs, sec, pairs / sec, world.quads.size());
+                  "\"pairs\": %d, \"seconds\": %.3f, \"pairs_per_s\": %.1f, \"cpu_seconds\": %.3f, "
+                  "\"pairs_per_cpu_s\": %.1f, \"quads\": %zu}\n",
+                  world.name.c_str(), s[0], s[1], pairs, sec, pairs / sec, cpu, pairs / cpu,
+                  world.quads.size());
       std::fflush(stdout);
     }
   } catch (const std::exception& e) {

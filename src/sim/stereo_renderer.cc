@@ -49,8 +49,13 @@ inline float sampleBilinear(const Texture::Level& L, double s, double t, bool wr
   long x1 = x0 + 1, y1 = y0 + 1;
   const long W = L.width, H = L.height;
   if (wrap) {
-    x0 %= W; if (x0 < 0) x0 += W;
-    y0 %= H; if (y0 < 0) y0 += H;
+    if ((W & (W - 1)) == 0 && (H & (H - 1)) == 0) {  // powers of two: mask (also for < 0)
+      x0 &= W - 1;
+      y0 &= H - 1;
+    } else {
+      x0 %= W; if (x0 < 0) x0 += W;
+      y0 %= H; if (y0 < 0) y0 += H;
+    }
     x1 = x0 + 1 == W ? 0 : x0 + 1;
     y1 = y0 + 1 == H ? 0 : y0 + 1;
   } else {
@@ -73,6 +78,7 @@ struct StereoRenderer::Impl {
   StereoCamera cam;
   RenderOptions opt;
   std::vector<Quad> dynamic_quads;
+  std::vector<std::pair<double, const Quad*>> order;
 
   Impl(const World& w, const StereoCamera& c, const RenderOptions& o)
       : world(w), cam(c), opt(o) {}
@@ -200,10 +206,26 @@ void StereoRenderer::Impl::view(const Eigen::Isometry3d& T_world_cam, double t,
   const Eigen::Isometry3d T_cam_world = T_world_cam.inverse();
   float* img = intensity->ptr<float>();
   float* zbuf = depth->ptr<float>();
-  for (const Quad& q : world.quads) rasterize(q, T_cam_world, img, zbuf);
+  // Front to back (by the distance of the nearest point of each quad to the camera) so that
+  // the depth test rejects hidden pixels before their texture lookup.
   dynamic_quads.clear();
   world.peopleQuads(t, &dynamic_quads);
-  for (const Quad& q : dynamic_quads) rasterize(q, T_cam_world, img, zbuf);
+  const Eigen::Vector3d eye = T_world_cam.translation();
+  order.clear();
+  auto add = [&](const Quad& q) {
+    const Eigen::Vector3d d = eye - q.origin;
+    const double uu = q.u.squaredNorm(), vv = q.v.squaredNorm();
+    const double a = std::min(1.0, std::max(0.0, d.dot(q.u) / uu));
+    const double b = std::min(1.0, std::max(0.0, d.dot(q.v) / vv));
+    order.emplace_back((q.origin + a * q.u + b * q.v - eye).squaredNorm(), &q);
+  };
+  for (const Quad& q : world.quads) add(q);
+  for (const Quad& q : dynamic_quads) add(q);
+  std::sort(order.begin(), order.end(),
+            [](const std::pair<double, const Quad*>& x, const std::pair<double, const Quad*>& y) {
+              return x.first < y.first;
+            });
+  for (const auto& e : order) rasterize(*e.second, T_cam_world, img, zbuf);
   const size_t n = static_cast<size_t>(cam.width) * cam.height;
   for (size_t k = 0; k < n; ++k)
     if (std::isinf(zbuf[k])) zbuf[k] = 0.f;
