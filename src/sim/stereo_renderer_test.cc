@@ -2,6 +2,7 @@
 #include "sim/stereo_renderer.h"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <random>
 
@@ -86,6 +87,7 @@ TEST(StereoRenderer, FrontoParallelPlaneHasPredictedDisparityAndDepth) {
   const double predicted = cam.fx * cam.baseline / Z;
   for (int row : {90, 120, 150}) {
     const double d = measureDisparity(L, R, row, 60, 260, predicted - 3, predicted + 3);
+    std::printf("row %d: measured disparity %.3f px, predicted %.3f px\n", row, d, predicted);
     EXPECT_NEAR(d, predicted, 0.1) << "row " << row;
   }
   // And via the 8-bit render() path (noise off).
