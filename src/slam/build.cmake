@@ -12,3 +12,27 @@ sigma_gtest(slam_test
   src/slam/global_proposal_test.cc src/slam/sigma_slam_test.cc
   src/slam/map_io_test.cc
   LIBS sigma_slam)
+
+# rosrun sigma_robot slam_offline --bag BAG --out-traj slam.tum [--out-map DIR] ...
+add_executable(slam_offline src/slam/tools/slam_offline_main.cc)
+target_link_libraries(slam_offline sigma_slam sigma_odometry sigma_features sigma_common_ros)
+add_dependencies(slam_offline ${SIGMA_GEN_DEPS})
+
+# ROS bridge: sigma_robot/SigmaSlamNodelet (nodelet_plugins.xml) and sigma_slam_node.
+add_library(sigma_slam_ros src/slam/ros/sigma_slam_nodelet.cc src/slam/ros/slam_messages.cc)
+target_link_libraries(sigma_slam_ros sigma_slam sigma_common_ros ${catkin_LIBRARIES})
+add_dependencies(sigma_slam_ros ${SIGMA_GEN_DEPS})
+add_executable(sigma_slam_node src/slam/ros/sigma_slam_node_main.cc)
+target_link_libraries(sigma_slam_node ${catkin_LIBRARIES})
+add_dependencies(sigma_slam_node sigma_slam_ros)
+
+install(TARGETS sigma_slam sigma_slam_ros sigma_slam_node slam_offline
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+# rosrun sigma_robot slam_grid_check --map DIR (--truth GRID.yaml | --world office)
+add_executable(slam_grid_check src/slam/tools/slam_grid_check_main.cc)
+target_link_libraries(slam_grid_check sigma_slam sigma_sim)
+target_compile_definitions(slam_grid_check PRIVATE SIGMA_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+install(TARGETS slam_grid_check RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -31,6 +31,16 @@ SigmaSlam::SigmaSlam(const SlamParams& params, const Eigen::Isometry3d& T_map_ca
 
 SigmaSlam::~SigmaSlam() = default;
 
+void SigmaSlam::setParams(const SlamParams& p) {
+  const int n = params_.particles;
+  const uint64_t seed = params_.seed;
+  const Eigen::Isometry3d bc = params_.base_to_cam;
+  params_ = p;
+  params_.particles = n;
+  params_.seed = seed;
+  params_.base_to_cam = bc;
+}
+
 Eigen::Isometry3d SigmaSlam::projectPlanar(const Eigen::Isometry3d& T) const {
   const Eigen::Isometry3d B = T * params_.base_to_cam.inverse();
   const Eigen::Vector3d fwd = B.linear().col(0);

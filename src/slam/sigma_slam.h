@@ -88,6 +88,9 @@ class SigmaSlam {
                      const Eigen::Isometry3d& odom_base = Eigen::Isometry3d::Identity());
 
   const SlamParams& params() const { return params_; }
+  // Changes the tunable parameters (dynamic_reconfigure); the particle count, the seed and
+  // base_to_cam keep their values from construction.
+  void setParams(const SlamParams& p);
   int frames() const { return frame_; }
   int particleCount() const { return static_cast<int>(particles_.size()); }
   size_t bestIndex() const { return best_; }

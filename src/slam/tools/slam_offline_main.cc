@@ -1,0 +1,188 @@
+// slam_offline: SIFT stereo front end + visual odometry + σSLAM over a bag at full CPU speed.
+//
+//   rosrun sigma_robot slam_offline --bag BAG [--particles 500] [--proposal mixture|standard]
+//       [--seed N] --out-traj slam.tum [--out-map DIR] [--gt-out gt.tum] [--max-frames N]
+//       [--every N] [--old-age S] [--planar] [--no-anchor] [--max-keypoints N]
+//
+// Writes the most likely particle's trajectory (left camera optical frame in the map frame,
+// TUM, one row per frame) and, with --out-map, the map directory (docs/map_format.md). With
+// ground truth in the bag (simulator) the map frame is anchored at the ground-truth pose of
+// the first frame (so the grid is in the world frame); otherwise, and with --no-anchor, the
+// map frame is the odom frame at the first frame. Progress on stderr; one JSON line on stdout:
+//   {"frames","ms_per_frame_mean","ms_per_frame_p95","landmarks","peak_rss_mb",...}
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "common/ros/bag_stereo_reader.h"
+#include "common/tum_io.h"
+#include "features/sift_stereo_matcher.h"
+#include "odometry/visual_odometry.h"
+#include "slam/dense_mapper.h"
+#include "slam/map_io.h"
+#include "slam/sigma_slam.h"
+
+namespace {
+
+const char* kUsage =
+    "usage: slam_offline --bag BAG [--particles 500] [--proposal mixture|standard] [--seed N]\n"
+    "       --out-traj slam.tum [--out-map DIR] [--gt-out gt.tum] [--max-frames N] [--every N]\n"
+    "       [--old-age S] [--planar] [--no-anchor] [--max-keypoints N]\n";
+
+double msSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void progress(size_t done, size_t total, size_t landmarks, int mixture) {
+  const int width = 40;
+  const int fill = total ? static_cast<int>(width * done / total) : width;
+  std::fprintf(stderr, "\rslam_offline [%s%s] %zu/%zu frames, %zu landmarks, %d mixture",
+               std::string(fill, '#').c_str(), std::string(width - fill, '.').c_str(), done, total,
+               landmarks, mixture);
+  if (done == total) std::fprintf(stderr, "\n");
+  std::fflush(stderr);
+}
+
+const sigma::StampedPose* findPose(const std::vector<sigma::StampedPose>& gt, double t) {
+  auto it = std::lower_bound(gt.begin(), gt.end(), t - 1e-3,
+                             [](const sigma::StampedPose& p, double v) { return p.t < v; });
+  return it != gt.end() && std::abs(it->t - t) <= 1e-3 ? &*it : nullptr;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string bag, out_traj, out_map, gt_out;
+  int every = 1, max_frames = 0;
+  bool anchor = true;
+  sigma::slam::SlamParams sp;
+  sigma::SiftStereoParams fp;
+  sigma::VisualOdometryParams vp;
+  try {
+    for (int i = 1; i < argc; ++i) {
+      const std::string a = argv[i];
+      auto value = [&]() -> std::string {
+        if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
+        return argv[++i];
+      };
+      if (a == "--bag") bag = value();
+      else if (a == "--out-traj") out_traj = value();
+      else if (a == "--out-map") out_map = value();
+      else if (a == "--gt-out") gt_out = value();
+      else if (a == "--particles") sp.particles = std::stoi(value());
+      else if (a == "--proposal") {
+        const std::string v = value();
+        if (v != "mixture" && v != "standard")
+          throw std::invalid_argument("--proposal must be mixture or standard, not " + v);
+        sp.mixture = v == "mixture";
+      } else if (a == "--seed") sp.seed = std::stoull(value());
+      else if (a == "--max-frames") max_frames = std::stoi(value());
+      else if (a == "--every") every = std::max(1, std::stoi(value()));
+      else if (a == "--old-age") sp.old_age = std::stod(value());
+      else if (a == "--planar") sp.planar = true;
+      else if (a == "--no-anchor") anchor = false;
+      else if (a == "--max-keypoints") fp.max_keypoints = std::stoi(value());
+      else if (a == "-h" || a == "--help") { std::fputs(kUsage, stdout); return 0; }
+      else throw std::invalid_argument("unknown argument " + a);
+    }
+    if (bag.empty() || out_traj.empty())
+      throw std::invalid_argument("--bag and --out-traj are required");
+    if (sp.particles < 1) throw std::invalid_argument("--particles must be >= 1");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "slam_offline: %s\n%s", e.what(), kUsage);
+    return 2;
+  }
+  try {
+    sigma::BagStereoReader reader(bag);
+    const sigma::StereoCamera cam = reader.camera();
+    const std::vector<sigma::StampedPose> gt = reader.groundTruthCamera();
+    if (reader.unpairedImages() > 0)
+      std::fprintf(stderr, "slam_offline: %s: %zu left images had no right image with the same "
+                   "stamp (skipped)\n", bag.c_str(), reader.unpairedImages());
+    size_t n = reader.size();
+    if (max_frames > 0) n = std::min(n, static_cast<size_t>(max_frames) * every);
+    if (n == 0)
+      throw std::runtime_error(bag + ": no synchronized stereo pairs (left/right images with "
+                               "equal stamps)");
+    sp.base_to_cam = reader.baseToCamera();
+    const sigma::SiftStereoMatcher matcher(fp);
+    const sigma::VisualOdometry vo(cam, vp);
+
+    const sigma::BagStereoPair first = reader.pair(0);
+    Eigen::Isometry3d T0 = (first.has_odom ? first.odom_base : Eigen::Isometry3d::Identity()) *
+                           sp.base_to_cam;
+    if (anchor)
+      if (const sigma::StampedPose* g = findPose(gt, first.stamp)) T0 = g->pose;
+    sigma::slam::SigmaSlam slam(sp, T0);
+    std::unique_ptr<sigma::slam::DenseMapper> dense;
+    if (!out_map.empty()) dense.reset(new sigma::slam::DenseMapper(cam, sp.base_to_cam));
+
+    std::vector<double> ms;
+    std::vector<sigma::StampedPose> gt_traj;
+    sigma::StereoFrame prev;
+    double front_ms = 0, slam_ms = 0;
+    int mixture = 0, vo_failed = 0, empty_frames = 0;
+    for (size_t i = 0; i < n; i += every) {
+      const sigma::BagStereoPair pair = i == 0 ? first : reader.pair(i);
+      const auto t0 = std::chrono::steady_clock::now();
+      sigma::StereoFrame frame = matcher.match(pair.left, pair.right, cam);
+      frame.stamp = pair.stamp;
+      sigma::MotionEstimate m;
+      if (i > 0) m = vo.estimate(prev, frame);
+      const double f_ms = msSince(t0);
+      if (i > 0 && !m.ok()) ++vo_failed;
+      if (frame.features.empty()) ++empty_frames;
+      const auto t1 = std::chrono::steady_clock::now();
+      const sigma::slam::StepReport r = slam.process(frame, m, pair.has_odom, pair.odom_base);
+      if (dense) dense->addFrame(pair.stamp, pair.left, pair.right, slam.bestPose());
+      slam_ms += msSince(t1);
+      front_ms += f_ms;
+      ms.push_back(msSince(t0));
+      mixture += r.mixture_used;
+      if (const sigma::StampedPose* g = findPose(gt, pair.stamp)) gt_traj.push_back(*g);
+      prev = std::move(frame);
+      progress(std::min(i + every, n), n, slam.liveLandmarks(), mixture);
+    }
+    const std::vector<sigma::StampedPose> traj = slam.bestTrajectory();
+    sigma::writeTum(out_traj, traj);
+    if (!gt_out.empty()) {
+      if (gt_traj.empty())
+        std::fprintf(stderr, "slam_offline: %s has no ground truth; %s not written\n", bag.c_str(),
+                     gt_out.c_str());
+      else
+        sigma::writeTum(gt_out, gt_traj);
+    }
+    const std::vector<sigma::Landmark> lms = slam.bestMap();
+    if (dense) {
+      const sigma::slam::OccupancyGrid grid = dense->buildGrid(traj);
+      sigma::slam::saveMapDirectory(out_map, lms, grid, traj, [&](const std::string& p) {
+        dense->writeOctomap(traj, p);
+      });
+      std::fprintf(stderr, "slam_offline: map written to %s (%zu landmarks, %dx%d grid)\n",
+                   out_map.c_str(), lms.size(), grid.width(), grid.height());
+    }
+    std::vector<double> sorted = ms;
+    std::sort(sorted.begin(), sorted.end());
+    double mean = 0;
+    for (double v : ms) mean += v;
+    mean /= ms.size();
+    const double p95 = sorted[std::min(sorted.size() - 1, static_cast<size_t>(0.95 * sorted.size()))];
+    rusage ru;
+    getrusage(RUSAGE_SELF, &ru);
+    std::printf("{\"frames\":%zu,\"ms_per_frame_mean\":%.2f,\"ms_per_frame_p95\":%.2f,"
+                "\"landmarks\":%zu,\"peak_rss_mb\":%.1f,\"particles\":%d,\"proposal\":\"%s\","
+                "\"front_end_ms_mean\":%.2f,\"slam_ms_mean\":%.2f,\"mixture_frames\":%d,"
+                "\"vo_failed\":%d,\"empty_frames\":%d}\n",
+                ms.size(), mean, p95, lms.size(), ru.ru_maxrss / 1024.0, sp.particles,
+                sp.mixture ? "mixture" : "standard", front_ms / ms.size(), slam_ms / ms.size(),
+                mixture, vo_failed, empty_frames);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "\nslam_offline: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
