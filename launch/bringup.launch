@@ -44,8 +44,8 @@
 
   <!-- pipeline stages (pipeline.launch) -->
   <arg name="manager" default="sigma_manager"/>
-  <arg name="features" default="false"/>
-  <arg name="vo" default="false"/>
+  <arg name="features" default="true"/>
+  <arg name="vo" default="true"/>
   <arg name="slam" default="false"/>
   <arg name="mcl" default="false"/>
   <arg name="map_dir" default="$(find sigma_robot)/maps/office"/>

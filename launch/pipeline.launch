@@ -6,15 +6,16 @@
          -> sigma_robot/SigmaMclNodelet       (sigma_mcl,  mcl:=true;  loads map_dir)
      Included by bringup.launch (real robot) and sim.launch (simulator); topics are relative, so
      the whole pipeline can be pushed into a namespace with <group ns=...>.
-     Each stage has its own switch, so the launch works before every nodelet exists. -->
+     Each stage has its own switch: features and vo are on by default; slam and mcl are off
+     (mcl needs a saved map in map_dir). -->
 <launch>
   <!-- name of the nodelet manager the stages are loaded into -->
   <arg name="manager" default="sigma_manager"/>
   <!-- start that manager here (false when the includer already runs one) -->
   <arg name="start_manager" default="true"/>
   <!-- stages -->
-  <arg name="features" default="false"/>
-  <arg name="vo" default="false"/>
+  <arg name="features" default="true"/>
+  <arg name="vo" default="true"/>
   <arg name="slam" default="false"/>
   <arg name="mcl" default="false"/>
   <!-- map folder (maps/<name>/): sigma_slam saves into it, sigma_mcl loads it -->
