@@ -32,3 +32,8 @@ sigma_gtest(sim_true_grid_test src/sim/true_grid_test.cc LIBS sigma_sim)
 
 add_executable(sim_export_grid src/sim/tools/sim_export_grid_main.cc)
 target_link_libraries(sim_export_grid sigma_sim)
+
+install(TARGETS sigma_sim sigma_sim_ros sim_node sim_record sim_export_grid sim_snapshot
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
