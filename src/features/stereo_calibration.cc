@@ -29,7 +29,7 @@ cv::Mat readMat(const cv::FileStorage& fs, const std::string& path, const std::s
 
 double readNumber(const cv::FileStorage& fs, const std::string& path, const std::string& key) {
   const cv::FileNode n = fs[key];
-  if (n.empty() || !n.isReal() && !n.isInt())
+  if (n.empty() || (!n.isReal() && !n.isInt()))
     throw std::runtime_error(path + ": missing number '" + key + "'");
   return static_cast<double>(n);
 }
