@@ -12,32 +12,24 @@ void Model::finalize() {
     throw std::invalid_argument("pomdp model: need one T and one O matrix per action");
   if (R.rows() != num_states || R.cols() != num_actions || b0.size() != num_states)
     throw std::invalid_argument("pomdp model: R must be |S|x|A| and b0 of size |S|");
-  TO.assign(num_actions, {});
-  TOt.assign(num_actions, {});
+  Tt.assign(num_actions, SpMat());
+  Oc.assign(num_actions, Eigen::SparseMatrix<double, Eigen::ColMajor>());
   for (int a = 0; a < num_actions; ++a) {
     if (T[a].rows() != num_states || T[a].cols() != num_states || O[a].rows() != num_states ||
         O[a].cols() != num_observations)
       throw std::invalid_argument("pomdp model: T/O matrix of action " + std::to_string(a) +
                                   " has the wrong size");
-    // Column z of O[a], as a diagonal scaling of T[a]'s columns.
-    Eigen::SparseMatrix<double, Eigen::ColMajor> Oc = O[a];
-    TO[a].resize(num_observations);
-    TOt[a].resize(num_observations);
-    for (int z = 0; z < num_observations; ++z) {
-      Eigen::VectorXd oz = Eigen::VectorXd::Zero(num_states);
-      for (Eigen::SparseMatrix<double, Eigen::ColMajor>::InnerIterator it(Oc, z); it; ++it)
-        oz[it.row()] = it.value();
-      SpMat m = T[a] * oz.asDiagonal();
-      m.prune(0.0);
-      m.makeCompressed();
-      TO[a][z] = m;
-      TOt[a][z] = SpMat(m.transpose());
-    }
+    Tt[a] = SpMat(T[a].transpose());
+    Oc[a] = O[a];
+    Oc[a].makeCompressed();
   }
 }
 
 double Model::updateBelief(const Belief& b, int a, int z, Belief* out) const {
-  *out = TOt[a][z] * b;
+  const Eigen::VectorXd y = Tt[a] * b;  // predicted p(s' | b, a)
+  out->setZero(num_states);
+  for (Eigen::SparseMatrix<double, Eigen::ColMajor>::InnerIterator it(Oc[a], z); it; ++it)
+    (*out)[it.row()] = y[it.row()] * it.value();
   const double p = out->sum();
   if (p > 0) *out /= p;
   return p;

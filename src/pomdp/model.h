@@ -22,10 +22,11 @@ struct Model {
   Eigen::MatrixXd R;     // R(s, a): expected immediate reward, E over s' and z
   Belief b0;             // initial belief
 
-  // Derived by finalize(): TO[a][z](s, s') = T(s,a,s') O(a,s',z), and its transpose.
-  std::vector<std::vector<SpMat>> TO;
-  std::vector<std::vector<SpMat>> TOt;
-  // Builds TO/TOt; throws std::invalid_argument if the sizes are inconsistent.
+  // Derived by finalize(): Tt[a] = T[a]^T, Oc[a] = O[a] stored by column (observation), so a
+  // belief update costs nnz(T_a) + nnz(O(:,z)) and memory stays O(nnz) for large |Z|.
+  std::vector<SpMat> Tt;
+  std::vector<Eigen::SparseMatrix<double, Eigen::ColMajor>> Oc;
+  // Builds Tt/Oc; throws std::invalid_argument if the sizes are inconsistent.
   void finalize();
 
   double minReward() const { return R.minCoeff(); }
