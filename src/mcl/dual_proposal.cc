@@ -41,50 +41,60 @@ void DualProposal::generate(const std::vector<Correspondence>& corr, std::mt1993
   const int n = static_cast<int>(corr.size());
   if (n < std::max(params_.min_correspondences, params_.subset_size)) return;
   const double cap = obs_.params().outlier_d2;
-  std::vector<int> inl;
-  // Subset fits that land within 3 cm / 1 deg of an earlier one share its refit (they find
-  // the same inlier set); this keeps k = 100 candidates cheap.
-  std::vector<std::pair<Eigen::Isometry3d, PoseCandidate>> refits;
+  // Subset fits, scored by Eq. 5.5.
   for (int j = 0; j < params_.candidates; ++j) {
     const auto subset = randomSubset(n, params_.subset_size, rng);
-    PoseFit fit = fitPose(corr, &subset, params_.fit);
+    const PoseFit fit = fitPose(corr, &subset, params_.fit);
     if (!fit.ok) continue;
-    bool reused = false;
-    for (const auto& r : refits) {
-      if ((r.first.translation() - fit.pose.translation()).norm() < 0.03 &&
-          Eigen::AngleAxisd(r.first.linear() * fit.pose.linear().transpose()).angle() < 0.0175) {
-        cands_.push_back(r.second);
-        reused = true;
-        break;
-      }
-    }
-    if (reused) continue;
     PoseCandidate c;
     c.pose = fit.pose;
     c.covariance = fit.covariance * params_.spread_scale;
-    const auto W = obs_.informationAt(fit.pose.linear(), corr);
-    ObservationScore s = obs_.score(fit.pose, corr, W);
-    if (params_.refine_min_inliers > 0 && s.inliers >= params_.refine_min_inliers) {
-      inl.clear();
-      for (int i = 0; i < n; ++i) {
-        const Eigen::Vector3d e = fit.pose * corr[i].P_obs - corr[i].P_map;
-        if (e.dot(W[i] * e) < cap) inl.push_back(i);
-      }
-      PoseFitParams rp = params_.fit;
-      rp.max_iterations = params_.refine_iterations;
-      PoseFit refit = fitPose(corr, &inl, rp, fit.pose);
-      if (refit.ok) {
-        c.pose = refit.pose;
-        c.covariance = refit.covariance * params_.spread_scale;
-        s = obs_.score(c.pose, corr, obs_.informationAt(c.pose.linear(), corr));
-      }
-      c.log_likelihood = s.log_likelihood;
-      c.inliers = s.inliers;
-      refits.emplace_back(fit.pose, c);
-    }
+    const ObservationScore s = obs_.score(c.pose, corr);
     c.log_likelihood = s.log_likelihood;
     c.inliers = s.inliers;
     cands_.push_back(c);
+  }
+  // Refit the best `refine_top` (by support) on the correspondences they explain; candidates
+  // within 3 cm / 1 deg of an already refitted one share its refit.
+  if (params_.refine_min_inliers > 0 && !cands_.empty()) {
+    std::vector<size_t> order(cands_.size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(),
+              [&](size_t a, size_t b) { return cands_[a].inliers > cands_[b].inliers; });
+    std::vector<std::pair<Eigen::Isometry3d, PoseCandidate>> refits;
+    std::vector<int> inl;
+    int refined = 0;
+    for (size_t r = 0; r < order.size(); ++r) {
+      PoseCandidate& c = cands_[order[r]];
+      if (c.inliers < params_.refine_min_inliers) break;
+      bool shared = false;
+      for (const auto& done : refits)
+        if ((done.first.translation() - c.pose.translation()).norm() < 0.03 &&
+            Eigen::AngleAxisd(done.first.linear() * c.pose.linear().transpose()).angle() < 0.0175) {
+          c = done.second;
+          shared = true;
+          break;
+        }
+      if (shared || refined >= params_.refine_top) continue;
+      const Eigen::Isometry3d subset_pose = c.pose;
+      inl.clear();
+      for (int i = 0; i < n; ++i)
+        if (obs_.mahalanobis2(c.pose, corr[i]) < cap) inl.push_back(i);
+      PoseFitParams rp = params_.fit;
+      rp.max_iterations = params_.refine_iterations;
+      const PoseFit refit = fitPose(corr, &inl, rp, c.pose);
+      ++refined;
+      if (refit.ok) {
+        const ObservationScore s = obs_.score(refit.pose, corr);
+        if (s.log_likelihood >= c.log_likelihood) {
+          c.pose = refit.pose;
+          c.covariance = refit.covariance * params_.spread_scale;
+          c.log_likelihood = s.log_likelihood;
+          c.inliers = s.inliers;
+        }
+      }
+      refits.emplace_back(subset_pose, c);
+    }
   }
   if (cands_.empty()) return;
   std::vector<double> lw;

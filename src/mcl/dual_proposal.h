@@ -26,6 +26,7 @@ struct DualProposalParams {
   // least this many; 0 disables (then the subset fit's covariance is used for the spread).
   int refine_min_inliers = 6;
   int refine_iterations = 8;  // LM iterations of that refit (it starts close)
+  int refine_top = 10;        // refit only the best-supported this many (others score low)
   double spread_scale = 1.0;  // multiplies the candidate covariance when perturbing draws
   PoseFitParams fit;
 };

@@ -13,17 +13,25 @@
 namespace sigma {
 namespace mcl {
 
+// kd-tree settings for maps: 32 leaves per query (half of DescriptorIndexParams' default; the
+// same matches and accuracy on the office runs, half the time).
+inline DescriptorIndexParams mapIndexParams() {
+  DescriptorIndexParams p;
+  p.checks = 32;
+  return p;
+}
+
 class LandmarkMap {
  public:
   // Loads DIR/landmarks.bin. Throws std::runtime_error naming the directory/file and what is
   // wrong: missing directory, missing or corrupt landmarks.bin, empty map, or a map whose
   // landmarks carry no SIFT descriptors (all-zero keys: nothing to match against).
   static std::shared_ptr<const LandmarkMap> load(const std::string& dir,
-                                                 const DescriptorIndexParams& index = {});
+                                                 const DescriptorIndexParams& index = mapIndexParams());
   // Same checks on landmarks already in memory (`source` names them in errors).
   static std::shared_ptr<const LandmarkMap> fromLandmarks(std::vector<Landmark> landmarks,
                                                           const std::string& source,
-                                                          const DescriptorIndexParams& index = {});
+                                                          const DescriptorIndexParams& index = mapIndexParams());
 
   const std::vector<Landmark>& landmarks() const { return landmarks_; }
   const Landmark& operator[](size_t i) const { return landmarks_[i]; }

@@ -83,11 +83,25 @@ PropagatedBelief::PropagatedBelief(const std::vector<Eigen::Isometry3d>& particl
   log_norm_ = -0.5 * (6 * std::log(2 * M_PI) + logdet) - std::log(double(centers_inv_.size()));
 }
 
+namespace {
+// [roll, pitch, yaw, x, y, z] of a relative pose for small angles without trigonometry:
+// the rotation part is vee((R - R^T) / 2) = sin(angle) * axis (equal to roll/pitch/yaw to
+// first order; kernels are a few degrees wide, so farther poses contribute ~0 either way).
+inline Vector6d smallLog(const Eigen::Isometry3d& ci, const Eigen::Isometry3d& s) {
+  const Eigen::Matrix3d R = ci.linear() * s.linear();
+  Vector6d v;
+  v << 0.5 * (R(2, 1) - R(1, 2)), 0.5 * (R(0, 2) - R(2, 0)), 0.5 * (R(1, 0) - R(0, 1)),
+      (ci.linear() * s.translation() + ci.translation());
+  if (R.trace() < 1.0) v.head<3>() *= 1e3;  // beyond 90 deg: far away
+  return v;
+}
+}  // namespace
+
 double PropagatedBelief::logDensity(const Eigen::Isometry3d& s) const {
   std::vector<double> terms;
   terms.reserve(centers_inv_.size());
   for (const auto& ci : centers_inv_) {
-    const Vector6d v = rpyXyzFromPose(ci * s);
+    const Vector6d v = smallLog(ci, s);
     terms.push_back(-0.5 * v.dot(info_ * v));
   }
   return log_norm_ + logSumExp(terms);
@@ -96,7 +110,7 @@ double PropagatedBelief::logDensity(const Eigen::Isometry3d& s) const {
 double PropagatedBelief::minMahalanobis2(const Eigen::Isometry3d& s) const {
   double best = std::numeric_limits<double>::infinity();
   for (const auto& ci : centers_inv_) {
-    const Vector6d v = rpyXyzFromPose(ci * s);
+    const Vector6d v = smallLog(ci, s);
     best = std::min(best, v.dot(info_ * v));
   }
   return best;

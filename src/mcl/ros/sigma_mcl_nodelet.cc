@@ -25,6 +25,7 @@
 //                   the same stamp by then use wheel odometry) ~dual_candidates (100)
 //             ~ratio (0.8) ~outlier_d2 (12) ~min_trans_sigma (0.004) ~min_rot_sigma (0.004)
 //             ~lost_inlier_ratio (0.5) ~lost_frames (2) ~odom_alpha1..4 (0.2)
+//             ~kd_checks (32: leaves visited per query in the map's kd-trees)
 #include <deque>
 #include <memory>
 #include <mutex>
@@ -72,8 +73,10 @@ class SigmaMclNodelet : public nodelet::Nodelet {
     pnh.param("update_min_a", update_min_a_, 0.0);
     pnh.param("vo_timeout", vo_timeout_, 0.5);
     const mcl::MclParams params = sigma::mclParamsFromRos(pnh);
+    sigma::DescriptorIndexParams index;
+    pnh.param("kd_checks", index.checks, 32);
     try {
-      map_ = mcl::LandmarkMap::load(map_dir);
+      map_ = mcl::LandmarkMap::load(map_dir, index);
     } catch (const std::exception& e) {
       NODELET_FATAL("sigma_mcl: %s", e.what());
       throw;

@@ -3,7 +3,9 @@
 //
 //   rosrun sigma_robot mcl_offline --bag BAG --map DIR --out-traj mcl.tum [--particles 500]
 //       [--init global|x,y,yaw] [--kidnap-at FRAME] [--kidnap-skip N] [--seed N]
-//       [--mixing-ratio 0.8] [--every N] [--max-frames N] [--gt-out gt.tum]
+//       [--mixing-ratio 0.8] [--every N] [--max-frames N] [--gt-out gt.tum] [--kd-checks 32]
+//
+// --kd-checks: leaves visited per query in the map's kd-trees (FLANN; more = closer to exact).
 //
 // --init global (default): the first frame with enough map correspondences seeds the particles
 // from the dual proposal; x,y,yaw: the base_link pose in the map (particles around it).
@@ -32,13 +34,17 @@ namespace {
 const char* kUsage =
     "usage: mcl_offline --bag BAG --map DIR --out-traj mcl.tum [--particles 500]\n"
     "       [--init global|x,y,yaw] [--kidnap-at FRAME] [--kidnap-skip N] [--seed N]\n"
-    "       [--mixing-ratio 0.8] [--every N] [--max-frames N] [--gt-out gt.tum]\n";
+    "       [--mixing-ratio 0.8] [--every N] [--max-frames N] [--gt-out gt.tum]\n"
+    "       [--kd-checks 32]\n";
+constexpr int kDefaultMapChecks = 32;
 }
 
 int main(int argc, char** argv) {
   using namespace sigma;
   std::string bag, map_dir, out, gt_out, init = "global";
   int kidnap_at = -1, kidnap_skip = 60, every = 1, max_frames = 0;
+  DescriptorIndexParams index;
+  index.checks = kDefaultMapChecks;
   mcl::MclParams params;
   try {
     for (int i = 1; i < argc; ++i) {
@@ -57,6 +63,7 @@ int main(int argc, char** argv) {
       else if (a == "--kidnap-at") kidnap_at = std::stoi(value());
       else if (a == "--kidnap-skip") kidnap_skip = std::stoi(value());
       else if (a == "--seed") params.seed = std::stoull(value());
+      else if (a == "--kd-checks") index.checks = std::stoi(value());
       else if (a == "--every") every = std::max(1, std::stoi(value()));
       else if (a == "--max-frames") max_frames = std::stoi(value());
       else if (a == "-h" || a == "--help") { std::fputs(kUsage, stdout); return 0; }
@@ -69,7 +76,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    auto map = mcl::LandmarkMap::load(map_dir);
+    auto map = mcl::LandmarkMap::load(map_dir, index);
     BagStereoReader reader(bag);
     const StereoCamera cam = reader.camera();
     const Eigen::Isometry3d T_base_cam = reader.baseToCamera();
@@ -94,7 +101,7 @@ int main(int argc, char** argv) {
     if (n == 0) throw std::runtime_error(bag + ": no synchronized stereo pairs");
     std::vector<StampedPose> traj, gt_traj;
     std::vector<double> update_ms;
-    double features_ms = 0, vo_ms = 0;
+    double features_ms = 0, vo_ms = 0, corr_ms = 0, dual_ms = 0, filter_ms = 0;
     int frames = 0, initialized_frame = -1, reseeds = 0, vo_failures = 0, kidnap_frame = -1;
     bool have_prev_odom = false;
     Eigen::Isometry3d prev_odom = Eigen::Isometry3d::Identity();
@@ -133,6 +140,9 @@ int main(int argc, char** argv) {
       t0 = std::chrono::steady_clock::now();
       const auto rep = filter.update(frame, u);
       update_ms.push_back(mcl::msSince(t0));
+      corr_ms += rep.ms_correspondences;
+      dual_ms += rep.ms_dual;
+      filter_ms += rep.ms_filter;
       reseeds += rep.reseeded;
       if (rep.initialized_now && initialized_frame < 0) initialized_frame = frames;
       if (filter.initialized()) {
@@ -158,9 +168,12 @@ int main(int argc, char** argv) {
     const double p95 = sorted.empty() ? 0 : sorted[std::min(sorted.size() - 1, size_t(0.95 * sorted.size()))];
     std::printf("{\"frames\":%d,\"ms_per_update_mean\":%.3f,\"ms_per_update_p95\":%.3f,"
                 "\"features_ms\":%.2f,\"vo_ms\":%.2f,\"initialized_frame\":%d,\"reseeds\":%d,"
-                "\"vo_failures\":%d,\"kidnap_frame\":%d,\"particles\":%d}\n",
+                "\"vo_failures\":%d,\"kidnap_frame\":%d,\"particles\":%d,"
+                "\"ms_correspondences\":%.3f,\"ms_dual_proposal\":%.3f,\"ms_filter\":%.3f}\n",
                 frames, mean, p95, features_ms / std::max(1, frames), vo_ms / std::max(1, frames),
-                initialized_frame, reseeds, vo_failures, kidnap_frame, params.particles);
+                initialized_frame, reseeds, vo_failures, kidnap_frame, params.particles,
+                corr_ms / std::max(1, frames), dual_ms / std::max(1, frames),
+                filter_ms / std::max(1, frames));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "\nmcl_offline: %s\n", e.what());
     return 1;
