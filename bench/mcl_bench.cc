@@ -6,6 +6,7 @@
 //   rosrun sigma_robot mcl_bench [frames=60] [seed=1]
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <vector>
@@ -15,6 +16,14 @@
 
 using namespace sigma;
 using namespace sigma::mcl;
+
+// CPU time of this process [ms] (robust to other load on a shared machine; the filter is
+// single-threaded).
+static double cpuMs() {
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
 
 int main(int argc, char** argv) {
   const int frames = argc > 1 ? std::atoi(argv[1]) : 60;
@@ -40,12 +49,14 @@ int main(int argc, char** argv) {
     p.seed = seed;
     SigmaMcl mcl(map, p);
     std::vector<double> ms;
-    double err = 0, ms_corr = 0, ms_dual = 0, ms_filter = 0;
+    double err = 0, ms_corr = 0, ms_dual = 0, ms_filter = 0, cpu = 0;
     for (int k = 0; k < frames; ++k) {
       const auto t0 = std::chrono::steady_clock::now();
+      const double c0 = cpuMs();
       const auto rep = mcl.update(fs[k], us[k]);
       const auto t1 = std::chrono::steady_clock::now();
       if (k > 0) {
+        cpu += (cpuMs() - c0) / (frames - 1);
         ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
         ms_corr += rep.ms_correspondences / (frames - 1);
         ms_dual += rep.ms_dual / (frames - 1);
@@ -59,10 +70,10 @@ int main(int argc, char** argv) {
     for (double v : ms) mean += v / ms.size();
     std::printf("{\"bench\": \"mcl_update\", \"particles\": %d, \"frames\": %zu, "
                 "\"features_per_frame\": %zu, \"map_landmarks\": %zu, \"ms_per_update_mean\": %.3f, "
-                "\"ms_per_update_p95\": %.3f, \"ms_correspondences\": %.3f, \"ms_dual_proposal\": %.3f, "
+                "\"ms_per_update_p95\": %.3f, \"cpu_ms_per_update_mean\": %.3f, \"ms_correspondences\": %.3f, \"ms_dual_proposal\": %.3f, "
                 "\"ms_filter\": %.3f, \"final_position_error_m\": %.4f}\n",
                 n, ms.size(), fs[0].features.size(), lms.size(), mean,
-                sorted[std::min(sorted.size() - 1, size_t(0.95 * sorted.size()))], ms_corr,
+                sorted[std::min(sorted.size() - 1, size_t(0.95 * sorted.size()))], cpu, ms_corr,
                 ms_dual, ms_filter, err);
     std::fflush(stdout);
   }
