@@ -2,7 +2,7 @@
 """Visual odometry acceptance on a simulator loop (issue #3).
 
 Records the 57 m office loop (worlds/paths/office_loop50.csv) with sim_record at 320x240,
-4 Hz, 0.5 m/s, 30 deg/s turns (about 760 stereo frames), runs vo_offline over the bag and
+3 Hz, 0.5 m/s, 30 deg/s turns (570 stereo frames), runs vo_offline over the bag and
 measures the trajectory with evo (`evo_ape tum gt.tum vo.tum -a`, translation and rotation):
   - translation drift: aligned ATE rmse <= 2 % of the distance travelled;
   - rotation drift: aligned rotation-error rmse <= 0.05 deg per metre travelled;
@@ -57,7 +57,7 @@ class TestOdometryLoop(unittest.TestCase):
         cls.bag = os.path.join(t, 'loop.bag')
         run([exe('sim_record'), '--world', 'office',
              '--path', os.path.join(ROOT, 'worlds', 'paths', 'office_loop50.csv'),
-             '--out', cls.bag, '--seed', '4', '--rate', '4', '--speed', '0.5',
+             '--out', cls.bag, '--seed', '4', '--rate', '3', '--speed', '0.5',
              '--turn-rate', '30'])
         cls.vo = os.path.join(t, 'vo.tum')
         cls.gt = os.path.join(t, 'gt.tum')

@@ -33,6 +33,10 @@ double msSince(std::chrono::steady_clock::time_point t0) {
 }
 
 void progress(size_t done, size_t total, int ok) {
+  static int last_percent = -1;
+  const int percent = total ? static_cast<int>(100 * done / total) : 100;
+  if (percent == last_percent && done != total) return;  // redraw once per percent
+  last_percent = percent;
   const int width = 40;
   const int fill = total ? static_cast<int>(width * done / total) : width;
   std::fprintf(stderr, "\rvo_offline [%s%s] %zu/%zu frames, %d ok", std::string(fill, '#').c_str(),
