@@ -74,13 +74,13 @@ Eigen::Isometry3d SimRobot::worldToLeftOptical() const {
   return worldToBase() * baseToCameraLink() * cameraLinkToLeft();
 }
 
-void SimRobot::render(cv::Mat* left, cv::Mat* right, cv::Mat* left_depth) {
+void SimRobot::render(cv::Mat* left, cv::Mat* right, cv::Mat* left_depth, cv::Mat* left_color) {
   RenderOptions o = renderer_->options();
   if (p_.exposure > 0) {
     o.blur_px = render_opt_.blur_px + std::abs(base_.angularVelocity()) * cam_.fx * p_.exposure;
     renderer_->setOptions(o);
   }
-  renderer_->render(worldToLeftOptical(), t_, left, right, left_depth);
+  renderer_->render(worldToLeftOptical(), t_, left, right, left_depth, left_color);
 }
 
 }  // namespace sim

@@ -60,7 +60,9 @@ class SimRobot {
   Eigen::Isometry3d worldToLeftOptical() const;
 
   // Renders the stereo pair (and optionally the true left depth) at the current pose/time.
-  void render(cv::Mat* left, cv::Mat* right, cv::Mat* left_depth = nullptr);
+  // left_color: CV_8UC3 BGR left view (skin in colour), see StereoRenderer::render.
+  void render(cv::Mat* left, cv::Mat* right, cv::Mat* left_depth = nullptr,
+              cv::Mat* left_color = nullptr);
 
  private:
   const World& world_;

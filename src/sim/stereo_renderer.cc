@@ -84,14 +84,15 @@ struct StereoRenderer::Impl {
       : world(w), cam(c), opt(o) {}
 
   void rasterize(const Quad& q, const Eigen::Isometry3d& T_cam_world, float* img,
-                 float* zbuf) const;
+                 float* zbuf, float* skinbuf) const;
   void view(const Eigen::Isometry3d& T_world_cam, double t, cv::Mat* intensity,
-            cv::Mat* depth);
+            cv::Mat* depth, cv::Mat* skin = nullptr);
+  // gain, blur, noise, 8 bits; `f` is CV_32FC1 or CV_32FC3.
   void finish(const cv::Mat& intensity, uint64_t noise_seed, cv::Mat* out) const;
 };
 
 void StereoRenderer::Impl::rasterize(const Quad& q, const Eigen::Isometry3d& T_cam_world,
-                                     float* img, float* zbuf) const {
+                                     float* img, float* zbuf, float* skinbuf) const {
   const Eigen::Vector3d o = T_cam_world * q.origin;
   const Eigen::Vector3d u = T_cam_world.linear() * q.u;
   const Eigen::Vector3d v = T_cam_world.linear() * q.v;
@@ -142,6 +143,7 @@ void StereoRenderer::Impl::rasterize(const Quad& q, const Eigen::Isometry3d& T_c
   const double fx2 = cam.fx * cam.fx;
   const float shade = static_cast<float>(q.shade);
   const float flat = static_cast<float>(128.0 * q.shade);
+  const bool has_skin = skinbuf && tex && !tex->skin.empty();
 
   for (int j = j0; j <= j1; ++j) {
     double xl = 1e300, xr = -1e300;
@@ -170,12 +172,14 @@ void StereoRenderer::Impl::rasterize(const Quad& q, const Eigen::Isometry3d& T_c
     const double bd_c = dv.y() * yj + dv.z() - dv.x() * cam.cx * ifx, bd_i = dv.x() * ifx;
     float* irow = img + static_cast<size_t>(j) * W;
     float* zrow = zbuf + static_cast<size_t>(j) * W;
+    float* srow = skinbuf ? skinbuf + static_cast<size_t>(j) * W : nullptr;
     for (int i = i0; i <= i1; ++i) {
       const double denom = nd_c + nd_i * i;
       if (denom == 0) continue;
       const double z = no / denom;
       if (!(z >= near) || z >= zrow[i]) continue;
       zrow[i] = static_cast<float>(z);
+      if (srow) srow[i] = 0.f;
       if (!tex) {
         irow[i] = flat;
         continue;
@@ -193,13 +197,24 @@ void StereoRenderer::Impl::rasterize(const Quad& q, const Eigen::Isometry3d& T_c
       const Texture::Level& L = tex->levels[level];
       irow[i] = shade * sampleBilinear(L, a * q.repeat_u * L.width,
                                        (1.0 - b) * q.repeat_v * L.height, wrap);
+      if (has_skin) {
+        const Texture::Level& S = tex->skin[level];
+        srow[i] = sampleBilinear(S, a * q.repeat_u * S.width, (1.0 - b) * q.repeat_v * S.height,
+                                 wrap) * (1.f / 255.f);
+      }
     }
   }
 }
 
 void StereoRenderer::Impl::view(const Eigen::Isometry3d& T_world_cam, double t,
-                                cv::Mat* intensity, cv::Mat* depth) {
+                                cv::Mat* intensity, cv::Mat* depth, cv::Mat* skin) {
   intensity->create(cam.height, cam.width, CV_32FC1);
+  float* skinbuf = nullptr;
+  if (skin) {
+    skin->create(cam.height, cam.width, CV_32FC1);
+    skin->setTo(cv::Scalar(0));
+    skinbuf = skin->ptr<float>();
+  }
   depth->create(cam.height, cam.width, CV_32FC1);
   intensity->setTo(cv::Scalar(opt.background));
   depth->setTo(cv::Scalar(std::numeric_limits<float>::infinity()));
@@ -225,7 +240,7 @@ void StereoRenderer::Impl::view(const Eigen::Isometry3d& T_world_cam, double t,
             [](const std::pair<double, const Quad*>& x, const std::pair<double, const Quad*>& y) {
               return x.first < y.first;
             });
-  for (const auto& e : order) rasterize(*e.second, T_cam_world, img, zbuf);
+  for (const auto& e : order) rasterize(*e.second, T_cam_world, img, zbuf, skinbuf);
   const size_t n = static_cast<size_t>(cam.width) * cam.height;
   for (size_t k = 0; k < n; ++k)
     if (std::isinf(zbuf[k])) zbuf[k] = 0.f;
@@ -235,19 +250,19 @@ void StereoRenderer::Impl::finish(const cv::Mat& intensity, uint64_t noise_seed,
                                   cv::Mat* out) const {
   cv::Mat f = intensity;
   if (opt.gain != 1.0) f = f * opt.gain;
-  if (opt.blur_px >= 1.5) {
+  if (opt.blur_px >= 1.5) {  // (works on 1 or 3 channels)
     const int k = static_cast<int>(std::lround(opt.blur_px));
     cv::Mat b;
     cv::blur(f, b, cv::Size(k, 1), cv::Point(-1, -1), cv::BORDER_REPLICATE);
     f = b;
   }
   if (opt.pixel_noise_sigma > 0) {
-    cv::Mat noise(f.size(), CV_32FC1);
+    cv::Mat noise(f.size(), f.type());
     cv::RNG rng(noise_seed);
     rng.fill(noise, cv::RNG::NORMAL, 0.0, opt.pixel_noise_sigma);
     f = f + noise;
   }
-  f.convertTo(*out, CV_8UC1);  // rounds and saturates
+  f.convertTo(*out, f.channels() == 3 ? CV_8UC3 : CV_8UC1);  // rounds and saturates
 }
 
 StereoRenderer::StereoRenderer(const World& world, const StereoCamera& cam,
@@ -272,15 +287,30 @@ void StereoRenderer::renderView(const Eigen::Isometry3d& T_world_cam, double t,
 }
 
 void StereoRenderer::render(const Eigen::Isometry3d& T_world_cam, double t, cv::Mat* left,
-                            cv::Mat* right, cv::Mat* left_depth) {
+                            cv::Mat* right, cv::Mat* left_depth, cv::Mat* left_color) {
   uint64_t tbits;
   std::memcpy(&tbits, &t, sizeof(t));
   const uint64_t base = splitmix(splitmix(impl_->opt.seed) ^ tbits);
-  if (left || left_depth) {
-    cv::Mat i, d;
-    impl_->view(T_world_cam, t, &i, &d);
+  if (left || left_depth || left_color) {
+    cv::Mat i, d, skin;
+    impl_->view(T_world_cam, t, &i, &d, left_color ? &skin : nullptr);
     if (left) impl_->finish(i, splitmix(base ^ 1), left);
     if (left_depth) *left_depth = d;
+    if (left_color) {
+      // Grey everywhere except skin: HSV hue 11 deg, saturation 0.5, value = the grey level,
+      // i.e. (R, G, B) = I * (1, 0.5 + 0.5 * 11/60, 0.5).
+      cv::Mat bgr(i.size(), CV_32FC3);
+      for (int y = 0; y < i.rows; ++y) {
+        const float* ip = i.ptr<float>(y);
+        const float* sp = skin.ptr<float>(y);
+        cv::Vec3f* op = bgr.ptr<cv::Vec3f>(y);
+        for (int x = 0; x < i.cols; ++x) {
+          const float m = sp[x];
+          op[x] = cv::Vec3f(ip[x] * (1.f - 0.5f * m), ip[x] * (1.f - 0.40833f * m), ip[x]);
+        }
+      }
+      impl_->finish(bgr, splitmix(base ^ 3), left_color);
+    }
   }
   if (right) {
     Eigen::Isometry3d T_world_right = T_world_cam * Eigen::Translation3d(impl_->cam.baseline, 0, 0);

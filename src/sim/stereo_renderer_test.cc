@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "common/pose.h"
 
@@ -227,6 +228,38 @@ TEST(StereoRenderer, NoiseIsSeededAndHasTheRequestedSigma) {
   cv::Mat dark;
   r.render(lookAlongX(1.0), 1.0, &dark, nullptr);
   EXPECT_NEAR(cv::mean(dark(cv::Rect(100, 20, 120, 60)))[0], 0.5 * mean[0], 1.0);
+}
+
+TEST(StereoRenderer, ColourViewShowsSkinColouredFaces) {
+  const std::string yaml = writeFile("person.yaml",
+      "floor: {min: [-10, -10], max: [10, 10]}\n"
+      "people: [{at: [2.0, 0], yaw: 180, height: 1.1}]\n");  // face at camera height (~1 m)
+  const World w = loadWorld(yaml);
+  const StereoCamera cam = StereoCamera::fromFov(320, 240, 66 * M_PI / 180, 0.12);
+  RenderOptions opt;
+  opt.pixel_noise_sigma = 0;
+  StereoRenderer r(w, cam, opt);
+  cv::Mat mono, color;
+  r.render(lookAlongX(1.0), 0, &mono, nullptr, nullptr, &color);
+  ASSERT_EQ(color.type(), CV_8UC3);
+  cv::Mat hsv;
+  cv::cvtColor(color, hsv, cv::COLOR_BGR2HSV_FULL);  // H in [0, 255] for [0, 360)
+  // The face (head front at x = 1.9 m, z from 0.84 to 1.1 m) projects around the centre
+  // column, rows from fy * (1 - z) / 1.9 + cy.
+  int skin = 0;
+  for (int y = 100; y < 140; ++y)
+    for (int x = 150; x < 170; ++x) {
+      const cv::Vec3b p = hsv.at<cv::Vec3b>(y, x);
+      if (p[1] > 60) {  // any skin (the ellipse's rim blends with the hair)
+        EXPECT_NEAR(p[0] * 360.0 / 256, 11, 3);
+        EXPECT_EQ(color.at<cv::Vec3b>(y, x)[2], mono.at<unsigned char>(y, x));  // R = grey
+        skin += std::abs(p[1] / 255.0 - 0.5) < 0.03;  // inside the ellipse: saturation 0.5
+      }
+    }
+  EXPECT_GT(skin, 100);
+  // The body below and the floor stay grey.
+  for (const cv::Point p : {cv::Point(160, 200), cv::Point(20, 230)})
+    EXPECT_LT(hsv.at<cv::Vec3b>(p)[1], 10) << p;
 }
 
 }  // namespace

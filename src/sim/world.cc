@@ -111,16 +111,21 @@ struct Loader {
     return addTexture(k.str(), img);
   }
 
-  int addTexture(const std::string& name, const cv::Mat& img) {
+  int addTexture(const std::string& name, const cv::Mat& img, const cv::Mat& skin = cv::Mat()) {
     Texture t;
     t.name = name;
-    t.levels.resize(1);
-    t.levels[0].width = img.cols;
-    t.levels[0].height = img.rows;
-    t.levels[0].pixels.resize(img.total());
-    for (int y = 0; y < img.rows; ++y)
-      std::copy(img.ptr<unsigned char>(y), img.ptr<unsigned char>(y) + img.cols,
-                t.levels[0].pixels.begin() + static_cast<size_t>(y) * img.cols);
+    auto level0 = [](const cv::Mat& m, std::vector<Texture::Level>* pyr) {
+      pyr->resize(1);
+      Texture::Level& L = (*pyr)[0];
+      L.width = m.cols;
+      L.height = m.rows;
+      L.pixels.resize(m.total());
+      for (int y = 0; y < m.rows; ++y)
+        std::copy(m.ptr<unsigned char>(y), m.ptr<unsigned char>(y) + m.cols,
+                  L.pixels.begin() + static_cast<size_t>(y) * m.cols);
+    };
+    level0(img, &t.levels);
+    if (!skin.empty()) level0(skin, &t.skin);
     t.buildMips();
     world->textures.push_back(std::move(t));
     const int id = static_cast<int>(world->textures.size()) - 1;
@@ -173,9 +178,12 @@ void boxQuads(const Eigen::Vector2d& c, double hx, double hy, double yaw, double
   }
 }
 
-// Procedural face texture: dark hair, a skin-toned ellipse, eyes and a mouth.
-cv::Mat faceImage() {
+// Procedural face texture: dark hair, a skin-toned ellipse, eyes and a mouth; `skin` gets the
+// mask of the skin-coloured ellipse.
+cv::Mat faceImage(cv::Mat* skin) {
   cv::Mat img(64, 64, CV_8UC1, cv::Scalar(45));
+  *skin = cv::Mat(64, 64, CV_8UC1, cv::Scalar(0));
+  cv::ellipse(*skin, {32, 36}, {22, 27}, 0, 0, 360, cv::Scalar(255), cv::FILLED, cv::LINE_AA);
   cv::ellipse(img, {32, 36}, {22, 27}, 0, 0, 360, cv::Scalar(185), cv::FILLED, cv::LINE_AA);
   cv::circle(img, {23, 30}, 4, cv::Scalar(40), cv::FILLED, cv::LINE_AA);
   cv::circle(img, {41, 30}, 4, cv::Scalar(40), cv::FILLED, cv::LINE_AA);
@@ -188,8 +196,12 @@ Eigen::Vector2d vec2(const std::vector<double>& v) { return {v[0], v[1]}; }
 
 }  // namespace
 
-void Texture::buildMips() {
+namespace {
+void buildPyramid(std::vector<Texture::Level>* pyr) {
+  std::vector<Texture::Level>& levels = *pyr;
+  if (levels.empty()) return;
   levels.resize(1);
+  using Level = Texture::Level;
   while (levels.back().width > 1 && levels.back().height > 1) {
     const Level& a = levels.back();
     Level b;
@@ -204,6 +216,12 @@ void Texture::buildMips() {
       }
     levels.push_back(std::move(b));
   }
+}
+}  // namespace
+
+void Texture::buildMips() {
+  buildPyramid(&levels);
+  buildPyramid(&skin);
 }
 
 void Person::poseAt(double t, Eigen::Vector2d* xy, double* yaw_out) const {
@@ -438,7 +456,11 @@ World loadWorld(const std::string& yaml_path) {
     int face = -1;
     for (const YAML::Node& n : people ? people : YAML::Node(YAML::NodeType::Sequence)) {
       if (!n.IsMap()) fail(yaml_path, n, "each person must be a map");
-      if (face < 0) face = L.addTexture("generated:face", faceImage());
+      if (face < 0) {
+        cv::Mat skin;
+        const cv::Mat img = faceImage(&skin);
+        face = L.addTexture("generated:face", img, skin);
+      }
       Person p;
       p.position = vec2(L.vec(n, "at", 2, !n["path"], {0, 0}));
       p.yaw = L.num(n, "yaw", 0) * kDeg;

@@ -23,9 +23,13 @@ struct Texture {
     std::vector<unsigned char> pixels;  // row-major, width * height
   };
   std::vector<Level> levels;
+  // Optional skin mask (same pyramid sizes; 255 = skin): rendered in skin colour (HSV hue
+  // 11 deg, saturation 0.5, value = the grey level) in the colour image, grey elsewhere.
+  std::vector<Level> skin;
   int width() const { return levels.empty() ? 0 : levels[0].width; }
   int height() const { return levels.empty() ? 0 : levels[0].height; }
-  // Builds the mip pyramid from levels[0] (box filter, down to 1 pixel on the short side).
+  // Builds the mip pyramids from levels[0] and skin[0] (box filter, down to 1 pixel on the
+  // short side).
   void buildMips();
 };
 

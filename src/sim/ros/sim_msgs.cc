@@ -14,8 +14,9 @@ sensor_msgs::Image imageMsg(const cv::Mat& img, const ros::Time& stamp, const st
   m.header.frame_id = frame;
   m.height = img.rows;
   m.width = img.cols;
-  const bool f32 = img.type() == CV_32FC1;
-  m.encoding = f32 ? sensor_msgs::image_encodings::TYPE_32FC1 : sensor_msgs::image_encodings::MONO8;
+  m.encoding = img.type() == CV_32FC1 ? sensor_msgs::image_encodings::TYPE_32FC1
+               : img.type() == CV_8UC3 ? sensor_msgs::image_encodings::BGR8
+                                       : sensor_msgs::image_encodings::MONO8;
   m.is_bigendian = 0;
   m.step = img.cols * img.elemSize();
   m.data.resize(static_cast<size_t>(m.step) * img.rows);

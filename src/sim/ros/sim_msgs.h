@@ -19,7 +19,7 @@ struct SimFrames {
               left = "camera_left_optical_frame", right = "camera_right_optical_frame";
 };
 
-// mono8 (CV_8UC1) or 32FC1 (CV_32FC1) image message.
+// mono8 (CV_8UC1), bgr8 (CV_8UC3) or 32FC1 (CV_32FC1) image message.
 sensor_msgs::Image imageMsg(const cv::Mat& img, const ros::Time& stamp, const std::string& frame);
 // Rectified camera_info; the right one has P[3] = -fx * baseline.
 sensor_msgs::CameraInfo cameraInfoMsg(const StereoCamera& cam, bool right, const ros::Time& stamp,

@@ -7,6 +7,8 @@
 //   stereo/left/image_raw, stereo/right/image_raw  sensor_msgs/Image mono8, equal stamps
 //   stereo/left/camera_info, stereo/right/camera_info  (image_transport camera publishers)
 //   stereo/left/depth       sensor_msgs/Image 32FC1 true depth [m] (only if ~publish_depth)
+//   stereo/left/image_color sensor_msgs/Image bgr8 left view, skin-coloured faces (only if
+//                           ~publish_color)
 //   odom                    nav_msgs/Odometry, odom -> base_link (noisy wheel odometry)
 //   ground_truth/odom       nav_msgs/Odometry, world -> base_link (true pose)
 //   head/tilt_state         std_msgs/Float64, current tilt [rad]
@@ -35,7 +37,7 @@
 //   ~tilt 0.0              initial tilt [rad] (positive looks down)
 //   ~camera_x 0.1 ~camera_z 1.0  camera_link position on the base [m]
 //   ~robot_radius 0.25     collision disc [m]    ~collisions true
-//   ~publish_depth false   ~publish_clock false  ~realtime_factor 1.0
+//   ~publish_depth false   ~publish_color false  ~publish_clock false  ~realtime_factor 1.0
 #include <atomic>
 #include <cmath>
 #include <memory>
@@ -77,6 +79,7 @@ class SimNodelet : public nodelet::Nodelet {
   sigma::sim::SimFrames frames_;
   std::unique_ptr<image_transport::ImageTransport> it_;
   image_transport::CameraPublisher left_pub_, right_pub_;
+  image_transport::Publisher color_pub_;
   ros::Publisher depth_pub_, odom_pub_, gt_pub_, tilt_pub_, clock_pub_;
   ros::Subscriber cmd_sub_, tilt_sub_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf_;
@@ -88,7 +91,7 @@ class SimNodelet : public nodelet::Nodelet {
   bool have_tilt_cmd_ = false;
 
   double rate_ = 15, odom_rate_ = 50, physics_rate_ = 100, cmd_timeout_ = 0.5, rtf_ = 1.0;
-  bool publish_depth_ = false, publish_clock_ = false;
+  bool publish_depth_ = false, publish_color_ = false, publish_clock_ = false;
   ros::Time stamp0_;
   std::atomic<bool> running_{false};
   std::thread thread_;
@@ -107,6 +110,7 @@ void SimNodelet::onInit() {
   pnh.param("cmd_timeout", cmd_timeout_, 0.5);
   pnh.param("realtime_factor", rtf_, 1.0);
   pnh.param("publish_depth", publish_depth_, false);
+  pnh.param("publish_color", publish_color_, false);
   pnh.param("publish_clock", publish_clock_, false);
   double hfov_deg, baseline;
   pnh.param("hfov_deg", hfov_deg, 66.0);
@@ -165,6 +169,7 @@ void SimNodelet::onInit() {
   it_.reset(new image_transport::ImageTransport(nh));
   left_pub_ = it_->advertiseCamera("stereo/left/image_raw", 2);
   right_pub_ = it_->advertiseCamera("stereo/right/image_raw", 2);
+  if (publish_color_) color_pub_ = it_->advertise("stereo/left/image_color", 2);
   if (publish_depth_) depth_pub_ = nh.advertise<sensor_msgs::Image>("stereo/left/depth", 2);
   odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 20);
   gt_pub_ = nh.advertise<nav_msgs::Odometry>("ground_truth/odom", 20);
@@ -220,14 +225,16 @@ void SimNodelet::publishOdom(const ros::Time& stamp) {
 void SimNodelet::publishFrame(const ros::Time& stamp) {
   using namespace sigma::sim;
   const bool want_depth = publish_depth_ && depth_pub_.getNumSubscribers() > 0;
-  cv::Mat l, r, d;
-  robot_->render(&l, &r, want_depth ? &d : nullptr);
+  const bool want_color = publish_color_ && color_pub_.getNumSubscribers() > 0;
+  cv::Mat l, r, d, c;
+  robot_->render(&l, &r, want_depth ? &d : nullptr, want_color ? &c : nullptr);
   const sigma::StereoCamera& cam = robot_->camera();
   left_pub_.publish(imageMsg(l, stamp, frames_.left),
                     cameraInfoMsg(cam, false, stamp, frames_.left));
   right_pub_.publish(imageMsg(r, stamp, frames_.right),
                      cameraInfoMsg(cam, true, stamp, frames_.right));
   if (want_depth) depth_pub_.publish(imageMsg(d, stamp, frames_.left));
+  if (want_color) color_pub_.publish(imageMsg(c, stamp, frames_.left));
 }
 
 void SimNodelet::loop() {

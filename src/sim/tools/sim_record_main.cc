@@ -40,6 +40,8 @@ const char* kUsage =
     "  --odom-noise L,A,D  odometry noise: m/sqrt(m), rad/sqrt(rad), rad/sqrt(m) [0.02,0.02,0.01]\n"
     "  --odom-rate HZ      odom/tf rate, >= 50 recommended [50]\n"
     "  --depth             also write the true left depth (/stereo/left/depth, 32FC1, metres)\n"
+    "  --color             also write the left view in colour (/stereo/left/image_color, bgr8;\n"
+    "                      grey surfaces, skin-coloured faces)\n"
     "  --compress lz4|bz2  bag compression [none]\n"
     "  --start-time S      stamp of the first message [1.0]\n"
     "  --max-time S        give up after this much simulated time [3600]\n"
@@ -78,7 +80,7 @@ int main(int argc, char** argv) {
   int width = 320, height = 240;
   double rate = 15, hfov = 66, baseline = 0.12, tilt = 0, start_time = 1.0, max_time = 3600;
   double odom_rate = 50;
-  bool depth = false;
+  bool depth = false, color = false;
   WaypointDriverParams drive;
   SimRobotParams rp;
   RenderOptions ro;
@@ -115,6 +117,7 @@ int main(int argc, char** argv) {
                       &rp.base.odom_noise_drift) != 3)
         usage("--odom-noise expects L,A,D, got '" + s + "'");
     } else if (a == "--depth") depth = true;
+    else if (a == "--color") color = true;
     else if (a == "--compress") compress = val();
     else if (a == "--start-time") start_time = toNum(a, val());
     else if (a == "--max-time") max_time = toNum(a, val());
@@ -185,13 +188,14 @@ int main(int argc, char** argv) {
         bag.write("/tf", stamp, tf);
       }
       if (step % substeps == 0) {
-        cv::Mat l, r, dpt;
-        robot.render(&l, &r, depth ? &dpt : nullptr);
+        cv::Mat l, r, dpt, col;
+        robot.render(&l, &r, depth ? &dpt : nullptr, color ? &col : nullptr);
         bag.write("/stereo/left/image_raw", stamp, imageMsg(l, stamp, F.left));
         bag.write("/stereo/right/image_raw", stamp, imageMsg(r, stamp, F.right));
         bag.write("/stereo/left/camera_info", stamp, cameraInfoMsg(cam, false, stamp, F.left));
         bag.write("/stereo/right/camera_info", stamp, cameraInfoMsg(cam, true, stamp, F.right));
         if (depth) bag.write("/stereo/left/depth", stamp, imageMsg(dpt, stamp, F.left));
+        if (color) bag.write("/stereo/left/image_color", stamp, imageMsg(col, stamp, F.left));
         gt.push_back({stamp.toSec(), robot.worldToLeftOptical()});
         ++frames;
         if (done && settle >= 0.5) break;
