@@ -65,7 +65,13 @@ class TestCameraCapture(unittest.TestCase):
         cls.ns = rospy.get_param('~ns')
 
     def test_folder_sequence(self):
-        rec = Recorder(self.ns)
+        self.check_sequence(self.ns)
+
+    def test_folder_sequence_as_fast_as_possible(self):
+        self.check_sequence('/cam_fast')
+
+    def check_sequence(self, ns):
+        rec = Recorder(ns)
         deadline = time.time() + 30
         while rec.count() < 5 and time.time() < deadline and not rospy.is_shutdown():
             time.sleep(0.05)
@@ -75,7 +81,7 @@ class TestCameraCapture(unittest.TestCase):
         times = [float(l) for l in open(os.path.join(seq, 'times.txt')) if l.strip()]
         bridge = CvBridge()
         counts = {t: len(v) for t, v in rec.msgs.items()}
-        print('counts per topic:', counts)
+        print(ns, 'counts per topic:', counts)
         for t in TOPICS:
             self.assertEqual(len(rec.msgs[t]), 5, '%s: %d messages' % (t, len(rec.msgs[t])))
         for k in range(5):

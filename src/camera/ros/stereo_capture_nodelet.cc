@@ -20,7 +20,7 @@
 //   ~left_camera_name ("left"), ~right_camera_name ("right")  camera_info_manager names
 //   ~left_frame_id ("camera_left_optical_frame"), ~right_frame_id ("camera_right_optical_frame")
 //   ~rate (15.0)            publish rate [Hz]; <= 0: folders as fast as possible while anyone
-//                           subscribes, devices at every frame the device delivers (with a
+//                           subscribes (publisher queues of 100 pairs), devices at every frame the device delivers (with a
 //                           device, a rate below the device's drops frames)
 //   ~loop (false)           restart the folder sequence at its end
 //   ~file_stamps (false)    stamp with the folder's times (times.txt / EuRoC) instead of now
@@ -263,10 +263,13 @@ void StereoCaptureNodelet::setup() {
 
   ros::NodeHandle& nh = getNodeHandle();
   it_.reset(new image_transport::ImageTransport(nh));
-  left_pub_ = it_->advertise("stereo/left/image_raw", 2);
-  right_pub_ = it_->advertise("stereo/right/image_raw", 2);
-  left_info_pub_ = nh.advertise<sensor_msgs::CameraInfo>("stereo/left/camera_info", 2);
-  right_info_pub_ = nh.advertise<sensor_msgs::CameraInfo>("stereo/right/camera_info", 2);
+  // Fixed rates: a short queue (live data, drop stale frames). As fast as possible: bursts of
+  // up to 100 pairs are queued per subscriber instead of being dropped.
+  const int queue = (sequence_ && rate_ <= 0) ? 100 : 2;
+  left_pub_ = it_->advertise("stereo/left/image_raw", queue);
+  right_pub_ = it_->advertise("stereo/right/image_raw", queue);
+  left_info_pub_ = nh.advertise<sensor_msgs::CameraInfo>("stereo/left/camera_info", queue);
+  right_info_pub_ = nh.advertise<sensor_msgs::CameraInfo>("stereo/right/camera_info", queue);
 }
 
 void StereoCaptureNodelet::publish(const cv::Mat& left, const cv::Mat& right,
