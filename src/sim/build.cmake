@@ -37,3 +37,4 @@ install(TARGETS sigma_sim sigma_sim_ros sim_node sim_record sim_export_grid sim_
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+sigma_gtest(sim_robot_test src/sim/sim_robot_test.cc LIBS sigma_sim)

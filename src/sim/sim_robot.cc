@@ -80,6 +80,11 @@ void SimRobot::render(cv::Mat* left, cv::Mat* right, cv::Mat* left_depth, cv::Ma
     o.blur_px = render_opt_.blur_px + std::abs(base_.angularVelocity()) * cam_.fx * p_.exposure;
     renderer_->setOptions(o);
   }
+  if (p_.illumination_amplitude != 0 && p_.illumination_period > 0) {
+    o.gain = render_opt_.gain *
+             (1 + p_.illumination_amplitude * std::sin(2 * M_PI * t_ / p_.illumination_period));
+    renderer_->setOptions(o);
+  }
   renderer_->render(worldToLeftOptical(), t_, left, right, left_depth, left_color);
 }
 

@@ -29,6 +29,9 @@ struct SimRobotParams {
   double robot_radius = 0.25;   // collision disc [m]
   bool collisions = true;       // stop at walls/boxes instead of driving through them
   double exposure = 0.0;        // [s]; > 0 adds motion blur of |yaw rate| * fx * exposure px
+  // Illumination changes: gain(t) = gain * (1 + amplitude * sin(2 pi t / period)).
+  double illumination_amplitude = 0.0;
+  double illumination_period = 20.0;  // [s]
 };
 
 class SimRobot {

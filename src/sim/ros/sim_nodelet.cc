@@ -27,6 +27,7 @@
 //   ~pixel_noise 2.0       pixel noise std [grey levels]
 //   ~exposure 0.0          motion blur exposure [s] (blur = |yaw rate| * fx * exposure px)
 //   ~gain 1.0              illumination gain
+//   ~illumination_amplitude 0.0 ~illumination_period 20.0  gain * (1 + A sin(2 pi t / P))
 //   ~odom_noise_lin 0.02   [m/sqrt(m)]    ~odom_noise_ang 0.02 [rad/sqrt(rad)]
 //   ~odom_noise_drift 0.01 [rad/sqrt(m)]
 //   ~physics_rate 100.0    minimum integration rate [Hz] (rounded up to a multiple of ~rate)
@@ -122,6 +123,8 @@ void SimNodelet::onInit() {
   pnh.param("pixel_noise", ro.pixel_noise_sigma, 2.0);
   pnh.param("gain", ro.gain, 1.0);
   pnh.param("exposure", rp.exposure, 0.0);
+  pnh.param("illumination_amplitude", rp.illumination_amplitude, 0.0);
+  pnh.param("illumination_period", rp.illumination_period, 20.0);
   pnh.param("odom_noise_lin", rp.base.odom_noise_lin, 0.02);
   pnh.param("odom_noise_ang", rp.base.odom_noise_ang, 0.02);
   pnh.param("odom_noise_drift", rp.base.odom_noise_drift, 0.01);

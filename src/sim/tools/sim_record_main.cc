@@ -37,6 +37,7 @@ const char* kUsage =
     "  --noise SIGMA       pixel noise std in grey levels [2]\n"
     "  --exposure S        motion blur: |yaw rate| * fx * exposure px [0 = off]\n"
     "  --gain G            illumination gain [1]\n"
+    "  --illumination A,P  gain changes: gain * (1 + A sin(2 pi t / P)) [0,20 = off]\n"
     "  --odom-noise L,A,D  odometry noise: m/sqrt(m), rad/sqrt(rad), rad/sqrt(m) [0.02,0.02,0.01]\n"
     "  --odom-rate HZ      odom/tf rate, >= 50 recommended [50]\n"
     "  --depth             also write the true left depth (/stereo/left/depth, 32FC1, metres)\n"
@@ -110,6 +111,12 @@ int main(int argc, char** argv) {
     else if (a == "--noise") ro.pixel_noise_sigma = toNum(a, val());
     else if (a == "--exposure") rp.exposure = toNum(a, val());
     else if (a == "--gain") ro.gain = toNum(a, val());
+    else if (a == "--illumination") {
+      const std::string s = val();
+      if (std::sscanf(s.c_str(), "%lf,%lf", &rp.illumination_amplitude,
+                      &rp.illumination_period) != 2 || rp.illumination_period <= 0)
+        usage("--illumination expects A,P with P > 0, got '" + s + "'");
+    }
     else if (a == "--odom-rate") odom_rate = toNum(a, val());
     else if (a == "--odom-noise") {
       const std::string s = val();

@@ -1,0 +1,92 @@
+// SimRobot: frame chain with the tilt joint, collisions, illumination changes, motion blur.
+#include "sim/sim_robot.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
+
+namespace sigma {
+namespace sim {
+namespace {
+
+const World& office() {
+  static const World w = loadWorld(std::string(SIGMA_SOURCE_DIR) + "/worlds/office.yaml");
+  return w;
+}
+
+TEST(SimRobot, FrameChainWithTilt) {
+  const StereoCamera cam = StereoCamera::fromFov(320, 240, 66 * M_PI / 180, 0.12);
+  SimRobot r(office(), cam, Eigen::Vector3d(8, 5, M_PI / 2));
+  Eigen::Isometry3d T = r.worldToLeftOptical();
+  // Facing +y: camera 0.1 m ahead (+y), left camera 0.06 m to the left (-x), 1 m up.
+  EXPECT_NEAR((T.translation() - Eigen::Vector3d(7.94, 5.1, 1.0)).norm(), 0, 1e-12);
+  EXPECT_NEAR((T.linear().col(2) - Eigen::Vector3d(0, 1, 0)).norm(), 0, 1e-12);  // optical z
+  EXPECT_NEAR((T.linear().col(1) - Eigen::Vector3d(0, 0, -1)).norm(), 0, 1e-12);  // optical y
+  const Eigen::Isometry3d R = r.worldToBase() * r.baseToCameraLink() * r.cameraLinkToRight();
+  EXPECT_NEAR((T.inverse() * R).translation().x(), 0.12, 1e-12);  // right at +baseline
+  // The tilt joint moves at 1 rad/s toward the command; positive tilt looks down.
+  r.setTiltCommand(0.3);
+  r.step(0.1);
+  EXPECT_NEAR(r.tilt(), 0.1, 1e-12);
+  for (int k = 0; k < 30; ++k) r.step(0.01);
+  EXPECT_NEAR(r.tilt(), 0.3, 1e-12);
+  T = r.worldToLeftOptical();
+  EXPECT_NEAR(T.linear().col(2).z(), -std::sin(0.3), 1e-12);
+  EXPECT_NEAR(T.translation().z(), 1.0, 1e-12);  // the tilt axis passes through camera_link
+  r.setTiltCommand(5.0);  // clamped to the joint limit
+  for (int k = 0; k < 300; ++k) r.step(0.01);
+  EXPECT_NEAR(r.tilt(), r.params().tilt_max, 1e-12);
+}
+
+TEST(SimRobot, StopsAtWalls) {
+  const StereoCamera cam = StereoCamera::fromFov(64, 48, 1.15, 0.12);
+  SimRobot r(office(), cam, Eigen::Vector3d(4, 8.5, M_PI / 2 - 0.3));  // toward wall y = 10
+  bool bumped = false;
+  r.setCommand(0.5, 0);
+  for (int k = 0; k < 1000; ++k) {
+    r.step(0.01);
+    bumped |= r.bumped();
+  }
+  EXPECT_TRUE(bumped);
+  // Stopped with the 0.25 m disc against the wall face at y = 10 - 0.075.
+  EXPECT_LT(r.base().truePose().y(), 10 - 0.075 - 0.25 + 1e-9);
+  EXPECT_GT(r.base().truePose().y(), 10 - 0.075 - 0.25 - 0.02);
+}
+
+TEST(SimRobot, IlluminationAndMotionBlur) {
+  const StereoCamera cam = StereoCamera::fromFov(320, 240, 66 * M_PI / 180, 0.12);
+  SimRobotParams p;
+  p.illumination_amplitude = 0.3;
+  p.illumination_period = 4.0;
+  RenderOptions ro;
+  ro.pixel_noise_sigma = 0;
+  SimRobot r(office(), cam, Eigen::Vector3d(8, 5, 0), p, ro);
+  cv::Mat a, b;
+  r.render(&a, nullptr);  // t = 0: gain 1
+  for (int k = 0; k < 100; ++k) r.step(0.01);  // t = 1: gain 1.3
+  r.render(&b, nullptr);
+  const double ma = cv::mean(a)[0], mb = cv::mean(b)[0];
+  EXPECT_NEAR(mb / ma, 1.3, 0.05);  // (a few pixels saturate at 255)
+
+  // Turning at 1 rad/s with 20 ms exposure blurs by fx * 0.02 = 4.9 px horizontally.
+  SimRobotParams q;
+  q.exposure = 0.02;
+  q.base.max_ang_acc = 0;
+  SimRobot still(office(), cam, Eigen::Vector3d(8, 5, 0.5), q, ro);
+  SimRobot turning(office(), cam, Eigen::Vector3d(8, 5, 0.5), q, ro);
+  turning.setCommand(0, 1.0);
+  turning.step(1e-6);
+  still.step(1e-6);
+  cv::Mat s, t, gs, gt;
+  still.render(&s, nullptr);
+  turning.render(&t, nullptr);
+  cv::Sobel(s, gs, CV_32F, 1, 0);
+  cv::Sobel(t, gt, CV_32F, 1, 0);
+  const double es = cv::norm(gs), et = cv::norm(gt);
+  EXPECT_LT(et, 0.75 * es) << "horizontal gradient energy still " << es << " turning " << et;
+}
+
+}  // namespace
+}  // namespace sim
+}  // namespace sigma
