@@ -11,6 +11,8 @@
 # Environment (defaults): WORLD=office  DRIVE_SECONDS=10  LINEAR=0.3 [m/s]  ANGULAR=0.15 [rad/s]
 #   TIMEOUT=150 [s] overall  SIZE=1280x800  LAUNCH="sim.launch world:=$WORLD headless:=true"
 #   (LAUNCH is any `roslaunch sigma_robot` argument list that publishes the camera topics).
+#   SLAM=1: also run the pipeline with sigma_slam (sim.launch pipeline:=true + pipeline.launch
+#   slam:=true into the same manager), so that the screenshot shows its map and landmarks.
 # Needs a built workspace: sources $PKG/.ws/devel/setup.bash unless sigma_robot is on the
 # ROS package path already.
 set -u
@@ -22,7 +24,12 @@ LINEAR="${LINEAR:-0.3}"
 ANGULAR="${ANGULAR:-0.15}"
 TIMEOUT="${TIMEOUT:-150}"
 SIZE="${SIZE:-1280x800}"
-LAUNCH="${LAUNCH:-sim.launch world:=$WORLD headless:=true}"
+SLAM="${SLAM:-0}"
+if [ "$SLAM" = 1 ]; then
+  LAUNCH="${LAUNCH:-sim.launch world:=$WORLD headless:=true pipeline:=true}"
+else
+  LAUNCH="${LAUNCH:-sim.launch world:=$WORLD headless:=true}"
+fi
 
 export PATH=/usr/bin:$PATH ROS_HOSTNAME=localhost
 export ROS_HOME="${ROS_HOME:-$PKG/.ros}"
@@ -80,6 +87,12 @@ for _ in $(seq 100); do rostopic list >/dev/null 2>&1 && break; sleep 0.2; done
 rostopic list >/dev/null 2>&1 || fail "ROS master did not start (see $LOG/launch.log)"
 timeout 60 rostopic echo -n 1 /stereo/left/image_raw/header >/dev/null 2>&1 ||
   fail "no image on /stereo/left/image_raw within 60 s (see $LOG/launch.log)"
+
+if [ "$SLAM" = 1 ]; then
+  roslaunch sigma_robot pipeline.launch start_manager:=false features:=false vo:=false \
+    slam:=true >"$LOG/slam.log" 2>&1 &
+  PIDS+=($!)
+fi
 
 # The world's start pose places the ground truth (frame world) in odom (see rviz.launch).
 START="$(sed -n 's/^start:[[:space:]]*\[\(.*\)\].*/\1/p' "$PKG/worlds/$WORLD.yaml" 2>/dev/null | tr -d ' ')"
