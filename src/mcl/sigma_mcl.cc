@@ -158,9 +158,11 @@ void SigmaMcl::estimate() {
   if (n == 0) return;
   // Densest particle among a systematic subsample (by weight within the cluster gates).
   const double r2 = params_.cluster_radius * params_.cluster_radius;
+  // angle(Ra^T Rb) < a  <=>  trace(Ra^T Rb) > 1 + 2 cos(a)  (no acos per pair)
+  const double min_trace = 1 + 2 * std::cos(params_.cluster_angle);
   auto near = [&](const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
     return (a.translation() - b.translation()).squaredNorm() < r2 &&
-           rotationAngle(a, b) < params_.cluster_angle;
+           (a.linear().cwiseProduct(b.linear())).sum() > min_trace;
   };
   const size_t stride = std::max<size_t>(1, n / 64);
   size_t best = 0;
