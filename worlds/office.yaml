@@ -327,4 +327,4 @@ posters:  # 306, each a different piece of a photograph
   - {center: [18.313, 18.953, 0.529], yaw: 180, size: [0.446, 0.446], texture: textures/photo_leuvena.jpg, crop: [0.75, 0.667, 1, 1], rotate: 90, shade: 0.986}
   - {center: [18.313, 19.504, 0.504], yaw: 180, size: [0.481, 0.481], texture: textures/photo_stuff.jpg, crop: [0.25, 0, 0.5, 0.333], rotate: 270, shade: 0.865}
 people:
-  - {path: [[17.2, 1.5], [17.2, 18.5]], speed: 0.6, height: 1.75, body: textures/cloth_2.png}
+  - {path: [[17.85, 1.5], [17.85, 18.5]], speed: 0.6, height: 1.75, body: textures/cloth_2.png}

@@ -167,7 +167,8 @@ def office():
         {"center": [8.0, 19.7], "size": [1.8, 0.4, 1.8], "texture": wood, "tile": 0.9},
         {"center": [12.0, 9.7], "size": [1.0, 0.4, 0.9], "texture": wood, "tile": 0.5},
     ]
-    people = [{"path": [[17.2, 1.5], [17.2, 18.5]], "speed": 0.6, "height": 1.75,
+    # walks along the corridor beside the robot paths (x = 17.2), never through them
+    people = [{"path": [[17.85, 1.5], [17.85, 18.5]], "speed": 0.6, "height": 1.75,
                "body": "textures/cloth_2.png"}]
     write_world("office", header, walls, boxes, posters, people)
 
