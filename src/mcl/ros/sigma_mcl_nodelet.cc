@@ -192,9 +192,11 @@ class SigmaMclNodelet : public nodelet::Nodelet {
     last_cam_frame_ = cam_frame;
     const Eigen::Vector3d dt = acc_.delta.translation();
     const double da = Eigen::AngleAxisd(acc_.delta.linear()).angle();
-    const bool moved = dt.norm() >= update_min_d_ || da >= update_min_a_;
-    if (mcl_->initialized() && !moved && !(update_min_d_ <= 0 && update_min_a_ <= 0)) {
-      publishTf(stamp, have_odom, T_odom_base);
+    // amcl's rule: update when the motion exceeds either threshold (both 0: every frame).
+    const bool moved = (update_min_d_ <= 0 && update_min_a_ <= 0) || dt.norm() > update_min_d_ ||
+                       da > update_min_a_;
+    if (mcl_->initialized() && !moved) {
+      republishTf(stamp);
       return;
     }
     try {
@@ -270,8 +272,15 @@ class SigmaMclNodelet : public nodelet::Nodelet {
                             odom_frame_.c_str());
       return;
     }
-    const Eigen::Isometry3d T_map_odom = mcl_->meanPose() * T_base_cam_.inverse() * T_odom_base.inverse();
-    geometry_msgs::TransformStamped t = tf2::eigenToTransform(T_map_odom);
+    T_map_odom_ = mcl_->meanPose() * T_base_cam_.inverse() * T_odom_base.inverse();
+    have_map_odom_ = true;
+    republishTf(stamp);
+  }
+
+  // The latest map -> odom (from the last filter update), stamped stamp + transform_tolerance.
+  void republishTf(const ros::Time& stamp) {
+    if (!have_map_odom_) return;
+    geometry_msgs::TransformStamped t = tf2::eigenToTransform(T_map_odom_);
     t.header.stamp = stamp + ros::Duration(transform_tolerance_);
     t.header.frame_id = global_frame_;
     t.child_frame_id = odom_frame_;
@@ -352,6 +361,8 @@ class SigmaMclNodelet : public nodelet::Nodelet {
   Eigen::Isometry3d last_odom_base_ = Eigen::Isometry3d::Identity();
   bool have_last_odom_ = false, have_base_cam_ = false;
   Eigen::Isometry3d T_base_cam_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d T_map_odom_ = Eigen::Isometry3d::Identity();
+  bool have_map_odom_ = false;
   mcl::MotionInput acc_;
   sigma::StereoFrame last_frame_;
 };
