@@ -104,6 +104,12 @@ void DualProposal::generate(const std::vector<Correspondence>& corr, std::mt1993
   double acc = 0;
   for (double v : w) cdf_.push_back(acc += v);
   best_ = std::max_element(lw.begin(), lw.end()) - lw.begin();
+  chol_.clear();
+  for (const auto& c : cands_) {
+    Eigen::LLT<Matrix6d> llt(0.5 * (c.covariance + c.covariance.transpose()) +
+                             1e-12 * Matrix6d::Identity());
+    chol_.push_back(llt.info() == Eigen::Success ? Matrix6d(llt.matrixL()) : Matrix6d::Zero());
+  }
   comps_.clear();
   for (size_t j = 0; j < cands_.size(); ++j) {
     if (w[j] < 1e-9) continue;
@@ -113,6 +119,7 @@ void DualProposal::generate(const std::vector<Correspondence>& corr, std::mt1993
     if (ldlt.info() != Eigen::Success || (ldlt.vectorD().array() <= 0).any()) continue;
     Component c;
     c.pose = cands_[j].pose;
+    c.R_t = c.pose.linear().transpose();
     c.info = ldlt.solve(Matrix6d::Identity());
     c.log_norm = std::log(w[j]) - 0.5 * (6 * std::log(2 * M_PI) + ldlt.vectorD().array().log().sum());
     comps_.push_back(c);
@@ -125,8 +132,11 @@ double DualProposal::logDensity(const Eigen::Isometry3d& s) const {
   for (const auto& c : comps_) {
     Vector6d v;
     v.head<3>() = s.translation() - c.pose.translation();
-    const Eigen::AngleAxisd aa(s.linear() * c.pose.linear().transpose());
-    v.tail<3>() = aa.angle() * aa.axis();
+    // Rotation vector for small angles without trigonometry: vee((R - R^T) / 2); components
+    // are a few degrees wide, poses beyond 90 deg are pushed far away.
+    const Eigen::Matrix3d R = s.linear() * c.R_t;
+    v.tail<3>() << 0.5 * (R(2, 1) - R(1, 2)), 0.5 * (R(0, 2) - R(2, 0)), 0.5 * (R(1, 0) - R(0, 1));
+    if (R.trace() < 1.0) v.tail<3>() *= 1e3;
     terms.push_back(c.log_norm - 0.5 * v.dot(c.info * v));
   }
   return logSumExp(terms);
@@ -136,7 +146,14 @@ Eigen::Isometry3d DualProposal::sample(std::mt19937_64& rng) const {
   const double u = std::uniform_real_distribution<double>(0.0, cdf_.back())(rng);
   const size_t j = std::min<size_t>(std::lower_bound(cdf_.begin(), cdf_.end(), u) - cdf_.begin(),
                                     cands_.size() - 1);
-  return perturbPose(cands_[j].pose, cands_[j].covariance, rng);
+  std::normal_distribution<double> N01;
+  Vector6d z;
+  for (int k = 0; k < 6; ++k) z[k] = N01(rng);
+  const Vector6d v = chol_[j] * z;
+  Eigen::Isometry3d out = cands_[j].pose;
+  out.linear() = expSO3(v.tail<3>()) * out.linear();
+  out.translation() += v.head<3>();
+  return out;
 }
 
 }  // namespace mcl

@@ -65,10 +65,12 @@ class DualProposal {
   std::vector<double> cdf_;
   struct Component {
     Eigen::Isometry3d pose;
+    Eigen::Matrix3d R_t;  // pose rotation transposed
     Matrix6d info;
     double log_norm;  // log(weight) - 0.5 log det(2 pi cov)
   };
   std::vector<Component> comps_;
+  std::vector<Matrix6d> chol_;  // Cholesky factors of the candidates' covariances (sampling)
   double log_pi_ = -std::numeric_limits<double>::infinity();
   size_t best_ = 0;
 };
