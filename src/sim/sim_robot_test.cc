@@ -2,6 +2,7 @@
 #include "sim/sim_robot.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
@@ -85,6 +86,36 @@ TEST(SimRobot, IlluminationAndMotionBlur) {
   cv::Sobel(t, gt, CV_32F, 1, 0);
   const double es = cv::norm(gs), et = cv::norm(gt);
   EXPECT_LT(et, 0.75 * es) << "horizontal gradient energy still " << es << " turning " << et;
+}
+
+TEST(SimRobot, ClosedRoomsHaveNoCracks) {
+  // Inside the office every ray hits floor, ceiling, a wall, a box or a poster: pixels with
+  // zero depth, or pixels much farther than all 4 neighbours, would be cracks between
+  // adjacent quads (wall pieces, lintels, box faces).
+  const StereoCamera cam = StereoCamera::fromFov(320, 240, 66 * M_PI / 180, 0.12);
+  long holes = 0, pixels = 0, isolated = 0;
+  for (int k = 0; k < 40; ++k) {
+    const double x = 1.5 + (k * 37 % 130) / 10.0, y = 1.5 + (k * 53 % 170) / 10.0;
+    if (office().collides(x, y, 0.3)) continue;
+    SimRobot at(office(), cam, Eigen::Vector3d(x, y, k * 0.7));
+    at.setTilt(((k % 5) - 2) * 0.2);
+    cv::Mat d;
+    at.render(nullptr, nullptr, &d);
+    holes += cv::countNonZero(d == 0);
+    pixels += d.total();
+    for (int v = 1; v + 1 < d.rows; ++v)
+      for (int u = 1; u + 1 < d.cols; ++u) {
+        const float z = d.at<float>(v, u);
+        const float n = std::max(std::max(d.at<float>(v - 1, u), d.at<float>(v + 1, u)),
+                                 std::max(d.at<float>(v, u - 1), d.at<float>(v, u + 1)));
+        isolated += z > 1.2f * n;
+      }
+  }
+  EXPECT_GT(pixels, 20 * 320 * 240);
+  EXPECT_EQ(holes, 0);
+  EXPECT_LE(isolated, 5) << isolated << " isolated far pixels";  // (0 measured)
+  std::printf("%ld pixels: %ld without depth, %ld isolated far pixels\n", pixels, holes,
+              isolated);
 }
 
 }  // namespace
