@@ -64,7 +64,8 @@ StepReport SigmaSlam::process(const StereoFrame& frame, const MotionEstimate& vo
   for (size_t j = 0; j < frame.features.size(); ++j) {
     if (a.landmark[j] < 0) continue;
     const StereoFeature& f = frame.features[j];
-    z.push_back({f.P, f.C, static_cast<uint32_t>(a.landmark[j]), static_cast<int>(j)});
+    z.push_back({f.P, params_.observation_cov_scale * f.C, static_cast<uint32_t>(a.landmark[j]),
+                 static_cast<int>(j)});
     if (t - catalog_.info(a.landmark[j]).last_seen > params_.old_age) ++old;
   }
   r.matches = static_cast<int>(z.size());
@@ -223,9 +224,8 @@ void SigmaSlam::updateMaps(const StereoFrame& frame, const Association& a,
         std::sqrt(es.eigenvalues().maxCoeff()) > params_.max_new_sigma)
       continue;
     const uint32_t id = catalog_.add(f, t, frame_);
-    for (Particle& p : particles_) {
-      p.map.push_back(initLandmark(p.pose, f.P, f.C));
-    }
+    const Eigen::Matrix3d C = params_.observation_cov_scale * f.C;
+    for (Particle& p : particles_) p.map.push_back(initLandmark(p.pose, f.P, C));
     (void)id;
     ++r->new_landmarks;
   }

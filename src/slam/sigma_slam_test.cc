@@ -31,6 +31,7 @@ TEST(SigmaSlam, BeatsDeadReckoningOnSyntheticLoops) {
   SlamParams p;
   p.particles = 50;
   p.old_age = 5.0;  // the synthetic loop takes 20 s
+  p.observation_cov_scale = 1.0;  // synthetic covariances are exact
   p.seed = 3;
   SigmaSlam* slam = nullptr;
   const auto traj = run(sc, p, &slam);

@@ -31,7 +31,7 @@ namespace {
 const char* kUsage =
     "usage: slam_offline --bag BAG [--particles 500] [--proposal mixture|standard] [--seed N]\n"
     "       --out-traj slam.tum [--out-map DIR] [--gt-out gt.tum] [--max-frames N] [--every N]\n"
-    "       [--old-age S] [--planar] [--no-anchor] [--max-keypoints N]\n";
+    "       [--old-age S] [--planar] [--no-anchor] [--max-keypoints N] [--log report.csv]\n       [--obs-cov-scale F] [--motion-cov-scale F]\n";
 
 double msSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -56,7 +56,7 @@ const sigma::StampedPose* findPose(const std::vector<sigma::StampedPose>& gt, do
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string bag, out_traj, out_map, gt_out;
+  std::string bag, out_traj, out_map, gt_out, log_path;
   int every = 1, max_frames = 0;
   bool anchor = true;
   sigma::slam::SlamParams sp;
@@ -73,6 +73,7 @@ int main(int argc, char** argv) {
       else if (a == "--out-traj") out_traj = value();
       else if (a == "--out-map") out_map = value();
       else if (a == "--gt-out") gt_out = value();
+      else if (a == "--log") log_path = value();
       else if (a == "--particles") sp.particles = std::stoi(value());
       else if (a == "--proposal") {
         const std::string v = value();
@@ -84,6 +85,8 @@ int main(int argc, char** argv) {
       else if (a == "--every") every = std::max(1, std::stoi(value()));
       else if (a == "--old-age") sp.old_age = std::stod(value());
       else if (a == "--planar") sp.planar = true;
+      else if (a == "--obs-cov-scale") sp.observation_cov_scale = std::stod(value());
+      else if (a == "--motion-cov-scale") sp.motion_cov_scale = std::stod(value());
       else if (a == "--no-anchor") anchor = false;
       else if (a == "--max-keypoints") fp.max_keypoints = std::stoi(value());
       else if (a == "-h" || a == "--help") { std::fputs(kUsage, stdout); return 0; }
@@ -121,6 +124,13 @@ int main(int argc, char** argv) {
     std::unique_ptr<sigma::slam::DenseMapper> dense;
     if (!out_map.empty()) dense.reset(new sigma::slam::DenseMapper(cam, sp.base_to_cam));
 
+    FILE* log = nullptr;
+    if (!log_path.empty()) {
+      log = std::fopen(log_path.c_str(), "w");
+      if (!log) throw std::runtime_error("cannot write --log file " + log_path);
+      std::fprintf(log, "frame,stamp,features,matches,new,pruned,motion,old_share,phi,"
+                        "inlier_pred,inlier_best,inlier_global,n_eff,resampled\n");
+    }
     std::vector<double> ms;
     std::vector<sigma::StampedPose> gt_traj;
     sigma::StereoFrame prev;
@@ -143,10 +153,16 @@ int main(int argc, char** argv) {
       front_ms += f_ms;
       ms.push_back(msSince(t0));
       mixture += r.mixture_used;
+      if (log)
+        std::fprintf(log, "%d,%.3f,%d,%d,%d,%d,%s,%.3f,%.3f,%.3f,%.3f,%.3f,%.1f,%d\n", r.frame,
+                     pair.stamp, r.features, r.matches, r.new_landmarks, r.pruned,
+                     r.motion_source.c_str(), r.old_share, r.phi, r.inlier_share,
+                     r.best_inlier_share, r.global_inlier_share, r.n_eff, r.resampled ? 1 : 0);
       if (const sigma::StampedPose* g = findPose(gt, pair.stamp)) gt_traj.push_back(*g);
       prev = std::move(frame);
       progress(std::min(i + every, n), n, slam.liveLandmarks(), mixture);
     }
+    if (log) std::fclose(log);
     const std::vector<sigma::StampedPose> traj = slam.bestTrajectory();
     sigma::writeTum(out_traj, traj);
     if (!gt_out.empty()) {
