@@ -121,19 +121,24 @@ StepReport SigmaSlam::process(const StereoFrame& frame, const MotionEstimate& vo
     }
     r.mixture_used = phi > 0;
 
+    // Sampling is sequential (one seeded generator); the weights are computed in parallel.
     std::uniform_real_distribution<double> u01(0.0, 1.0);
-    for (Particle& p : particles_) {
-      const Eigen::Isometry3d prev = p.pose;
+    const int n = static_cast<int>(particles_.size());
+    std::vector<Eigen::Isometry3d> prev(n);
+    for (int i = 0; i < n; ++i) {
+      Particle& p = particles_[i];
+      prev[i] = p.pose;
       Eigen::Isometry3d s = (phi > 0 && u01(rng_) < phi) ? global.sample(rng_)
-                                                         : motion.sample(prev, rng_);
-      if (params_.planar) s = projectPlanar(s);
-      const double ll = observationLogLikelihood(s, z, p.map, params_.max_innovation);
-      if (phi > 0) {
-        p.log_w += mixtureLogWeight(ll, motion.logDensity(prev, s), global.logDensity(s), phi);
-      } else {
-        p.log_w += ll;
-      }
-      p.pose = s;
+                                                         : motion.sample(prev[i], rng_);
+      p.pose = params_.planar ? projectPlanar(s) : s;
+    }
+#pragma omp parallel for schedule(static)
+    for (int i = 0; i < n; ++i) {
+      Particle& p = particles_[i];
+      const double ll = observationLogLikelihood(p.pose, z, p.map, params_.max_innovation);
+      p.log_w += phi > 0 ? mixtureLogWeight(ll, motion.logDensity(prev[i], p.pose),
+                                            global.logDensity(p.pose), phi)
+                         : ll;
     }
   } else {
     r.motion_source = "first";
@@ -203,8 +208,13 @@ void SigmaSlam::resample(const std::vector<double>& w) {
 void SigmaSlam::updateMaps(const StereoFrame& frame, const Association& a,
                            const std::vector<Correspondence>& z, StepReport* r) {
   const double t = frame.stamp;
-  // EKF update of the matched landmarks, gated per particle.
-  for (Particle& p : particles_) {
+  // EKF update of the matched landmarks, gated per particle. Particles are updated in
+  // parallel: a particle only writes nodes it owns alone (use_count() == 1 cannot change
+  // while other particles only drop references), and copies the shared ones first.
+  const int n = static_cast<int>(particles_.size());
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    Particle& p = particles_[i];
     for (const Correspondence& c : z) {
       const LandmarkEstimate& l = p.map.get(c.landmark);
       if (correspondenceMahalanobis2(p.pose, c.P_local, c.C_local, l) > params_.ekf_gate) continue;
@@ -214,6 +224,7 @@ void SigmaSlam::updateMaps(const StereoFrame& frame, const Association& a,
   for (const Correspondence& c : z) catalog_.markSeen(c.landmark, t, frame_);
 
   // New landmarks: unmatched, unambiguous, stable (near enough, well enough triangulated).
+  std::vector<int> added;
   for (size_t j = 0; j < frame.features.size(); ++j) {
     if (a.landmark[j] >= 0 || a.ambiguous[j]) continue;
     const StereoFeature& f = frame.features[j];
@@ -223,12 +234,15 @@ void SigmaSlam::updateMaps(const StereoFrame& frame, const Association& a,
     if (es.eigenvalues().minCoeff() <= 0 ||
         std::sqrt(es.eigenvalues().maxCoeff()) > params_.max_new_sigma)
       continue;
-    const uint32_t id = catalog_.add(f, t, frame_);
-    const Eigen::Matrix3d C = params_.observation_cov_scale * f.C;
-    for (Particle& p : particles_) p.map.push_back(initLandmark(p.pose, f.P, C));
-    (void)id;
-    ++r->new_landmarks;
+    catalog_.add(f, t, frame_);
+    added.push_back(static_cast<int>(j));
   }
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i)
+    for (int j : added)
+      particles_[i].map.push_back(initLandmark(particles_[i].pose, frame.features[j].P,
+                                               params_.observation_cov_scale * frame.features[j].C));
+  r->new_landmarks = static_cast<int>(added.size());
   r->pruned = catalog_.prune(frame_, params_.prune_window);
 }
 

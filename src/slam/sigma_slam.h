@@ -54,8 +54,10 @@ struct SlamParams {
   // VO covariances (J^T J)^-1 ignore model errors and biases; the motion model uses
   // motion_cov_scale * Cov(u_t) (1 = as reported).
   double motion_cov_scale = 1.0;
-  // Factor on the front end's point covariances C^L (its pixel noise model may be optimistic).
-  double observation_cov_scale = 1.0;
+  // Factor on the front end's point covariances C^L. The sift_stereo model (0.5 px, 0.35 px
+  // disparity) is optimistic for matched SIFT keypoints: 16 (4x the standard deviations)
+  // took the office star run from 0.35 m to 0.05 m ATE (docs/slam.md); 1 = as reported.
+  double observation_cov_scale = 16.0;
   WheelOdometryNoise odom_noise;      // fallback when VO fails
   double lost_sigma_rot = 0.05;       // neither VO nor odometry: identity motion with this
   double lost_sigma_trans = 0.10;     //   spread [rad], [m]

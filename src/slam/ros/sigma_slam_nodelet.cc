@@ -120,6 +120,7 @@ class SigmaSlamNodelet : public nodelet::Nodelet {
     params_.max_innovation = c.max_innovation;
     params_.global.max_innovation = c.max_innovation;
     params_.motion_cov_scale = c.motion_cov_scale;
+    params_.observation_cov_scale = c.observation_cov_scale;
     params_.resample_threshold = c.resample_threshold;
     params_.ekf_gate = c.ekf_gate;
     params_.global.candidates = c.global_candidates;
