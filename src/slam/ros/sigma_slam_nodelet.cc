@@ -15,7 +15,8 @@
 //   ~maps_root ("maps") ~map_name ("map") ~map_dir ("": if set, ~save_map without a name
 //   writes exactly there, as launch/pipeline.launch sets it) ~vo_wait (0.5 s: a frame without vo/odom after this
 //   uses wheel odometry) ~map_update_interval (5 s: grid/landmark publishing) ~dense_grid (true)
-//   and every cfg/SigmaSlam.cfg parameter (dynamic_reconfigure).
+//   ~match_ratio (0.8) ~match_max_distance (300) ~global_subset (4) ~max_new_sigma (0.8 m)
+//   ~min_observations_to_save (2), and every cfg/SigmaSlam.cfg parameter (dynamic_reconfigure).
 #include <deque>
 #include <map>
 #include <memory>
@@ -78,6 +79,16 @@ class SigmaSlamNodelet : public nodelet::Nodelet {
     pnh.param("vo_wait", vo_wait_, 0.5);
     pnh.param("map_update_interval", map_update_interval_, 5.0);
     pnh.param("dense_grid", dense_grid_, true);
+    // Core parameters that are not live-tunable (defaults: SlamParams in slam/sigma_slam.h).
+    double ratio = params_.association.ratio, max_dist = params_.association.max_distance;
+    pnh.param("match_ratio", ratio, ratio);
+    pnh.param("match_max_distance", max_dist, max_dist);
+    params_.association.ratio = static_cast<float>(ratio);
+    params_.association.max_distance = static_cast<float>(max_dist);
+    pnh.param("global_subset", params_.global.subset, params_.global.subset);
+    pnh.param("max_new_sigma", params_.max_new_sigma, params_.max_new_sigma);
+    pnh.param("min_observations_to_save", params_.min_observations_to_save,
+              params_.min_observations_to_save);
 
     tf_listener_.reset(new tf2_ros::TransformListener(tf_buffer_));
     map_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
