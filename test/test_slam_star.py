@@ -110,8 +110,7 @@ class TestSlamStar(unittest.TestCase):
 
     def test_saved_map_reloads_and_grid_matches_the_world(self):
         truth = os.path.join(ROOT, 'worlds', 'office_grid.yaml')
-        args = ['--truth', truth] if os.path.exists(truth) else ['--world', 'office']
-        r = run([exe('slam_grid_check'), '--map', self.map] + args)
+        r = run([exe('slam_grid_check'), '--map', self.map, '--truth', truth])
         g = last_json(r.stdout)
         print('grid check: %s' % json.dumps(g))
         self.assertGreater(g['landmarks'], 1000)
