@@ -4,6 +4,8 @@ add_library(sigma_mcl
   src/mcl/pose_fit.cc src/mcl/motion_model.cc src/mcl/resampling.cc src/mcl/dual_proposal.cc
   src/mcl/ransac_localizer.cc src/mcl/sigma_mcl.cc)
 target_link_libraries(sigma_mcl sigma_common stdc++fs)
+find_package(Threads REQUIRED)  # per-frame loops in parallel (src/mcl/parallel_for.h)
+target_link_libraries(sigma_mcl Threads::Threads)
 
 # Synthetic worlds/views for the tests and the benchmark.
 add_library(sigma_mcl_synthetic src/mcl/synthetic_scene.cc)

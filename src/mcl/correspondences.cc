@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "mcl/parallel_for.h"
+
 namespace sigma {
 namespace mcl {
 
@@ -29,8 +31,21 @@ std::vector<Correspondence> findCorrespondences(const LandmarkMap& map, const St
         "non-finite: the features are not in the left camera optical frame (z forward)");
   std::vector<Correspondence> out;
   if (queries.empty()) return out;
-  auto matches = map.index().match(queries, params.ratio, params.max_distance);
-  std::sort(matches.begin(), matches.end(),
+  // The kd-tree search is read-only: split the queries into one chunk per thread (results are
+  // concatenated in chunk order, so the outcome does not depend on the thread count).
+  const int chunks = resolveThreads(params.threads, static_cast<int>(queries.size()), 32);
+  std::vector<std::vector<DescriptorMatch>> part(chunks);
+  parallelFor(chunks, chunks, 1, [&](int k0, int k1) {
+    for (int k = k0; k < k1; ++k) {
+      const size_t b = queries.size() * k / chunks, e = queries.size() * (k + 1) / chunks;
+      const std::vector<Descriptor> q(queries.begin() + b, queries.begin() + e);
+      part[k] = map.index().match(q, params.ratio, params.max_distance);
+      for (auto& m : part[k]) m.query += static_cast<int>(b);
+    }
+  });
+  std::vector<DescriptorMatch> matches;
+  for (const auto& v : part) matches.insert(matches.end(), v.begin(), v.end());
+  std::stable_sort(matches.begin(), matches.end(),
             [](const DescriptorMatch& a, const DescriptorMatch& b) { return a.distance < b.distance; });
   // One view feature per landmark (the closest key wins).
   std::vector<char> used(map.size(), 0);

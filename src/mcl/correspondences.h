@@ -27,6 +27,7 @@ struct CorrespondenceParams {
   float max_distance = 0;       // absolute SIFT distance cap (0 = none)
   double max_depth = 20.0;      // ignore features farther than this [m] (unreliable depth)
   int max_correspondences = 400;  // keep the best (smallest distance) ones
+  int threads = 0;  // kd-tree queries split over this many threads (0 = all cores)
 };
 
 // Throws std::runtime_error if the frame is not in a camera optical frame: more than half of

@@ -5,6 +5,7 @@
 
 #include <Eigen/Cholesky>
 
+#include "mcl/parallel_for.h"
 #include "mcl/resampling.h"
 
 namespace sigma {
@@ -41,60 +42,78 @@ void DualProposal::generate(const std::vector<Correspondence>& corr, std::mt1993
   const int n = static_cast<int>(corr.size());
   if (n < std::max(params_.min_correspondences, params_.subset_size)) return;
   const double cap = obs_.params().outlier_d2;
-  // Subset fits, scored by Eq. 5.5.
-  for (int j = 0; j < params_.candidates; ++j) {
-    const auto subset = randomSubset(n, params_.subset_size, rng);
-    const PoseFit fit = fitPose(corr, &subset, params_.fit);
-    if (!fit.ok) continue;
-    PoseCandidate c;
-    c.pose = fit.pose;
-    c.covariance = fit.covariance * params_.spread_scale;
-    const ObservationScore s = obs_.score(c.pose, corr);
-    c.log_likelihood = s.log_likelihood;
-    c.inliers = s.inliers;
-    cands_.push_back(c);
-  }
+  // Subset fits, scored by Eq. 5.5. The subsets are drawn first (the only use of `rng`), then
+  // the fits run in parallel; the result does not depend on the thread count.
+  std::vector<std::vector<int>> subsets(params_.candidates);
+  for (auto& sub : subsets) sub = randomSubset(n, params_.subset_size, rng);
+  std::vector<PoseCandidate> fitted(subsets.size());
+  std::vector<char> fit_ok(subsets.size(), 0);
+  parallelFor(static_cast<int>(subsets.size()), params_.threads, 8, [&](int j0, int j1) {
+    for (int j = j0; j < j1; ++j) {
+      const PoseFit fit = fitPose(corr, &subsets[j], params_.fit);
+      if (!fit.ok) continue;
+      PoseCandidate& c = fitted[j];
+      c.pose = fit.pose;
+      c.covariance = fit.covariance * params_.spread_scale;
+      const ObservationScore s = obs_.score(c.pose, corr);
+      c.log_likelihood = s.log_likelihood;
+      c.inliers = s.inliers;
+      fit_ok[j] = 1;
+    }
+  });
+  for (size_t j = 0; j < fitted.size(); ++j)
+    if (fit_ok[j]) cands_.push_back(fitted[j]);
   // Refit the best `refine_top` (by support) on the correspondences they explain; candidates
-  // within 3 cm / 1 deg of an already refitted one share its refit.
+  // within 3 cm / 1 deg of an already refitted one (its subset pose) share its refit. Which
+  // candidate is refitted and which shares depends only on the subset poses, so the plan is
+  // made first and the refits run in parallel.
   if (params_.refine_min_inliers > 0 && !cands_.empty()) {
     std::vector<size_t> order(cands_.size());
     for (size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::sort(order.begin(), order.end(),
-              [&](size_t a, size_t b) { return cands_[a].inliers > cands_[b].inliers; });
-    std::vector<std::pair<Eigen::Isometry3d, PoseCandidate>> refits;
-    std::vector<int> inl;
-    int refined = 0;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](size_t a, size_t b) { return cands_[a].inliers > cands_[b].inliers; });
+    std::vector<size_t> refit_of;            // candidate index of each refit
+    std::vector<std::pair<size_t, size_t>> share;  // (candidate, refit it shares)
     for (size_t r = 0; r < order.size(); ++r) {
-      PoseCandidate& c = cands_[order[r]];
+      const PoseCandidate& c = cands_[order[r]];
       if (c.inliers < params_.refine_min_inliers) break;
       bool shared = false;
-      for (const auto& done : refits)
-        if ((done.first.translation() - c.pose.translation()).norm() < 0.03 &&
-            Eigen::AngleAxisd(done.first.linear() * c.pose.linear().transpose()).angle() < 0.0175) {
-          c = done.second;
+      for (size_t k = 0; k < refit_of.size(); ++k) {
+        const Eigen::Isometry3d& done = cands_[refit_of[k]].pose;
+        if ((done.translation() - c.pose.translation()).norm() < 0.03 &&
+            Eigen::AngleAxisd(done.linear() * c.pose.linear().transpose()).angle() < 0.0175) {
+          share.emplace_back(order[r], k);
           shared = true;
           break;
         }
-      if (shared || refined >= params_.refine_top) continue;
-      const Eigen::Isometry3d subset_pose = c.pose;
-      inl.clear();
-      for (int i = 0; i < n; ++i)
-        if (obs_.mahalanobis2(c.pose, corr[i]) < cap) inl.push_back(i);
-      PoseFitParams rp = params_.fit;
-      rp.max_iterations = params_.refine_iterations;
-      const PoseFit refit = fitPose(corr, &inl, rp, c.pose);
-      ++refined;
-      if (refit.ok) {
-        const ObservationScore s = obs_.score(refit.pose, corr);
-        if (s.log_likelihood >= c.log_likelihood) {
-          c.pose = refit.pose;
-          c.covariance = refit.covariance * params_.spread_scale;
-          c.log_likelihood = s.log_likelihood;
-          c.inliers = s.inliers;
-        }
       }
-      refits.emplace_back(subset_pose, c);
+      if (!shared && static_cast<int>(refit_of.size()) < params_.refine_top)
+        refit_of.push_back(order[r]);
     }
+    std::vector<PoseCandidate> refitted(refit_of.size());
+    parallelFor(static_cast<int>(refit_of.size()), params_.threads, 2, [&](int k0, int k1) {
+      for (int k = k0; k < k1; ++k) {
+        PoseCandidate c = cands_[refit_of[k]];
+        std::vector<int> inl;
+        for (int i = 0; i < n; ++i)
+          if (obs_.mahalanobis2(c.pose, corr[i]) < cap) inl.push_back(i);
+        PoseFitParams rp = params_.fit;
+        rp.max_iterations = params_.refine_iterations;
+        const PoseFit refit = fitPose(corr, &inl, rp, c.pose);
+        if (refit.ok) {
+          const ObservationScore s = obs_.score(refit.pose, corr);
+          if (s.log_likelihood >= c.log_likelihood) {
+            c.pose = refit.pose;
+            c.covariance = refit.covariance * params_.spread_scale;
+            c.log_likelihood = s.log_likelihood;
+            c.inliers = s.inliers;
+          }
+        }
+        refitted[k] = c;
+      }
+    });
+    for (size_t k = 0; k < refit_of.size(); ++k) cands_[refit_of[k]] = refitted[k];
+    for (const auto& sh : share) cands_[sh.first] = refitted[sh.second];
   }
   if (cands_.empty()) return;
   std::vector<double> lw;
@@ -111,8 +130,22 @@ void DualProposal::generate(const std::vector<Correspondence>& corr, std::mt1993
     chol_.push_back(llt.info() == Eigen::Success ? Matrix6d(llt.matrixL()) : Matrix6d::Zero());
   }
   comps_.clear();
+  // Candidates that share one refit are the same Gaussian: one component with their summed
+  // weight (exactly the same density, evaluated once per particle instead of once per copy).
+  std::vector<double> wsum(cands_.size(), 0.0);
+  std::vector<size_t> owner(cands_.size());
   for (size_t j = 0; j < cands_.size(); ++j) {
-    if (w[j] < 1e-9) continue;
+    owner[j] = j;
+    for (size_t i = 0; i < j; ++i)
+      if (owner[i] == i && cands_[i].pose.matrix() == cands_[j].pose.matrix() &&
+          cands_[i].covariance == cands_[j].covariance) {
+        owner[j] = i;
+        break;
+      }
+    wsum[owner[j]] += w[j];
+  }
+  for (size_t j = 0; j < cands_.size(); ++j) {
+    if (owner[j] != j || wsum[j] < 1e-9) continue;
     const Matrix6d cov = 0.5 * (cands_[j].covariance + cands_[j].covariance.transpose()) +
                          1e-12 * Matrix6d::Identity();
     Eigen::LDLT<Matrix6d> ldlt(cov);
@@ -121,7 +154,7 @@ void DualProposal::generate(const std::vector<Correspondence>& corr, std::mt1993
     c.pose = cands_[j].pose;
     c.R_t = c.pose.linear().transpose();
     c.info = ldlt.solve(Matrix6d::Identity());
-    c.log_norm = std::log(w[j]) - 0.5 * (6 * std::log(2 * M_PI) + ldlt.vectorD().array().log().sum());
+    c.log_norm = std::log(wsum[j]) - 0.5 * (6 * std::log(2 * M_PI) + ldlt.vectorD().array().log().sum());
     comps_.push_back(c);
   }
 }

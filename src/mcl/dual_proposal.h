@@ -28,6 +28,7 @@ struct DualProposalParams {
   int refine_iterations = 8;  // LM iterations of that refit (it starts close)
   int refine_top = 10;        // refit only the best-supported this many (others score low)
   double spread_scale = 1.0;  // multiplies the candidate covariance when perturbing draws
+  int threads = 0;            // candidate fits/refits over this many threads (0 = all cores)
   PoseFitParams fit;
 };
 

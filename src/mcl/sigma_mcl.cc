@@ -8,6 +8,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
+#include "mcl/parallel_for.h"
 #include "mcl/resampling.h"
 
 namespace sigma {
@@ -109,22 +110,31 @@ MclUpdateReport SigmaMcl::update(const StereoFrame& frame, const MotionInput& u)
   // Samples near the previous mean rotation share precomputed information matrices.
   const Eigen::Matrix3d R_ref = (mean_ * u.delta).linear();
   const auto W_ref = obs_.informationAt(R_ref, corr);
-  for (int i = 0; i < N; ++i) {
-    const bool near_ref =
-        Eigen::AngleAxisd(next[i].linear() * R_ref.transpose()).angle() < params_.shared_information_angle;
-    const ObservationScore sc = near_ref ? obs_.score(next[i], corr, W_ref) : obs_.score(next[i], corr);
-    if (i < n_motion) rep.best_particle_inliers = std::max(rep.best_particle_inliers, sc.inliers);
-    lw[i] = sc.log_likelihood;
-    if (belief) {
-      const double lb = belief->logDensity(next[i]);
-      const double lq = dual.logDensity(next[i]);
-      const double hi = std::max(std::log(phi) + lb, std::log(1 - phi) + lq);
-      const double lmix = hi + std::log(std::exp(std::log(phi) + lb - hi) +
-                                        std::exp(std::log(1 - phi) + lq - hi));
-      lw[i] += lb - lmix;
-      if (i >= n_motion && std::isfinite(lb) && lb - lmix > std::log(1e-6)) ++rep.dual_accepted;
+  // Weights in parallel (read-only models; per-particle results, reduced in order below).
+  std::vector<int> inl(N, 0);
+  std::vector<char> accepted(N, 0);
+  parallelFor(N, params_.threads, 64, [&](int i0, int i1) {
+    for (int i = i0; i < i1; ++i) {
+      const bool near_ref =
+          Eigen::AngleAxisd(next[i].linear() * R_ref.transpose()).angle() < params_.shared_information_angle;
+      const ObservationScore sc = near_ref ? obs_.score(next[i], corr, W_ref) : obs_.score(next[i], corr);
+      inl[i] = sc.inliers;
+      lw[i] = sc.log_likelihood;
+      if (belief) {
+        const double lb = belief->logDensity(next[i]);
+        const double lq = dual.logDensity(next[i]);
+        const double hi = std::max(std::log(phi) + lb, std::log(1 - phi) + lq);
+        const double lmix = hi + std::log(std::exp(std::log(phi) + lb - hi) +
+                                          std::exp(std::log(1 - phi) + lq - hi));
+        lw[i] += lb - lmix;
+        accepted[i] = i >= n_motion && std::isfinite(lb) && lb - lmix > std::log(1e-6);
+      }
+      if (!std::isfinite(lw[i])) lw[i] = -std::numeric_limits<double>::infinity();
     }
-    if (!std::isfinite(lw[i])) lw[i] = -std::numeric_limits<double>::infinity();
+  });
+  for (int i = 0; i < N; ++i) {
+    if (i < n_motion) rep.best_particle_inliers = std::max(rep.best_particle_inliers, inl[i]);
+    rep.dual_accepted += accepted[i];
   }
 
   // Weight collapse -> lost track -> re-seed from the dual proposal.

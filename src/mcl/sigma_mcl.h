@@ -55,6 +55,9 @@ struct MclParams {
   int lost_frames = 2;               // consecutive frames before re-seeding
   double cluster_radius = 0.5;       // [m] particles within this and cluster_angle of the
   double cluster_angle = 0.35;       // [rad] densest particle make up the mean pose
+  // Particle weights over this many threads (0 = all cores); correspondences.threads and
+  // dual.threads do the same for the map search and the candidate fits.
+  int threads = 0;
 };
 
 struct MclUpdateReport {

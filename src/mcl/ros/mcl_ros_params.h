@@ -26,6 +26,8 @@ inline mcl::MclParams mclParamsFromRos(const ros::NodeHandle& pnh) {
   pnh.param("odom_alpha4", p.motion.alpha4, p.motion.alpha4);
   pnh.param("lost_inlier_ratio", p.lost_inlier_ratio, p.lost_inlier_ratio);
   pnh.param("lost_frames", p.lost_frames, p.lost_frames);
+  pnh.param("threads", p.threads, p.threads);  // 0 = all cores
+  p.correspondences.threads = p.dual.threads = p.threads;
   return p;
 }
 

@@ -26,6 +26,7 @@
 //             ~ratio (0.8) ~outlier_d2 (12) ~min_trans_sigma (0.004) ~min_rot_sigma (0.004)
 //             ~lost_inlier_ratio (0.5) ~lost_frames (2) ~odom_alpha1..4 (0.2)
 //             ~kd_checks (32: leaves visited per query in the map's kd-trees)
+//             ~threads (0 = all cores: map search, candidate fits, particle weights)
 #include <deque>
 #include <memory>
 #include <mutex>

@@ -4,6 +4,7 @@
 //   rosrun sigma_robot mcl_offline --bag BAG --map DIR --out-traj mcl.tum [--particles 500]
 //       [--init global|x,y,yaw] [--kidnap-at FRAME] [--kidnap-skip N] [--seed N]
 //       [--mixing-ratio 0.8] [--every N] [--max-frames N] [--gt-out gt.tum] [--kd-checks 32]
+//       [--threads 0]
 //
 // --kd-checks: leaves visited per query in the map's kd-trees (FLANN; more = closer to exact).
 //
@@ -35,7 +36,7 @@ const char* kUsage =
     "usage: mcl_offline --bag BAG --map DIR --out-traj mcl.tum [--particles 500]\n"
     "       [--init global|x,y,yaw] [--kidnap-at FRAME] [--kidnap-skip N] [--seed N]\n"
     "       [--mixing-ratio 0.8] [--every N] [--max-frames N] [--gt-out gt.tum]\n"
-    "       [--kd-checks 32]\n";
+    "       [--kd-checks 32] [--threads 0 (all cores)]\n";
 constexpr int kDefaultMapChecks = 32;
 }
 
@@ -64,6 +65,8 @@ int main(int argc, char** argv) {
       else if (a == "--kidnap-skip") kidnap_skip = std::stoi(value());
       else if (a == "--seed") params.seed = std::stoull(value());
       else if (a == "--kd-checks") index.checks = std::stoi(value());
+      else if (a == "--threads")
+        params.threads = params.correspondences.threads = params.dual.threads = std::stoi(value());
       else if (a == "--every") every = std::max(1, std::stoi(value()));
       else if (a == "--max-frames") max_frames = std::stoi(value());
       else if (a == "-h" || a == "--help") { std::fputs(kUsage, stdout); return 0; }
