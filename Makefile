@@ -38,7 +38,7 @@ build: deps $(WS)/src/sigma_robot
 test: build venv
 	@bash scripts/run_tests.sh $(WS) "$(CMAKE_ARGS)" $(JOBS)
 
-demo: build
+demo: build venv
 	@source $(WS)/devel/setup.bash && bash scripts/demo.sh
 
 bench: build venv

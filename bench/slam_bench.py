@@ -14,30 +14,20 @@ SIFT front end and VO, p95, peak RSS, ATE with `evo_ape -a`); with --compare als
 import argparse
 import json
 import os
-import subprocess
 import sys
 import tempfile
 
 HERE = os.path.dirname(os.path.realpath(__file__))
 ROOT = os.path.join(HERE, '..')
 sys.path.insert(0, os.path.join(ROOT, 'src'))
-from sigma_robot import evaluation  # noqa: E402
+from sigma_robot import evaluation, testing  # noqa: E402
+from sigma_robot.testing import exe, last_json  # noqa: E402
 
 
-def exe(name):
-    for prefix in os.environ.get('CMAKE_PREFIX_PATH', '').split(':'):
-        p = os.path.join(prefix, 'lib', 'sigma_robot', name)
-        if prefix and os.access(p, os.X_OK):
-            return p
-    raise RuntimeError('%s not found on CMAKE_PREFIX_PATH (source devel/setup.bash)' % name)
 
 
 def run(args):
-    r = subprocess.run(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                       universal_newlines=True)
-    if r.returncode != 0:
-        raise RuntimeError('%s failed:\n%s' % (' '.join(args), r.stderr[-2000:]))
-    return json.loads([l for l in r.stdout.splitlines() if l.startswith('{')][-1])
+    return last_json(testing.run(args).stdout)
 
 
 def main():

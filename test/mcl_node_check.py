@@ -29,18 +29,14 @@ from sigma_robot.srv import LocalizeOnce
 from std_srvs.srv import Empty
 from tf2_msgs.msg import TFMessage
 
+from sigma_robot.testing import exe
+
 FX, CX, CY, W, H, B = 300.0, 160.0, 120.0, 320, 240, 0.12
 CAM_Z = 1.0
 # base_link -> left optical: optical axes (x right, y down, z forward) in base_link.
 R_BC = np.array([[0, 0, 1], [-1, 0, 0], [0, -1, 0]], float)
 
 
-def exe(name):
-    for prefix in os.environ.get('CMAKE_PREFIX_PATH', '').split(':'):
-        p = os.path.join(prefix, 'lib', 'sigma_robot', name)
-        if prefix and os.access(p, os.X_OK):
-            return p
-    raise RuntimeError(name + ' not found on CMAKE_PREFIX_PATH')
 
 
 def make_map(path, rng, n=1500):

@@ -8,21 +8,18 @@ import os
 import shutil
 import subprocess
 import tempfile
+import sys
 import unittest
 
 import cv2
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), '..', 'src'))
+from sigma_robot.testing import exe  # noqa: E402
+
 DATA = '/usr/share/doc/opencv-doc/examples/data'
 
 
-def exe(name):
-    for prefix in os.environ.get('CMAKE_PREFIX_PATH', '').split(':'):
-        p = os.path.join(prefix, 'lib', 'sigma_robot', name)
-        if prefix and os.access(p, os.X_OK):
-            return p
-    raise RuntimeError('%s not found on CMAKE_PREFIX_PATH (build it and source devel/setup.bash)'
-                       % name)
 
 
 def run(args):

@@ -12,11 +12,9 @@ mean-pose TUM trajectory against the simulator's ground truth (per frame, no ali
     tracked in 3-D (full rotation angle, 3-D position);
   - bad input: missing / corrupt map directory, map without descriptors -> clear errors.
 Runtime: about 2 minutes on 2 cores (SIFT on ~500 frames)."""
-import json
 import os
 import shutil
 import struct
-import subprocess
 import sys
 import tempfile
 import unittest
@@ -26,31 +24,15 @@ import numpy as np
 HERE = os.path.dirname(os.path.realpath(__file__))
 sys.path.insert(0, os.path.join(HERE, '..', 'src'))
 from sigma_robot import evaluation  # noqa: E402
+from sigma_robot.testing import exe, last_json, run  # noqa: E402
 
 DATA = os.path.join(HERE, 'data', 'mcl')
 
 
-def exe(name):
-    """Path of a sigma_robot executable in the devel/install space on CMAKE_PREFIX_PATH."""
-    for prefix in os.environ.get('CMAKE_PREFIX_PATH', '').split(':'):
-        p = os.path.join(prefix, 'lib', 'sigma_robot', name)
-        if prefix and os.access(p, os.X_OK):
-            return p
-    raise RuntimeError('%s not found on CMAKE_PREFIX_PATH (build it and source devel/setup.bash)'
-                       % name)
 
 
-def run(args, check=True):
-    r = subprocess.run(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                       universal_newlines=True)
-    if check and r.returncode != 0:
-        raise AssertionError('%s failed (%d):\n%s' % (' '.join(args), r.returncode,
-                                                       r.stderr[-3000:]))
-    return r
 
 
-def last_json(stdout):
-    return json.loads([l for l in stdout.splitlines() if l.startswith('{')][-1])
 
 
 def settled_at(err, pos, deg, start=0, angle='heading_deg'):

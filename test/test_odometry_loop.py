@@ -14,7 +14,6 @@ Runtime: about 1 minute on 2 idle cores (2-3 minutes when the machine is busy)."
 import json
 import os
 import shutil
-import subprocess
 import sys
 import tempfile
 import unittest
@@ -22,31 +21,15 @@ import unittest
 HERE = os.path.dirname(os.path.realpath(__file__))
 sys.path.insert(0, os.path.join(HERE, '..', 'src'))
 from sigma_robot import evaluation  # noqa: E402
+from sigma_robot.testing import exe, last_json, run  # noqa: E402
 
 ROOT = os.path.join(HERE, '..')
 
 
-def exe(name):
-    """Path of a sigma_robot executable in the devel/install space on CMAKE_PREFIX_PATH."""
-    for prefix in os.environ.get('CMAKE_PREFIX_PATH', '').split(':'):
-        p = os.path.join(prefix, 'lib', 'sigma_robot', name)
-        if prefix and os.access(p, os.X_OK):
-            return p
-    raise RuntimeError('%s not found on CMAKE_PREFIX_PATH (build it and source devel/setup.bash)'
-                       % name)
 
 
-def run(args, check=True):
-    r = subprocess.run(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                       universal_newlines=True)
-    if check and r.returncode != 0:
-        raise AssertionError('%s failed (%d):\n%s' % (' '.join(args), r.returncode,
-                                                       r.stderr[-3000:]))
-    return r
 
 
-def last_json(stdout):
-    return json.loads([l for l in stdout.splitlines() if l.startswith('{')][-1])
 
 
 class TestOdometryLoop(unittest.TestCase):

@@ -18,7 +18,6 @@ import json
 import os
 import shutil
 import struct
-import subprocess
 import sys
 import tempfile
 import unittest
@@ -27,30 +26,15 @@ HERE = os.path.dirname(os.path.realpath(__file__))
 ROOT = os.path.join(HERE, '..')
 sys.path.insert(0, os.path.join(ROOT, 'src'))
 from sigma_robot import evaluation  # noqa: E402
+from sigma_robot.testing import exe, last_json, run  # noqa: E402
 
 MAX_ATE = 0.15  # issue #4 acceptance (measured: 0.080 m)
 
 
-def exe(name):
-    for prefix in os.environ.get('CMAKE_PREFIX_PATH', '').split(':'):
-        p = os.path.join(prefix, 'lib', 'sigma_robot', name)
-        if prefix and os.access(p, os.X_OK):
-            return p
-    raise RuntimeError('%s not found on CMAKE_PREFIX_PATH (build it, source devel/setup.bash)'
-                       % name)
 
 
-def run(args, check=True):
-    r = subprocess.run(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                       universal_newlines=True)
-    if check and r.returncode != 0:
-        raise AssertionError('%s failed (%d):\n%s' % (' '.join(args), r.returncode,
-                                                       r.stderr[-3000:]))
-    return r
 
 
-def last_json(stdout):
-    return json.loads([l for l in stdout.splitlines() if l.startswith('{')][-1])
 
 
 def copy_bag(src, dst, keep=None, edit=None, max_pairs=40):

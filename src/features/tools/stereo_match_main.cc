@@ -18,6 +18,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "common/cli_args.h"
 #include "common/atomic_file.h"
 #include "features/sift_stereo_matcher.h"
 #include "features/stereo_calibration.h"
@@ -37,12 +38,9 @@ int main(int argc, char** argv) {
   std::string left_path, right_path, calib_path, json_path;
   sigma::SiftStereoParams params;
   try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      auto value = [&]() -> std::string {
-        if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
-        return argv[++i];
-      };
+    for (sigma::ArgCursor args(argc, argv); args.next();) {
+      const std::string a = args.flag();
+      auto value = [&] { return args.value(); };
       if (a == "--calib") calib_path = value();
       else if (a == "--json") json_path = value();
       else if (a == "--max-keypoints") params.max_keypoints = std::stoi(value());

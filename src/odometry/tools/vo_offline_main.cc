@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "common/cli_args.h"
 #include "common/ros/bag_stereo_reader.h"
 #include "common/tum_io.h"
 #include "features/sift_stereo_matcher.h"
@@ -64,12 +65,9 @@ int main(int argc, char** argv) {
   sigma::SiftStereoParams fp;
   sigma::VisualOdometryParams vp;
   try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      auto value = [&]() -> std::string {
-        if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
-        return argv[++i];
-      };
+    for (sigma::ArgCursor args(argc, argv); args.next();) {
+      const std::string a = args.flag();
+      auto value = [&] { return args.value(); };
       if (a == "--bag") bag = value();
       else if (a == "--out") out = value();
       else if (a == "--gt-out") gt_out = value();

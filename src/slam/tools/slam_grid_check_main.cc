@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <string>
 
+#include "common/cli_args.h"
 #include "sim/world.h"
 #include "slam/map_io.h"
 #include "slam/occupancy_grid.h"
@@ -55,12 +56,9 @@ int main(int argc, char** argv) {
   int tol = 1;
   Eigen::Vector3d T = Eigen::Vector3d::Zero();
   try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      auto value = [&]() -> std::string {
-        if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
-        return argv[++i];
-      };
+    for (sigma::ArgCursor args(argc, argv); args.next();) {
+      const std::string a = args.flag();
+      auto value = [&] { return args.value(); };
       if (a == "--map") map_dir = value();
       else if (a == "--truth") truth = value();
       else if (a == "--world") world = value();

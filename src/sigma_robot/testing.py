@@ -1,0 +1,30 @@
+"""Helpers shared by the integration tests and benchmarks that drive the command-line tools."""
+import json
+import os
+import subprocess
+
+
+def exe(name):
+    """Path of a sigma_robot executable in the devel/install space on CMAKE_PREFIX_PATH."""
+    for prefix in os.environ.get('CMAKE_PREFIX_PATH', '').split(':'):
+        p = os.path.join(prefix, 'lib', 'sigma_robot', name)
+        if prefix and os.access(p, os.X_OK):
+            return p
+    raise RuntimeError('%s not found on CMAKE_PREFIX_PATH (build it and source devel/setup.bash)'
+                       % name)
+
+
+def run(args, check=True, timeout=None):
+    """Runs a command, capturing text output; with check, a non-zero exit raises an
+    AssertionError carrying the command and the end of its stderr."""
+    r = subprocess.run(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                       universal_newlines=True, timeout=timeout)
+    if check and r.returncode != 0:
+        raise AssertionError('%s failed (%d):\n%s' % (' '.join(args), r.returncode,
+                                                       r.stderr[-3000:]))
+    return r
+
+
+def last_json(stdout):
+    """The last line of stdout that is a JSON object, parsed."""
+    return json.loads([l for l in stdout.splitlines() if l.startswith('{')][-1])
