@@ -18,7 +18,7 @@
 #include "common/landmark.h"
 #include "common/ros/bag_stereo_reader.h"
 #include "features/sift_stereo_matcher.h"
-#include "mcl/tools/offline_common.h"
+#include "common/offline_tools.h"
 
 namespace {
 const char* kUsage =
@@ -69,7 +69,7 @@ int main(int argc, char** argv) {
     int frame_no = 0, fused = 0, skipped = 0;
     for (size_t i = 0; i < n; i += every, ++frame_no) {
       const BagStereoPair pair = reader.pair(i);
-      const StampedPose* g = mcl::poseAt(gt, pair.stamp);
+      const StampedPose* g = poseAt(gt, pair.stamp);
       if (!g) {
         ++skipped;
         continue;
@@ -132,7 +132,7 @@ int main(int argc, char** argv) {
         last_frame.push_back(frame_no);
         touched.push_back(1);
       }
-      mcl::progressBar("mcl_build_truth_map", std::min(i + every, n), n,
+      progressBar("mcl_build_truth_map", std::min(i + every, n), n,
                        std::to_string(lms.size()) + " landmarks");
     }
     std::vector<Landmark> kept;

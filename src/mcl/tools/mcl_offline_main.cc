@@ -28,7 +28,7 @@
 #include "common/tum_io.h"
 #include "features/sift_stereo_matcher.h"
 #include "mcl/sigma_mcl.h"
-#include "mcl/tools/offline_common.h"
+#include "common/offline_tools.h"
 #include "odometry/visual_odometry.h"
 
 namespace {
@@ -121,10 +121,10 @@ int main(int argc, char** argv) {
       auto t0 = std::chrono::steady_clock::now();
       StereoFrame frame = matcher.match(pair.left, pair.right, cam);
       frame.stamp = pair.stamp;
-      features_ms += mcl::msSince(t0);
+      features_ms += msSince(t0);
       t0 = std::chrono::steady_clock::now();
       const MotionEstimate m = vo.process(frame);
-      vo_ms += mcl::msSince(t0);
+      vo_ms += msSince(t0);
       mcl::MotionInput u = mcl::motionFromVo(m);
       if (!m.ok() && m.status != MotionEstimate::Status::kNoPrevious) ++vo_failures;
       if (!m.ok()) {
@@ -142,7 +142,7 @@ int main(int argc, char** argv) {
       prev_odom = pair.odom_base;
       t0 = std::chrono::steady_clock::now();
       const auto rep = filter.update(frame, u);
-      update_ms.push_back(mcl::msSince(t0));
+      update_ms.push_back(msSince(t0));
       corr_ms += rep.ms_correspondences;
       dual_ms += rep.ms_dual;
       filter_ms += rep.ms_filter;
@@ -150,16 +150,16 @@ int main(int argc, char** argv) {
       if (rep.initialized_now && initialized_frame < 0) initialized_frame = frames;
       if (filter.initialized()) {
         traj.push_back({pair.stamp, filter.meanPose()});
-        if (const StampedPose* g = mcl::poseAt(gt, pair.stamp)) gt_traj.push_back(*g);
+        if (const StampedPose* g = poseAt(gt, pair.stamp)) gt_traj.push_back(*g);
       }
       ++frames;
       std::string extra = std::to_string(rep.correspondences) + " matches";
-      if (const StampedPose* g = mcl::poseAt(gt, pair.stamp); g && filter.initialized()) {
+      if (const StampedPose* g = poseAt(gt, pair.stamp); g && filter.initialized()) {
         char buf[64];
         std::snprintf(buf, sizeof buf, ", err %.2f m", (filter.meanPose().translation() - g->pose.translation()).norm());
         extra += buf;
       }
-      mcl::progressBar("mcl_offline", std::min(i + every, n), n, extra + "     ");
+      progressBar("mcl_offline", std::min(i + every, n), n, extra + "     ");
     }
     std::fprintf(stderr, "\n");
     writeTum(out, traj);

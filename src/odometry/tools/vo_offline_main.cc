@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "common/cli_args.h"
+#include "common/offline_tools.h"
 #include "common/ros/bag_stereo_reader.h"
 #include "common/tum_io.h"
 #include "features/sift_stereo_matcher.h"
@@ -28,32 +29,6 @@ const char* kUsage =
     "usage: vo_offline --bag BAG --out vo.tum [--gt-out gt.tum] [--every N] [--max-frames N]\n"
     "       [--max-keypoints N] [--seed N] [--no-anchor] [--essential-init 0|1]\n"
     "       [--left-topic T] [--right-topic T] [--left-info T] [--right-info T]\n";
-
-double msSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
-void progress(size_t done, size_t total, int ok) {
-  static int last_percent = -1;
-  const int percent = total ? static_cast<int>(100 * done / total) : 100;
-  if (percent == last_percent && done != total) return;  // redraw once per percent
-  last_percent = percent;
-  const int width = 40;
-  const int fill = total ? static_cast<int>(width * done / total) : width;
-  std::fprintf(stderr, "\rvo_offline [%s%s] %zu/%zu frames, %d ok", std::string(fill, '#').c_str(),
-               std::string(width - fill, '.').c_str(), done, total, ok);
-  if (done == total) std::fprintf(stderr, "\n");
-  std::fflush(stderr);
-}
-
-// The ground-truth pose at stamp t (nearest within 1 ms), if any.
-const sigma::StampedPose* findPose(const std::vector<sigma::StampedPose>& gt, double t) {
-  const sigma::StampedPose* best = nullptr;
-  for (const auto& p : gt)
-    if (std::abs(p.t - t) <= 1e-3 && (!best || std::abs(p.t - t) < std::abs(best->t - t)))
-      best = &p;
-  return best;
-}
 
 }  // namespace
 
@@ -109,13 +84,13 @@ int main(int argc, char** argv) {
       auto t0 = std::chrono::steady_clock::now();
       sigma::StereoFrame frame = matcher.match(pair.left, pair.right, cam);
       frame.stamp = pair.stamp;
-      features_ms += msSince(t0);
+      features_ms += sigma::msSince(t0);
       t0 = std::chrono::steady_clock::now();
       const sigma::MotionEstimate m = vo.process(frame);
-      vo_ms += msSince(t0);
+      vo_ms += sigma::msSince(t0);
       ++frames;
       ++statuses[sigma::statusName(m.status)];
-      const sigma::StampedPose* g = findPose(gt, pair.stamp);
+      const sigma::StampedPose* g = sigma::poseAt(gt, pair.stamp);
       if (m.status == sigma::MotionEstimate::Status::kNoPrevious && traj.empty()) {
         if (anchor && g) origin = g->pose;
       }
@@ -127,7 +102,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "\nvo_offline: frame %zu (t=%.3f): %s: %s\n", i, pair.stamp,
                      sigma::statusName(m.status), m.message.c_str());
       }
-      progress(std::min(i + every, n), n, ok);
+      sigma::progressBar("vo_offline", std::min(i + every, n), n, std::to_string(ok) + " ok");
     }
     sigma::writeTum(out, traj);
     if (!gt_out.empty()) {

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "common/cli_args.h"
+#include "common/offline_tools.h"
 #include "common/ros/bag_stereo_reader.h"
 #include "common/tum_io.h"
 #include "features/sift_stereo_matcher.h"
@@ -33,26 +34,6 @@ const char* kUsage =
     "usage: slam_offline --bag BAG [--particles 500] [--proposal mixture|standard] [--seed N]\n"
     "       --out-traj slam.tum [--out-map DIR] [--gt-out gt.tum] [--max-frames N] [--every N]\n"
     "       [--old-age S] [--planar] [--no-anchor] [--max-keypoints N] [--log report.csv]\n       [--obs-cov-scale F] [--motion-cov-scale F]\n";
-
-double msSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
-void progress(size_t done, size_t total, size_t landmarks, int mixture) {
-  const int width = 40;
-  const int fill = total ? static_cast<int>(width * done / total) : width;
-  std::fprintf(stderr, "\rslam_offline [%s%s] %zu/%zu frames, %zu landmarks, %d mixture",
-               std::string(fill, '#').c_str(), std::string(width - fill, '.').c_str(), done, total,
-               landmarks, mixture);
-  if (done == total) std::fprintf(stderr, "\n");
-  std::fflush(stderr);
-}
-
-const sigma::StampedPose* findPose(const std::vector<sigma::StampedPose>& gt, double t) {
-  auto it = std::lower_bound(gt.begin(), gt.end(), t - 1e-3,
-                             [](const sigma::StampedPose& p, double v) { return p.t < v; });
-  return it != gt.end() && std::abs(it->t - t) <= 1e-3 ? &*it : nullptr;
-}
 
 }  // namespace
 
@@ -117,7 +98,7 @@ int main(int argc, char** argv) {
     Eigen::Isometry3d T0 = (first.has_odom ? first.odom_base : Eigen::Isometry3d::Identity()) *
                            sp.base_to_cam;
     if (anchor)
-      if (const sigma::StampedPose* g = findPose(gt, first.stamp)) T0 = g->pose;
+      if (const sigma::StampedPose* g = sigma::poseAt(gt, first.stamp)) T0 = g->pose;
     sigma::slam::SigmaSlam slam(sp, T0);
     std::unique_ptr<sigma::slam::DenseMapper> dense;
     if (!out_map.empty()) dense.reset(new sigma::slam::DenseMapper(cam, sp.base_to_cam));
@@ -141,24 +122,26 @@ int main(int argc, char** argv) {
       frame.stamp = pair.stamp;
       sigma::MotionEstimate m;
       if (i > 0) m = vo.estimate(prev, frame);
-      const double f_ms = msSince(t0);
+      const double f_ms = sigma::msSince(t0);
       if (i > 0 && !m.ok()) ++vo_failed;
       if (frame.features.empty()) ++empty_frames;
       const auto t1 = std::chrono::steady_clock::now();
       const sigma::slam::StepReport r = slam.process(frame, m, pair.has_odom, pair.odom_base);
       if (dense) dense->addFrame(pair.stamp, pair.left, pair.right, slam.bestPose());
-      slam_ms += msSince(t1);
+      slam_ms += sigma::msSince(t1);
       front_ms += f_ms;
-      ms.push_back(msSince(t0));
+      ms.push_back(sigma::msSince(t0));
       mixture += r.mixture_used;
       if (log)
         std::fprintf(log, "%d,%.3f,%d,%d,%d,%d,%s,%.3f,%.3f,%.3f,%.3f,%.3f,%.1f,%d\n", r.frame,
                      pair.stamp, r.features, r.matches, r.new_landmarks, r.pruned,
                      r.motion_source.c_str(), r.old_share, r.phi, r.inlier_share,
                      r.best_inlier_share, r.global_inlier_share, r.n_eff, r.resampled ? 1 : 0);
-      if (const sigma::StampedPose* g = findPose(gt, pair.stamp)) gt_traj.push_back(*g);
+      if (const sigma::StampedPose* g = sigma::poseAt(gt, pair.stamp)) gt_traj.push_back(*g);
       prev = std::move(frame);
-      progress(std::min(i + every, n), n, slam.liveLandmarks(), mixture);
+      sigma::progressBar("slam_offline", std::min(i + every, n), n,
+                        std::to_string(slam.liveLandmarks()) + " landmarks, " +
+                            std::to_string(mixture) + " mixture");
     }
     if (log) std::fclose(log);
     const std::vector<sigma::StampedPose> traj = slam.bestTrajectory();

@@ -1,4 +1,5 @@
-// Small helpers shared by the sigma-MCL command-line tools.
+// Helpers shared by the offline runners (vo_offline, slam_offline, mcl_offline, ...): timing,
+// a progress bar on stderr, ground-truth lookup by stamp.
 #pragma once
 #include <chrono>
 #include <cmath>
@@ -9,13 +10,18 @@
 #include "common/tum_io.h"
 
 namespace sigma {
-namespace mcl {
 
 inline double msSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// Redraws "\rTOOL [####....] done/total frames EXTRA" when the percentage changes (and at the
+// end), so a log of stderr stays short.
 inline void progressBar(const char* tool, size_t done, size_t total, const std::string& extra) {
+  static long last_percent = -1;
+  const long percent = total ? static_cast<long>(100 * done / total) : 100;
+  if (percent == last_percent && done != total) return;
+  last_percent = percent;
   const int width = 40;
   const int fill = total ? static_cast<int>(width * done / total) : width;
   std::fprintf(stderr, "\r%s [%s%s] %zu/%zu frames %s", tool, std::string(fill, '#').c_str(),
@@ -33,5 +39,4 @@ inline const StampedPose* poseAt(const std::vector<StampedPose>& gt, double t) {
   return best;
 }
 
-}  // namespace mcl
 }  // namespace sigma
