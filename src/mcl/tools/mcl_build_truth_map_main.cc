@@ -18,6 +18,7 @@
 #include "common/landmark.h"
 #include "common/ros/bag_stereo_reader.h"
 #include "features/sift_stereo_matcher.h"
+#include "common/cli_args.h"
 #include "common/offline_tools.h"
 
 namespace {
@@ -32,12 +33,9 @@ int main(int argc, char** argv) {
   int every = 1, max_frames = 0, window = 30, min_obs = 2;
   double gate = 16, max_depth = 8;
   try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      auto value = [&]() -> std::string {
-        if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
-        return argv[++i];
-      };
+    for (sigma::ArgCursor args(argc, argv); args.next();) {
+      const std::string a = args.flag();
+      auto value = [&] { return args.value(); };
       if (a == "--bag") bag = value();
       else if (a == "--out") out = value();
       else if (a == "--every") every = std::max(1, std::stoi(value()));

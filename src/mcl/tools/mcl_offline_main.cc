@@ -28,6 +28,7 @@
 #include "common/tum_io.h"
 #include "features/sift_stereo_matcher.h"
 #include "mcl/sigma_mcl.h"
+#include "common/cli_args.h"
 #include "common/offline_tools.h"
 #include "odometry/visual_odometry.h"
 
@@ -48,12 +49,9 @@ int main(int argc, char** argv) {
   index.checks = kDefaultMapChecks;
   mcl::MclParams params;
   try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      auto value = [&]() -> std::string {
-        if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
-        return argv[++i];
-      };
+    for (sigma::ArgCursor args(argc, argv); args.next();) {
+      const std::string a = args.flag();
+      auto value = [&] { return args.value(); };
       if (a == "--bag") bag = value();
       else if (a == "--map") map_dir = value();
       else if (a == "--out-traj") out = value();

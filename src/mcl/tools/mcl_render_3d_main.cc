@@ -19,6 +19,7 @@
 #include <rosbag/bag.h>
 #include <tf2_msgs/TFMessage.h>
 
+#include "common/cli_args.h"
 #include "common/pose.h"
 #include "common/tum_io.h"
 #include "sim/ros/sim_msgs.h"
@@ -45,12 +46,9 @@ int main(int argc, char** argv) {
   double rate = 5, cx = 8.2, cy = 5.1, ax = 3.6, ay = 1.9, step = 0.05, h_amp = 0.35,
          pitch_amp = 15, roll_amp = 8;
   try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      auto value = [&]() -> std::string {
-        if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
-        return argv[++i];
-      };
+    for (sigma::ArgCursor args(argc, argv); args.next();) {
+      const std::string a = args.flag();
+      auto value = [&] { return args.value(); };
       if (a == "--world") world_arg = value();
       else if (a == "--out") out = value();
       else if (a == "--frames") frames = std::stoi(value());
