@@ -12,6 +12,7 @@ from nav_msgs.msg import Odometry
 from sensor_msgs.msg import CameraInfo, Image
 
 from sigma_robot.msg import StereoFeatures
+from sigma_robot.testing import ros_wait
 
 
 class FeaturesPipeline(unittest.TestCase):
@@ -42,13 +43,7 @@ class FeaturesPipeline(unittest.TestCase):
 
     @classmethod
     def wait(cls, cond, timeout):
-        deadline = rospy.Time.now() + rospy.Duration(timeout)
-        while not rospy.is_shutdown() and rospy.Time.now() < deadline:
-            with cls.lock:
-                if cond():
-                    return True
-            rospy.sleep(0.1)
-        return False
+        return ros_wait(cond, timeout, cls.lock)
 
     def test_1_features_content(self):
         with self.lock:

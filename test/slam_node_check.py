@@ -15,6 +15,7 @@ from sensor_msgs.msg import PointCloud2
 from std_msgs.msg import Float64
 
 from sigma_robot.srv import SaveMap
+from sigma_robot.testing import ros_wait
 
 
 class SlamNode(unittest.TestCase):
@@ -54,13 +55,7 @@ class SlamNode(unittest.TestCase):
 
     @classmethod
     def wait(cls, cond, timeout):
-        deadline = rospy.Time.now() + rospy.Duration(timeout)
-        while not rospy.is_shutdown() and rospy.Time.now() < deadline:
-            with cls.lock:
-                if cond():
-                    return True
-            rospy.sleep(0.1)
-        return False
+        return ros_wait(cond, timeout, cls.lock)
 
     def test_1_topics(self):
         with self.lock:

@@ -28,3 +28,20 @@ def run(args, check=True, timeout=None):
 def last_json(stdout):
     """The last line of stdout that is a JSON object, parsed."""
     return json.loads([l for l in stdout.splitlines() if l.startswith('{')][-1])
+
+
+def ros_wait(cond, timeout, lock=None):
+    """Polls cond() (holding lock, if given) every 0.1 s of ROS time until it is true (returns
+    True) or timeout seconds pass or ROS shuts down (returns False). For rostest check nodes."""
+    import rospy
+    deadline = rospy.Time.now() + rospy.Duration(timeout)
+    while not rospy.is_shutdown() and rospy.Time.now() < deadline:
+        if lock is None:
+            if cond():
+                return True
+        else:
+            with lock:
+                if cond():
+                    return True
+        rospy.sleep(0.1)
+    return False
