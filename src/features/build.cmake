@@ -1,12 +1,16 @@
 # features: SIFT stereo matching -> 3D points with covariance (thesis §5.3).
 add_library(sigma_features
-  src/features/sift_stereo_matcher.cc src/features/stereo_calibration.cc)
-target_link_libraries(sigma_features sigma_common ${OpenCV_LIBS})
+  src/features/sift_stereo_matcher.cc src/features/stereo_calibration.cc
+  src/features/match_refinement.cc)
+# opencv_video (findTransformECC) is an imported target of libopencv-dev's OpenCVConfig.
+target_link_libraries(sigma_features sigma_common ${OpenCV_LIBS} opencv_video)
 
 sigma_gtest(features_matcher_test src/features/sift_stereo_matcher_test.cc
   LIBS sigma_features)
 sigma_gtest(features_sim_test src/features/sift_stereo_sim_test.cc
   LIBS sigma_features sigma_sim)
+sigma_gtest(features_refinement_test src/features/match_refinement_test.cc
+  LIBS sigma_features)
 sigma_gtest(features_calibration_test src/features/stereo_calibration_test.cc
   LIBS sigma_features)
 

@@ -14,6 +14,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "features/match_refinement.h"
 #include "features/sift_stereo_matcher.h"
 
 namespace sigma {
@@ -215,7 +216,7 @@ TEST(SiftStereoMatcher, BlackImagesGiveNoFeaturesAndBadInputThrows) {
   EXPECT_THROW(matcher.match(cv::Mat(), black, cam), std::invalid_argument);
 }
 
-TEST(SiftExtraction, Graf1ToGraf3MatchesAgreeWithHomography) {
+TEST(SiftExtraction, Graf1ToGraf3RefinedMatchesAgreeWithHomography) {
   const cv::Mat g1 = loadGrey("graf1.png"), g3 = loadGrey("graf3.png");
   ASSERT_FALSE(g1.empty());
   ASSERT_FALSE(g3.empty());
@@ -226,6 +227,8 @@ TEST(SiftExtraction, Graf1ToGraf3MatchesAgreeWithHomography) {
   ASSERT_EQ(H.rows, 3);
   H.convertTo(H, CV_64F);
 
+  // The plain matcher: SIFT, Lowe ratio 0.8, mutual best (the SiftStereoParams defaults,
+  // without the epipolar gate, which does not apply to this non-stereo pair).
   SiftStereoParams p;
   p.max_keypoints = 2000;
   SiftStereoMatcher matcher(p);
@@ -236,41 +239,52 @@ TEST(SiftExtraction, Graf1ToGraf3MatchesAgreeWithHomography) {
   ASSERT_GT(k1.size(), 500u);
   cv::BFMatcher bf(cv::NORM_L2);
   std::vector<std::vector<cv::DMatch>> knn;
+  std::vector<cv::DMatch> back;
   bf.knnMatch(d1, d3, knn, 2);
-  std::vector<cv::Point2f> src, dst;
+  bf.match(d3, d1, back);
+  std::vector<cv::DMatch> matches;
   for (const auto& m : knn) {
     if (m.size() < 2 || m[0].distance >= p.ratio * m[1].distance) continue;
-    src.push_back(k1[m[0].queryIdx].pt);
-    dst.push_back(k3[m[0].trainIdx].pt);
+    if (back[m[0].trainIdx].trainIdx != m[0].queryIdx) continue;
+    matches.push_back(m[0]);
   }
-  ASSERT_GE(src.size(), 100u);
-  std::vector<cv::Point2f> truth;
-  cv::perspectiveTransform(src, truth, H);
-  auto within3 = [&](const std::vector<uchar>* keep) {
-    int n = 0, good = 0;
-    for (size_t i = 0; i < src.size(); ++i) {
-      if (keep && !(*keep)[i]) continue;
-      ++n;
-      good += cv::norm(truth[i] - dst[i]) <= 3.0;
+  ASSERT_GE(matches.size(), 300u);
+  // Per-match affine ECC refinement + ZNCC gate; no model is fitted to the set of matches.
+  RefineStats st;
+  const auto refined = refineMatchesAffine(g1, g3, k1, k3, matches, {}, &st);
+
+  // H1to3p holds for the main wall only: below the ledge that crosses graf1 at y ~ 520 px
+  // (x < 450) the wall base stands off the plane, and correct matches there show a coherent
+  // 4-7 px horizontal parallax (measured: residual median dx jumps from -0.6..0.4 px for
+  // y in [380, 520) to 3.7..7.1 px for y >= 520). The acceptance rate is therefore evaluated
+  // on graf1 points above y = 500; the whole-image rate is printed and must improve.
+  const float kPlaneMaxY = 500;
+  struct Rate { int n = 0, good = 0, n_wall = 0, good_wall = 0; };
+  auto rate = [&](const cv::Point2f& x1, const cv::Point2f& x3, Rate* r) {
+    std::vector<cv::Point2f> in{x1}, t;
+    cv::perspectiveTransform(in, t, H);
+    const bool good = cv::norm(t[0] - x3) <= 3.0;
+    ++r->n;
+    r->good += good;
+    if (x1.y < kPlaneMaxY) {
+      ++r->n_wall;
+      r->good_wall += good;
     }
-    return std::make_pair(n, good);
   };
-  // Ratio test alone: a 40-degree viewpoint change moves DoG extrema by several pixels, so
-  // only about 55 % land within 3 px (measured; this is what SIFT gives on this pair).
-  const auto raw = within3(nullptr);
-  // With the geometric verification every consumer applies (here a RANSAC homography from
-  // the matches themselves, 1.5 px; the VO uses the epipolar constraint), the kept matches
-  // must agree with the independent ground-truth homography.
-  std::vector<uchar> inl;
-  const cv::Mat Hest = cv::findHomography(src, dst, cv::RANSAC, 1.5, inl, 2000, 0.999);
-  ASSERT_FALSE(Hest.empty());
-  const auto ver = within3(&inl);
-  std::printf("graf1->graf3: %d ratio-test matches, %.1f %% within 3 px of H1to3p; after "
-              "RANSAC verification %d matches, %.1f %% within 3 px\n", raw.first,
-              100.0 * raw.second / raw.first, ver.first, 100.0 * ver.second / ver.first);
-  EXPECT_GE(raw.second, 0.45 * raw.first);
-  ASSERT_GE(ver.first, 200);
-  EXPECT_GE(ver.second, 0.90 * ver.first);
+  Rate raw, ref;
+  for (const auto& m : matches) rate(k1[m.queryIdx].pt, k3[m.trainIdx].pt, &raw);
+  for (const auto& r : refined) rate(r.p1, r.p2, &ref);
+  std::printf("graf1->graf3 ratio+mutual: %d matches, %.1f %% within 3 px of H1to3p "
+              "(main wall: %d, %.1f %%)\n", raw.n, 100.0 * raw.good / raw.n, raw.n_wall,
+              100.0 * raw.good_wall / raw.n_wall);
+  std::printf("after refineMatchesAffine: %d matches, %.1f %% within 3 px (main wall: %d, "
+              "%.1f %%); dropped: border %d, ecc fail %d, low zncc %d, too far %d\n", ref.n,
+              100.0 * ref.good / ref.n, ref.n_wall, 100.0 * ref.good_wall / ref.n_wall,
+              st.border, st.not_converged, st.low_zncc, st.too_far);
+  ASSERT_GE(ref.n_wall, 200);
+  EXPECT_GE(ref.good_wall, 0.90 * ref.n_wall);
+  EXPECT_GT(1.0 * ref.good / ref.n, 1.0 * raw.good / raw.n + 0.05);
+  EXPECT_GT(1.0 * ref.good_wall / ref.n_wall, 1.0 * raw.good_wall / raw.n_wall + 0.05);
 }
 
 }  // namespace
