@@ -17,8 +17,8 @@
 using namespace sigma;
 using namespace sigma::mcl;
 
-// CPU time of this process [ms] (robust to other load on a shared machine; the filter is
-// single-threaded).
+// CPU time of this process [ms], summed over threads: the total work per update (robust to
+// other load on a shared machine); ms_per_update_* is wall time (what a robot waits for).
 static double cpuMs() {
   timespec ts;
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);

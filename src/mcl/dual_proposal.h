@@ -25,7 +25,8 @@ struct DualProposalParams {
   // Refit a candidate on all correspondences it explains (d^2 < outlier_d2) when it explains at
   // least this many; 0 disables (then the subset fit's covariance is used for the spread).
   int refine_min_inliers = 6;
-  int refine_iterations = 8;  // LM iterations of that refit (it starts close)
+  int refine_iterations = 4;  // LM iterations of that refit (it starts close; 8 gave the same
+                              // accuracy on the bench and the office runs at twice the cost)
   int refine_top = 10;        // refit only the best-supported this many (others score low)
   double spread_scale = 1.0;  // multiplies the candidate covariance when perturbing draws
   int threads = 0;            // candidate fits/refits over this many threads (0 = all cores)

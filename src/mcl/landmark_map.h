@@ -13,11 +13,11 @@
 namespace sigma {
 namespace mcl {
 
-// kd-tree settings for maps: 32 leaves per query (half of DescriptorIndexParams' default; the
-// same matches and accuracy on the office runs, half the time).
+// kd-tree settings for maps: 16 leaves per query (a quarter of DescriptorIndexParams' default; the
+// same accuracy on the office runs and the synthetic bench as 32/64, 1/2 and 1/4 of the time).
 inline DescriptorIndexParams mapIndexParams() {
   DescriptorIndexParams p;
-  p.checks = 32;
+  p.checks = 16;
   return p;
 }
 

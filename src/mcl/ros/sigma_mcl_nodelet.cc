@@ -25,7 +25,7 @@
 //                   the same stamp by then use wheel odometry) ~dual_candidates (100)
 //             ~ratio (0.8) ~outlier_d2 (12) ~min_trans_sigma (0.004) ~min_rot_sigma (0.004)
 //             ~lost_inlier_ratio (0.5) ~lost_frames (2) ~odom_alpha1..4 (0.2)
-//             ~kd_checks (32: leaves visited per query in the map's kd-trees)
+//             ~kd_checks (16: leaves visited per query in the map's kd-trees)
 //             ~threads (0 = all cores: map search, candidate fits, particle weights)
 #include <deque>
 #include <memory>
@@ -75,7 +75,7 @@ class SigmaMclNodelet : public nodelet::Nodelet {
     pnh.param("vo_timeout", vo_timeout_, 0.5);
     const mcl::MclParams params = sigma::mclParamsFromRos(pnh);
     sigma::DescriptorIndexParams index;
-    pnh.param("kd_checks", index.checks, 32);
+    pnh.param("kd_checks", index.checks, 16);
     try {
       map_ = mcl::LandmarkMap::load(map_dir, index);
     } catch (const std::exception& e) {

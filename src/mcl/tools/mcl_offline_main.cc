@@ -3,7 +3,7 @@
 //
 //   rosrun sigma_robot mcl_offline --bag BAG --map DIR --out-traj mcl.tum [--particles 500]
 //       [--init global|x,y,yaw] [--kidnap-at FRAME] [--kidnap-skip N] [--seed N]
-//       [--mixing-ratio 0.8] [--every N] [--max-frames N] [--gt-out gt.tum] [--kd-checks 32]
+//       [--mixing-ratio 0.8] [--every N] [--max-frames N] [--gt-out gt.tum] [--kd-checks 16]
 //       [--threads 0]
 //
 // --kd-checks: leaves visited per query in the map's kd-trees (FLANN; more = closer to exact).
@@ -37,8 +37,8 @@ const char* kUsage =
     "usage: mcl_offline --bag BAG --map DIR --out-traj mcl.tum [--particles 500]\n"
     "       [--init global|x,y,yaw] [--kidnap-at FRAME] [--kidnap-skip N] [--seed N]\n"
     "       [--mixing-ratio 0.8] [--every N] [--max-frames N] [--gt-out gt.tum]\n"
-    "       [--kd-checks 32] [--threads 0 (all cores)]\n";
-constexpr int kDefaultMapChecks = 32;
+    "       [--kd-checks 16] [--threads 0 (all cores)]\n";
+constexpr int kDefaultMapChecks = 16;
 }
 
 int main(int argc, char** argv) {
