@@ -14,7 +14,7 @@ set(SIGMA_CATKIN_COMPONENTS
   camera_info_manager cv_bridge message_filters dynamic_reconfigure
   rosbag actionlib move_base_msgs)
 find_package(catkin REQUIRED COMPONENTS ${SIGMA_CATKIN_COMPONENTS} message_generation)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs features2d flann calib3d videoio highgui)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs features2d flann calib3d video videoio highgui)
 find_package(Eigen3 REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(octomap REQUIRED)
