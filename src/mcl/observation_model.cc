@@ -5,6 +5,23 @@
 
 namespace sigma {
 namespace mcl {
+namespace {
+
+// e^T C^-1 e for a symmetric 3x3 C by its adjugate (6 cofactors, one division) instead of a
+// full inverse; +inf when C is not positive definite or the result is not finite.
+inline double quadInverseSym(const Eigen::Matrix3d& C, const Eigen::Vector3d& e) {
+  const double a = C(0, 0), b = 0.5 * (C(0, 1) + C(1, 0)), c = 0.5 * (C(0, 2) + C(2, 0));
+  const double d = C(1, 1), f = 0.5 * (C(1, 2) + C(2, 1)), g = C(2, 2);
+  const double A = d * g - f * f, B = c * f - b * g, D = b * f - c * d;
+  const double E = a * g - c * c, F = b * c - a * f, G = a * d - b * b;
+  const double det = a * A + b * B + c * D;
+  const double x = e.x(), y = e.y(), z = e.z();
+  const double q = A * x * x + E * y * y + G * z * z + 2 * (B * x * y + D * x * z + F * y * z);
+  const double d2 = q / det;
+  return det > 0 && std::isfinite(d2) && d2 >= 0 ? d2 : std::numeric_limits<double>::infinity();
+}
+
+}  // namespace
 
 double ObservationModel::mahalanobis2(const Eigen::Isometry3d& T, const Correspondence& c) const {
   const Eigen::Matrix3d R = T.linear();
@@ -12,8 +29,7 @@ double ObservationModel::mahalanobis2(const Eigen::Isometry3d& T, const Correspo
   Eigen::Matrix3d C = c.C_map;
   if (params_.include_view_covariance) C += R * c.C_obs * R.transpose();
   C.diagonal().array() += params_.min_variance;
-  const double d2 = e.dot(C.inverse() * e);
-  return std::isfinite(d2) && d2 >= 0 ? d2 : std::numeric_limits<double>::infinity();
+  return quadInverseSym(C, e);
 }
 
 ObservationScore ObservationModel::score(const Eigen::Isometry3d& T,
