@@ -24,28 +24,10 @@ import numpy as np
 HERE = os.path.dirname(os.path.realpath(__file__))
 sys.path.insert(0, os.path.join(HERE, '..', 'src'))
 from sigma_robot import evaluation  # noqa: E402
+from sigma_robot.evaluation import settled_at  # noqa: E402
 from sigma_robot.testing import exe, last_json, run  # noqa: E402
 
 DATA = os.path.join(HERE, 'data', 'mcl')
-
-
-
-
-
-
-
-
-def settled_at(err, pos, deg, start=0, angle='heading_deg'):
-    """First frame index >= start from which position < pos and angle < deg until the end
-    (None if never)."""
-    ok = (err['position'] < pos) & (err[angle] < deg)
-    first = None
-    for k in range(start, len(ok)):
-        if ok[k] and first is None:
-            first = k
-        elif not ok[k]:
-            first = None
-    return first
 
 
 class TestMclSim(unittest.TestCase):

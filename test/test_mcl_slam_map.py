@@ -15,10 +15,8 @@ error (the SLAM trajectory's max error + 5 cm) and the heading within 2 deg.
 Measured (seed 1, 20 SLAM particles): SLAM max error 0.187 m; MCL settled from frame 0,
 position error 0.03-0.16 m (median ~0.10 m), heading < 0.5 deg over 512 frames.
 Runtime: about 1.5 minutes on 2 cores."""
-import json
 import os
 import shutil
-import subprocess
 import sys
 import tempfile
 import unittest
@@ -28,43 +26,10 @@ import numpy as np
 HERE = os.path.dirname(os.path.realpath(__file__))
 sys.path.insert(0, os.path.join(HERE, '..', 'src'))
 from sigma_robot import evaluation  # noqa: E402
+from sigma_robot.evaluation import settled_at  # noqa: E402
+from sigma_robot.testing import exe, last_json, run  # noqa: E402
 
 DATA = os.path.join(HERE, 'data', 'mcl')
-
-
-def exe(name):
-    """Path of a sigma_robot executable in the devel/install space on CMAKE_PREFIX_PATH."""
-    for prefix in os.environ.get('CMAKE_PREFIX_PATH', '').split(':'):
-        p = os.path.join(prefix, 'lib', 'sigma_robot', name)
-        if prefix and os.access(p, os.X_OK):
-            return p
-    raise RuntimeError('%s not found on CMAKE_PREFIX_PATH (build it and source devel/setup.bash)'
-                       % name)
-
-
-def run(args, check=True):
-    r = subprocess.run(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                       universal_newlines=True)
-    if check and r.returncode != 0:
-        raise AssertionError('%s failed (%d):\n%s' % (' '.join(args), r.returncode,
-                                                       r.stderr[-3000:]))
-    return r
-
-
-def last_json(stdout):
-    return json.loads([line for line in stdout.splitlines() if line.startswith('{')][-1])
-
-
-def settled_at(err, pos, deg, angle='heading_deg'):
-    """First frame from which position < pos and angle < deg until the end (None if never)."""
-    ok = (np.asarray(err['position']) < pos) & (np.asarray(err[angle]) < deg)
-    first = None
-    for k, v in enumerate(ok):
-        if v and first is None:
-            first = k
-        elif not v:
-            first = None
-    return first
 
 
 class TestMclSlamMap(unittest.TestCase):

@@ -85,3 +85,16 @@ def path_length(tum):
     """Length [m] of a TUM trajectory's positions."""
     _, p, _ = read_tum(tum)
     return float(np.sum(np.linalg.norm(np.diff(p, axis=0), axis=1)))
+
+
+def settled_at(err, pos, deg, start=0, angle='heading_deg'):
+    """First frame index >= start from which err['position'] < pos and err[angle] < deg hold
+    until the end (None if never). err is a per_frame_errors() dict."""
+    ok = (np.asarray(err['position']) < pos) & (np.asarray(err[angle]) < deg)
+    first = None
+    for k in range(start, len(ok)):
+        if ok[k] and first is None:
+            first = k
+        elif not ok[k]:
+            first = None
+    return first
