@@ -177,6 +177,14 @@ void SiftStereoMatcher::extract(const cv::Mat& image, std::vector<cv::KeyPoint>*
   if (descriptors->empty()) *descriptors = cv::Mat(0, 128, CV_32F);
 }
 
+void SiftStereoMatcher::extractPair(const cv::Mat& left, const cv::Mat& right,
+                                    std::vector<cv::KeyPoint>* kl, cv::Mat* dl,
+                                    std::vector<cv::KeyPoint>* kr, cv::Mat* dr) const {
+  auto right_job = std::async(std::launch::async, [&] { extract(right, kr, dr); });
+  extract(left, kl, dl);
+  right_job.get();
+}
+
 Eigen::Matrix3d SiftStereoMatcher::pointCovariance(const StereoCamera& cam, double u, double v,
                                                    double d) const {
   const Eigen::Matrix3d J = cam.triangulationJacobian(u, v, d);
@@ -200,9 +208,7 @@ StereoFrame SiftStereoMatcher::match(const cv::Mat& left_in, const cv::Mat& righ
   auto t0 = Clock::now();
   std::vector<cv::KeyPoint> kl, kr;
   cv::Mat dl, dr;
-  auto right_job = std::async(std::launch::async, [&] { extract(right, &kr, &dr); });
-  extract(left, &kl, &dl);
-  right_job.get();
+  extractPair(left, right, &kl, &dl, &kr, &dr);
   st.extract_ms = msSince(t0);
 
   t0 = Clock::now();
@@ -277,9 +283,7 @@ StereoFrame SiftStereoMatcher::matchUnrectified(const cv::Mat& left_in, const cv
   auto t0 = Clock::now();
   std::vector<cv::KeyPoint> kl, kr;
   cv::Mat dl, dr;
-  auto right_job = std::async(std::launch::async, [&] { extract(right, &kr, &dr); });
-  extract(left, &kl, &dl);
-  right_job.get();
+  extractPair(left, right, &kl, &dl, &kr, &dr);
   st.extract_ms = msSince(t0);
 
   t0 = Clock::now();

@@ -69,6 +69,9 @@ class SiftStereoMatcher {
   // (8-bit grey or BGR). Thread-safe (match() extracts the two images concurrently).
   void extract(const cv::Mat& image, std::vector<cv::KeyPoint>* keypoints,
                cv::Mat* descriptors) const;
+  // extract() of both images of a pair, concurrently.
+  void extractPair(const cv::Mat& left, const cv::Mat& right, std::vector<cv::KeyPoint>* kl,
+                   cv::Mat* dl, std::vector<cv::KeyPoint>* kr, cv::Mat* dr) const;
 
   // Covariance of the triangulated point of (u, v, d) from the configured pixel noise.
   Eigen::Matrix3d pointCovariance(const StereoCamera& cam, double u, double v, double d) const;

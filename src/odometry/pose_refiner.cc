@@ -8,28 +8,32 @@
 namespace sigma {
 namespace {
 
-// R = Rz(yaw) Ry(pitch) Rx(roll) of v = [roll, pitch, yaw, ...] (common/pose.h), applied to p.
+// Row-major R = Rz(yaw) Ry(pitch) Rx(roll) of v = [roll, pitch, yaw, ...] (common/pose.h).
 template <typename T>
-void rotateZyx(const T* v, const T* p, T* out) {
+void zyxMatrix(const T* v, T* R) {
   using std::cos;
   using std::sin;
   const T cr = cos(v[0]), sr = sin(v[0]), cp = cos(v[1]), sp = sin(v[1]), cy = cos(v[2]),
           sy = sin(v[2]);
-  const T R[9] = {cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,
+  const T M[9] = {cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,
                   sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,
                   -sp,     cp * sr,                cp * cr};
+  for (int k = 0; k < 9; ++k) R[k] = M[k];
+}
+
+// out = R p.
+template <typename T>
+void rotateZyx(const T* v, const T* p, T* out) {
+  T R[9];
+  zyxMatrix(v, R);
   for (int r = 0; r < 3; ++r) out[r] = R[3 * r] * p[0] + R[3 * r + 1] * p[1] + R[3 * r + 2] * p[2];
 }
 
+// out = R^T p.
 template <typename T>
 void rotateZyxTransposed(const T* v, const T* p, T* out) {
-  using std::cos;
-  using std::sin;
-  const T cr = cos(v[0]), sr = sin(v[0]), cp = cos(v[1]), sp = sin(v[1]), cy = cos(v[2]),
-          sy = sin(v[2]);
-  const T R[9] = {cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,
-                  sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,
-                  -sp,     cp * sr,                cp * cr};
+  T R[9];
+  zyxMatrix(v, R);
   for (int c = 0; c < 3; ++c) out[c] = R[c] * p[0] + R[3 + c] * p[1] + R[6 + c] * p[2];
 }
 
