@@ -1,6 +1,7 @@
 // StereoDevice through cv::VideoCapture image patterns (the same API that opens a V4L2
 // device), the side-by-side split, and errors for devices that cannot be opened.
 #include "camera/stereo_device.h"
+#include "common/expect_error.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -20,16 +21,6 @@ fs::path tempDir(const std::string& name) {
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
-}
-
-template <typename F>
-void expectError(F f, const std::string& needle) {
-  try {
-    f();
-    ADD_FAILURE() << "no error, expected one containing '" << needle << "'";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-  }
 }
 
 TEST(SplitSideBySide, HalvesTheFrame) {

@@ -1,6 +1,7 @@
 // Writes small bags with rosbag's C++ API (synthetic images, camera_info, odom, tf, ground
 // truth) and reads them back with BagStereoReader.
 #include "common/ros/bag_stereo_reader.h"
+#include "common/expect_error.h"
 
 #include <gtest/gtest.h>
 
@@ -201,16 +202,6 @@ TEST(BagStereoReader, ReadsPairsCalibrationOdomTfAndGroundTruth) {
   EXPECT_NEAR(std::atan2(z.y(), z.x()), 1.0, 1e-6);
   EXPECT_NEAR(z.z(), -std::sin(0.2), 1e-6);
   std::remove(path.c_str());
-}
-
-template <typename F>
-void expectError(F f, const std::string& needle) {
-  try {
-    f();
-    ADD_FAILURE() << "no exception, expected one containing '" << needle << "'";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-  }
 }
 
 TEST(BagStereoReader, BagWithoutCameraInfoIsRejected) {

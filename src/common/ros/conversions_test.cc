@@ -1,4 +1,5 @@
 #include "common/ros/conversions.h"
+#include "common/expect_error.h"
 
 #include <gtest/gtest.h>
 
@@ -14,17 +15,6 @@ StereoCamera bumblebee() {
   c.cx = 161.25;
   c.cy = 118.5;
   return c;
-}
-
-// Expects `f` to throw a runtime_error whose message contains `needle`.
-template <typename F>
-void expectError(F f, const std::string& needle) {
-  try {
-    f();
-    ADD_FAILURE() << "no exception, expected one containing '" << needle << "'";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-  }
 }
 
 TEST(Conversions, CameraInfoRoundTrip) {
