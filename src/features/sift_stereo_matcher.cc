@@ -177,6 +177,18 @@ void SiftStereoMatcher::extract(const cv::Mat& image, std::vector<cv::KeyPoint>*
   if (descriptors->empty()) *descriptors = cv::Mat(0, 128, CV_32F);
 }
 
+void SiftStereoMatcher::fillPointAndKey(const StereoCamera& cam, double u, double v, double d,
+                                        const cv::KeyPoint& key, const float* descriptor,
+                                        StereoFeature* f) const {
+  f->P = cam.triangulate(u, v, d);
+  f->C = pointCovariance(cam, u, v, d);
+  f->scale = key.size;
+  f->orientation = static_cast<float>(key.angle * M_PI / 180.0);
+  for (int k = 0; k < 128; ++k)
+    f->descriptor[k] =
+        static_cast<uint8_t>(std::min(255.f, std::max(0.f, std::round(descriptor[k]))));
+}
+
 void SiftStereoMatcher::extractPair(const cv::Mat& left, const cv::Mat& right,
                                     std::vector<cv::KeyPoint>* kl, cv::Mat* dl,
                                     std::vector<cv::KeyPoint>* kr, cv::Mat* dr) const {
@@ -252,13 +264,7 @@ StereoFrame SiftStereoMatcher::match(const cv::Mat& left_in, const cv::Mat& righ
     f.v_left = a.pt.y;
     f.u_right = static_cast<float>(a.pt.x - d);
     f.v_right = b.pt.y;
-    f.P = cam.triangulate(a.pt.x, a.pt.y, d);
-    f.C = pointCovariance(cam, a.pt.x, a.pt.y, d);
-    f.scale = a.size;
-    f.orientation = static_cast<float>(a.angle * M_PI / 180.0);
-    const float* src = dl.ptr<float>(i);
-    for (int k = 0; k < 128; ++k)
-      f.descriptor[k] = static_cast<uint8_t>(std::min(255.f, std::max(0.f, std::round(src[k]))));
+    fillPointAndKey(cam, a.pt.x, a.pt.y, d, a, dl.ptr<float>(i), &f);
     frame.features.push_back(f);
   }
   sortFeatures(&frame.features);
@@ -317,13 +323,7 @@ StereoFrame SiftStereoMatcher::matchUnrectified(const cv::Mat& left_in, const cv
     f.v_left = rl[i].y;
     f.u_right = rr[j].x;
     f.v_right = rr[j].y;
-    f.P = cam.triangulate(f.u_left, f.v_left, d);
-    f.C = pointCovariance(cam, f.u_left, f.v_left, d);
-    f.scale = kl[i].size;
-    f.orientation = static_cast<float>(kl[i].angle * M_PI / 180.0);
-    const float* src = dl.ptr<float>(i);
-    for (int k = 0; k < 128; ++k)
-      f.descriptor[k] = static_cast<uint8_t>(std::min(255.f, std::max(0.f, std::round(src[k]))));
+    fillPointAndKey(cam, f.u_left, f.v_left, d, kl[i], dl.ptr<float>(i), &f);
     frame.features.push_back(f);
   }
   sortFeatures(&frame.features);

@@ -77,6 +77,10 @@ class SiftStereoMatcher {
   Eigen::Matrix3d pointCovariance(const StereoCamera& cam, double u, double v, double d) const;
 
  private:
+  // Triangulated point, its covariance, SIFT scale/orientation and 0..255 descriptor of the
+  // left keypoint `key` at rectified (u, v) with disparity d.
+  void fillPointAndKey(const StereoCamera& cam, double u, double v, double d,
+                       const cv::KeyPoint& key, const float* descriptor, StereoFeature* f) const;
   SiftStereoParams params_;
 };
 
