@@ -23,9 +23,12 @@ add_executable(features_bench bench/features_bench.cc)
 target_link_libraries(features_bench sigma_features)
 
 # ROS bridge: sigma_robot/SiftStereoNodelet (nodelet_plugins.xml) and sift_stereo_node.
-add_library(sigma_features_ros src/features/ros/sift_stereo_nodelet.cc)
+add_library(sigma_features_ros src/features/ros/sift_stereo_nodelet.cc
+  src/features/ros/camera_info_calibration.cc)
 target_link_libraries(sigma_features_ros sigma_features sigma_common_ros ${catkin_LIBRARIES})
 add_dependencies(sigma_features_ros ${SIGMA_GEN_DEPS})
+sigma_gtest(features_camera_info_test src/features/ros/camera_info_calibration_test.cc
+  LIBS sigma_features_ros)
 add_executable(sift_stereo_node src/features/ros/sift_stereo_node_main.cc)
 target_link_libraries(sift_stereo_node ${catkin_LIBRARIES})
 add_dependencies(sift_stereo_node sigma_features_ros)

@@ -1,17 +1,33 @@
 // sift_stereo nodelet (sigma_robot/SiftStereoNodelet): thin bridge between the synchronized
 // stereo pair and sigma::SiftStereoMatcher.
 //
-// Subscribes  stereo/left/image_raw, stereo/right/image_raw (rectified mono8/bgr8, via
-//             image_transport), stereo/left/camera_info, stereo/right/camera_info
+// Subscribes  stereo/left/image_raw, stereo/right/image_raw (mono8/bgr8, via image_transport),
+//             stereo/left/camera_info, stereo/right/camera_info
 // Publishes   stereo/features        (sigma_robot/StereoFeatures, frame = left camera_info's)
-//             stereo/features_image  (bgr8, left|right with the matches drawn; only computed
-//                                     when someone subscribes)
+//             stereo/features_image  (bgr8, left|right (rectified) with the matches drawn; only
+//                                     computed when someone subscribes)
+// Rectified or raw images: with ~rectified "auto" the camera_info pair decides
+// (features/ros/camera_info_calibration.h): D zero, R identity, K = P, shared P intrinsics and
+// right P[3] = -fx * B -> the images are rectified and matched row by row; otherwise they are
+// raw (distorted, unrectified) images of a calibrated pair as camera_calibration writes it
+// (K, D plumb_bob / rational_polynomial, R = rectification rotation, P = rectified
+// projection) and are matched with the epipolar constraint of that calibration
+// (SiftStereoMatcher::matchUnrectified). In both cases the feature pixels are rectified pixels
+// and the 3D points and covariances are in the left camera_info's frame (the raw left optical
+// frame). The rectification is rebuilt only when a camera_info changes. Unusable camera_info
+// (e.g. an unsupported distortion_model) gives a throttled error and nothing is published.
 // Parameters (private; the matcher ones are also in cfg/SiftStereo.cfg, dynamic_reconfigure):
+//   ~rectified (string, "auto")      "auto": decide from camera_info; "true": the images are
+//                                    rectified (only P is used, D/R ignored, e.g. image_rect
+//                                    with the raw camera_info); "false": always rectify with
+//                                    K, D, R, P
 //   ~approximate_sync (bool, false)  ApproximateTime instead of ExactTime synchronization
 //   ~queue_size (int, 10)            synchronizer queue per topic
 //   ~sync_warn_period (double, 5.0)  [s] warn when inputs arrive but no synchronized set does
 //   ~max_keypoints ... ~disparity_sigma: see cfg/SiftStereo.cfg / sift_stereo_matcher.h
 #include <atomic>
+#include <cmath>
+#include <string>
 #include <boost/bind/bind.hpp>
 #include <memory>
 #include <mutex>
@@ -33,7 +49,9 @@
 #include <sigma_robot/StereoFeatures.h>
 
 #include "common/ros/conversions.h"
+#include "features/ros/camera_info_calibration.h"
 #include "features/sift_stereo_matcher.h"
+#include "features/stereo_calibration.h"
 
 namespace sigma_robot {
 
@@ -56,6 +74,14 @@ class SiftStereoNodelet : public nodelet::Nodelet {
     pnh.param("approximate_sync", approximate, false);
     pnh.param("queue_size", queue, 10);
     pnh.param("sync_warn_period", warn_period_, 5.0);
+    std::string mode;
+    pnh.param<std::string>("rectified", mode, "auto");
+    try {
+      mode_ = sigma::parseRectifiedMode(mode);
+    } catch (const std::invalid_argument& e) {
+      NODELET_ERROR("sift_stereo: ~%s; using \"auto\"", e.what());
+      mode_ = sigma::RectifiedMode::kAuto;
+    }
 
     // Parameters -> dynamic_reconfigure server (it reads ~params as its initial values).
     reconfigure_ = std::make_unique<dynamic_reconfigure::Server<SiftStereoConfig>>(reconfigure_mutex_, pnh);
@@ -134,18 +160,72 @@ class SiftStereoNodelet : public nodelet::Nodelet {
                    warn_period_);
   }
 
+  // The stereo geometry of one camera_info pair, built once per calibration.
+  struct Geometry {
+    CameraInfo left, right;  // what it was built from
+    std::string error;       // non-empty: the pair is unusable
+    bool rectified = true;
+    sigma::StereoCamera cam;  // rectified pixels (both paths)
+    std::unique_ptr<sigma::StereoRectification> rect;  // raw path
+    Eigen::Matrix3d R1 = Eigen::Matrix3d::Identity();  // raw path: x_rect = R1 x_raw_left
+  };
+
+  std::string infoTopics() const {
+    return left_info_sub_.getTopic() + " / " + right_info_sub_.getTopic();
+  }
+
+  // Rebuilds geometry_ when the camera_info pair differs from the one it was built from.
+  void updateGeometry(const CameraInfo& li, const CameraInfo& ri) {
+    if (geometry_ && sigma::sameCalibration(geometry_->left, li) &&
+        sigma::sameCalibration(geometry_->right, ri))
+      return;
+    auto g = std::make_unique<Geometry>();
+    g->left = li;
+    g->right = ri;
+    const std::string why = sigma::whyNotRectified(li, ri);
+    g->rectified = mode_ == sigma::RectifiedMode::kRectified ||
+                   (mode_ == sigma::RectifiedMode::kAuto && why.empty());
+    try {
+      if (g->rectified) {
+        g->cam = sigma::rectifiedCameraFromInfo(li, ri);
+        NODELET_INFO("sift_stereo: rectified camera_info on %s (%s): fx %.2f, baseline %.4f m",
+                     infoTopics().c_str(), mode_ == sigma::RectifiedMode::kAuto ? "auto" : "forced",
+                     g->cam.fx, g->cam.baseline);
+      } else {
+        sigma::StereoCalibration calib;
+        sigma::calibrationFromInfo(li, ri, &calib);
+        g->rect = std::make_unique<sigma::StereoRectification>(calib);
+        g->cam = g->rect->camera();
+        g->R1 = sigma::leftRectificationRotation(calib);
+        NODELET_INFO("sift_stereo: raw camera_info on %s (%s%s): matching unrectified images, "
+                     "%s, rectified fx %.2f, baseline %.4f m", infoTopics().c_str(),
+                     mode_ == sigma::RectifiedMode::kAuto ? "auto: " : "forced",
+                     why.c_str(), li.distortion_model.c_str(), g->cam.fx, g->cam.baseline);
+        const sigma::StereoCamera& c = g->cam;
+        if (std::abs(c.fx - li.P[0]) > 0.5 || std::abs(c.cx - li.P[2]) > 0.5 ||
+            std::abs(c.cy - li.P[6]) > 0.5)
+          NODELET_WARN("sift_stereo: the rectification from K, D, R, P (alpha 0) has fx %.2f "
+                       "cx %.2f cy %.2f, camera_info P has %.2f %.2f %.2f: feature pixels are "
+                       "in the former", c.fx, c.cx, c.cy, li.P[0], li.P[2], li.P[6]);
+      }
+    } catch (const std::exception& e) {
+      g->error = e.what();
+    }
+    std::lock_guard<std::mutex> lock(params_mutex_);
+    geometry_ = std::move(g);
+  }
+
   void onPair(const ImageConstPtr& l, const ImageConstPtr& r, const CameraInfoConstPtr& li,
               const CameraInfoConstPtr& ri) {
     ++synced_count_;
-    sigma::StereoCamera cam;
-    try {
-      cam = sigma::stereoCameraFromInfo(*li, *ri);
-    } catch (const std::exception& e) {
-      NODELET_WARN_THROTTLE(5.0, "sift_stereo: bad camera_info on %s / %s: %s",
-                            left_info_sub_.getTopic().c_str(), right_info_sub_.getTopic().c_str(),
-                            e.what());
+    updateGeometry(*li, *ri);
+    const Geometry& g = *geometry_;
+    if (!g.error.empty()) {
+      NODELET_ERROR_THROTTLE(5.0, "sift_stereo: unusable camera_info on %s: %s; not publishing "
+                             "features", infoTopics().c_str(), g.error.c_str());
       return;
     }
+    const sigma::StereoCamera& cam = g.cam;
     cv_bridge::CvImageConstPtr lc, rc;
     try {
       lc = cv_bridge::toCvShare(l, "mono8");
@@ -165,8 +245,12 @@ class SiftStereoNodelet : public nodelet::Nodelet {
     sigma::StereoFrame frame;
     {
       std::lock_guard<std::mutex> lock(params_mutex_);
-      frame = matcher_.match(lc->image, rc->image, cam);
+      frame = g.rectified ? matcher_.match(lc->image, rc->image, cam)
+                          : matcher_.matchUnrectified(lc->image, rc->image, *g.rect);
     }
+    // matchUnrectified triangulates in the rectified left frame; the message's frame is the
+    // raw left optical frame.
+    if (!g.rectified) sigma::rectifiedToRawLeft(g.R1, &frame);
     frame.stamp = l->header.stamp.toSec();
     StereoFeatures msg = sigma::toMsg(frame, li->header.frame_id);
     msg.header.stamp = l->header.stamp;
@@ -174,13 +258,17 @@ class SiftStereoNodelet : public nodelet::Nodelet {
     NODELET_DEBUG("sift_stereo: %d/%d keypoints, %zu matches", frame.left_keypoints,
                   frame.right_keypoints, frame.features.size());
     if (debug_pub_.getNumSubscribers() > 0) {
-      cv_bridge::CvImage out(l->header, "bgr8", sigma::drawStereoMatches(lc->image, rc->image, frame));
+      cv::Mat dl = lc->image, dr = rc->image;
+      if (!g.rectified) g.rect->rectifyImages(lc->image, rc->image, &dl, &dr);
+      cv_bridge::CvImage out(l->header, "bgr8", sigma::drawStereoMatches(dl, dr, frame));
       debug_pub_.publish(out.toImageMsg());
     }
   }
 
   std::mutex params_mutex_;
   sigma::SiftStereoMatcher matcher_;
+  sigma::RectifiedMode mode_ = sigma::RectifiedMode::kAuto;
+  std::unique_ptr<Geometry> geometry_;  // written only by onPair (one callback at a time)
   boost::recursive_mutex reconfigure_mutex_;
   std::unique_ptr<dynamic_reconfigure::Server<SiftStereoConfig>> reconfigure_;
   std::unique_ptr<image_transport::ImageTransport> it_;
