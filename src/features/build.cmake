@@ -1,7 +1,7 @@
 # features: SIFT stereo matching -> 3D points with covariance (thesis §5.3).
 add_library(sigma_features
   src/features/sift_stereo_matcher.cc src/features/stereo_calibration.cc
-  src/features/match_refinement.cc)
+  src/features/match_refinement.cc src/features/view_matcher.cc)
 # opencv_video (findTransformECC) is an imported target of libopencv-dev's OpenCVConfig.
 target_link_libraries(sigma_features sigma_common ${OpenCV_LIBS} opencv_video)
 
@@ -11,12 +11,18 @@ sigma_gtest(features_sim_test src/features/sift_stereo_sim_test.cc
   LIBS sigma_features sigma_sim)
 sigma_gtest(features_refinement_test src/features/match_refinement_test.cc
   LIBS sigma_features)
+sigma_gtest(features_view_matcher_test src/features/view_matcher_test.cc
+  LIBS sigma_features)
 sigma_gtest(features_calibration_test src/features/stereo_calibration_test.cc
   LIBS sigma_features)
 
 # rosrun sigma_robot stereo_match LEFT RIGHT [--calib stereo.yaml] [--json out.json]
 add_executable(stereo_match src/features/tools/stereo_match_main.cc)
 target_link_libraries(stereo_match sigma_features)
+
+# rosrun sigma_robot match_views IMAGE1 IMAGE2 [--homography] [--truth H.xml] [--json out.json]
+add_executable(match_views src/features/tools/match_views_main.cc)
+target_link_libraries(match_views sigma_features)
 
 # bench/features_bench: extraction + matching ms/frame (JSON lines).
 add_executable(features_bench bench/features_bench.cc)
@@ -33,7 +39,7 @@ add_executable(sift_stereo_node src/features/ros/sift_stereo_node_main.cc)
 target_link_libraries(sift_stereo_node ${catkin_LIBRARIES})
 add_dependencies(sift_stereo_node sigma_features_ros)
 
-install(TARGETS sigma_features sigma_features_ros stereo_match sift_stereo_node features_bench
+install(TARGETS sigma_features sigma_features_ros stereo_match match_views sift_stereo_node features_bench
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

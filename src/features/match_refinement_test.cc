@@ -1,6 +1,6 @@
 // refineMatchesAffine against exact ground truth: graf1 warped by a known affine map (so every
 // correct correspondence is known to machine precision), plus bad input. The graf1 -> graf3
-// real-viewpoint test is in sift_stereo_matcher_test.cc.
+// real-viewpoint test is in view_matcher_test.cc.
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,6 +1,6 @@
 // SIFT stereo matching against exact ground truth: a textured slanted plane rendered into a
-// rectified pair with known disparity everywhere, and the OpenCV graf1/graf3 pair with its
-// homography H1to3p (from Debian's opencv-doc).
+// rectified pair with known disparity everywhere (graf1/graf3 two-view matching is in
+// view_matcher_test.cc).
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
@@ -9,12 +9,9 @@
 #include <cmath>
 #include <random>
 
-#include <opencv2/calib3d.hpp>
-#include <opencv2/features2d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "features/match_refinement.h"
 #include "features/sift_stereo_matcher.h"
 
 namespace sigma {
@@ -214,77 +211,6 @@ TEST(SiftStereoMatcher, BlackImagesGiveNoFeaturesAndBadInputThrows) {
   EXPECT_TRUE(f.features.empty());
   EXPECT_THROW(matcher.match(black, cv::Mat::zeros(120, 160, CV_8U), cam), std::invalid_argument);
   EXPECT_THROW(matcher.match(cv::Mat(), black, cam), std::invalid_argument);
-}
-
-TEST(SiftExtraction, Graf1ToGraf3RefinedMatchesAgreeWithHomography) {
-  const cv::Mat g1 = loadGrey("graf1.png"), g3 = loadGrey("graf3.png");
-  ASSERT_FALSE(g1.empty());
-  ASSERT_FALSE(g3.empty());
-  cv::Mat H;
-  cv::FileStorage fs(kOpenCvData + "H1to3p.xml", cv::FileStorage::READ);
-  ASSERT_TRUE(fs.isOpened());
-  fs.getFirstTopLevelNode() >> H;
-  ASSERT_EQ(H.rows, 3);
-  H.convertTo(H, CV_64F);
-
-  // The plain matcher: SIFT, Lowe ratio 0.8, mutual best (the SiftStereoParams defaults,
-  // without the epipolar gate, which does not apply to this non-stereo pair).
-  SiftStereoParams p;
-  p.max_keypoints = 2000;
-  SiftStereoMatcher matcher(p);
-  std::vector<cv::KeyPoint> k1, k3;
-  cv::Mat d1, d3;
-  matcher.extract(g1, &k1, &d1);
-  matcher.extract(g3, &k3, &d3);
-  ASSERT_GT(k1.size(), 500u);
-  cv::BFMatcher bf(cv::NORM_L2);
-  std::vector<std::vector<cv::DMatch>> knn;
-  std::vector<cv::DMatch> back;
-  bf.knnMatch(d1, d3, knn, 2);
-  bf.match(d3, d1, back);
-  std::vector<cv::DMatch> matches;
-  for (const auto& m : knn) {
-    if (m.size() < 2 || m[0].distance >= p.ratio * m[1].distance) continue;
-    if (back[m[0].trainIdx].trainIdx != m[0].queryIdx) continue;
-    matches.push_back(m[0]);
-  }
-  ASSERT_GE(matches.size(), 300u);
-  // Per-match affine ECC refinement + ZNCC gate; no model is fitted to the set of matches.
-  RefineStats st;
-  const auto refined = refineMatchesAffine(g1, g3, k1, k3, matches, {}, &st);
-
-  // H1to3p holds for the main wall only: below the ledge that crosses graf1 at y ~ 520 px
-  // (x < 450) the wall base stands off the plane, and correct matches there show a coherent
-  // 4-7 px horizontal parallax (measured: residual median dx jumps from -0.6..0.4 px for
-  // y in [380, 520) to 3.7..7.1 px for y >= 520). The acceptance rate is therefore evaluated
-  // on graf1 points above y = 500; the whole-image rate is printed and must improve.
-  const float kPlaneMaxY = 500;
-  struct Rate { int n = 0, good = 0, n_wall = 0, good_wall = 0; };
-  auto rate = [&](const cv::Point2f& x1, const cv::Point2f& x3, Rate* r) {
-    std::vector<cv::Point2f> in{x1}, t;
-    cv::perspectiveTransform(in, t, H);
-    const bool good = cv::norm(t[0] - x3) <= 3.0;
-    ++r->n;
-    r->good += good;
-    if (x1.y < kPlaneMaxY) {
-      ++r->n_wall;
-      r->good_wall += good;
-    }
-  };
-  Rate raw, ref;
-  for (const auto& m : matches) rate(k1[m.queryIdx].pt, k3[m.trainIdx].pt, &raw);
-  for (const auto& r : refined) rate(r.p1, r.p2, &ref);
-  std::printf("graf1->graf3 ratio+mutual: %d matches, %.1f %% within 3 px of H1to3p "
-              "(main wall: %d, %.1f %%)\n", raw.n, 100.0 * raw.good / raw.n, raw.n_wall,
-              100.0 * raw.good_wall / raw.n_wall);
-  std::printf("after refineMatchesAffine: %d matches, %.1f %% within 3 px (main wall: %d, "
-              "%.1f %%); dropped: border %d, ecc fail %d, low zncc %d, too far %d\n", ref.n,
-              100.0 * ref.good / ref.n, ref.n_wall, 100.0 * ref.good_wall / ref.n_wall,
-              st.border, st.not_converged, st.low_zncc, st.too_far);
-  ASSERT_GE(ref.n_wall, 200);
-  EXPECT_GE(ref.good_wall, 0.90 * ref.n_wall);
-  EXPECT_GT(1.0 * ref.good / ref.n, 1.0 * raw.good / raw.n + 0.05);
-  EXPECT_GT(1.0 * ref.good_wall / ref.n_wall, 1.0 * raw.good_wall / raw.n_wall + 0.05);
 }
 
 }  // namespace
