@@ -4,6 +4,7 @@
 //     if (a == "--bag") bag = args.value(); ...
 //   }
 #pragma once
+#include <initializer_list>
 #include <stdexcept>
 #include <string>
 
@@ -19,6 +20,19 @@ class ArgCursor {
   std::string value() {
     if (i_ + 1 >= argc_) throw std::invalid_argument(flag() + " needs a value");
     return argv_[++i_];
+  }
+  // The current argument is not a known flag: stores it in the first empty slot of
+  // `positionals`; throws "unknown option -x" for a flag and "unexpected argument" when all
+  // slots are full.
+  void positional(std::initializer_list<std::string*> positionals) const {
+    const std::string a = flag();
+    if (!a.empty() && a[0] == '-') throw std::invalid_argument("unknown option " + a);
+    for (std::string* slot : positionals)
+      if (slot->empty()) {
+        *slot = a;
+        return;
+      }
+    throw std::invalid_argument("unexpected argument " + a);
   }
 
  private:

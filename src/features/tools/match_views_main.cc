@@ -80,10 +80,7 @@ int main(int argc, char** argv) {
       else if (a == "--truth") truth_path = args.value();
       else if (a == "--json") json_path = args.value();
       else if (a == "-h" || a == "--help") { usage(); return 0; }
-      else if (!a.empty() && a[0] == '-') throw std::invalid_argument("unknown option " + a);
-      else if (path1.empty()) path1 = a;
-      else if (path2.empty()) path2 = a;
-      else throw std::invalid_argument("unexpected argument " + a);
+      else args.positional({&path1, &path2});
     }
     if (path2.empty()) throw std::invalid_argument("need IMAGE1 and IMAGE2");
   } catch (const std::exception& e) {

@@ -48,10 +48,7 @@ int main(int argc, char** argv) {
       else if (a == "--row-tolerance") params.row_tolerance = std::stod(value());
       else if (a == "--max-disparity") params.max_disparity = std::stod(value());
       else if (a == "-h" || a == "--help") { usage(); return 0; }
-      else if (!a.empty() && a[0] == '-') throw std::invalid_argument("unknown option " + a);
-      else if (left_path.empty()) left_path = a;
-      else if (right_path.empty()) right_path = a;
-      else throw std::invalid_argument("unexpected argument " + a);
+      else args.positional({&left_path, &right_path});
     }
     if (right_path.empty()) throw std::invalid_argument("need LEFT and RIGHT images");
   } catch (const std::exception& e) {
