@@ -11,23 +11,28 @@
 //             Nothing is published for a frame whose motion could not be estimated (black,
 //             blurred, too few inliers): a throttled warning gives the reason.
 //             tf ~odom_frame -> ~child_frame when ~publish_tf.
-// Parameters (private, defaults of sigma::VisualOdometryParams, docs/odometry.md):
-//   ~odom_frame (vo_odom) ~child_frame ("") ~publish_tf (false)
-//   ~match_ratio (0.8) ~mutual (true) ~max_depth (0 = off) ~essential_init (true)
-//   ~ransac_threshold_px (1.0) ~ransac_iterations (300) ~seed (0)
-//   ~pixel_sigma (0.5) ~huber_sigmas (3.0) ~max_iterations (30) ~use_right_image (true)
-//   ~symmetric (true) ~inlier_px (2.0) ~min_matches (12) ~min_inliers (10)
-//   ~max_translation (1.0) ~max_rotation (0.6)
+// Parameters (private, docs/odometry.md):
+//   ~odom_frame (vo_odom) ~child_frame ("") ~publish_tf (false)   read once
+//   live-tunable (dynamic_reconfigure cfg/VisualOdometry.cfg, defaults of
+//   sigma::VisualOdometryParams; applied between two frames, the ~params are the initial values):
+//   ~match_ratio (0.8) ~max_descriptor_distance (0 = off) ~mutual (true) ~max_depth (0 = off)
+//   ~essential_init (true) ~ransac_threshold_px (1.0) ~ransac_iterations (300)
+//   ~ransac_confidence (0.999) ~seed (0) ~pixel_sigma (0.5) ~huber_sigmas (3.0)
+//   ~max_iterations (30) ~use_right_image (true) ~symmetric (true) ~scale_covariance (true)
+//   ~inlier_px (2.0) ~min_matches (12) ~min_inliers (10) ~max_translation (1.0)
+//   ~max_rotation (0.6)
 #include <memory>
 #include <mutex>
 
 #include <geometry_msgs/TransformStamped.h>
+#include <dynamic_reconfigure/server.h>
 #include <nav_msgs/Odometry.h>
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sigma_robot/StereoFeatures.h>
+#include <sigma_robot/VisualOdometryConfig.h>
 #include <tf2_ros/transform_broadcaster.h>
 
 #include "common/ros/conversions.h"
@@ -44,32 +49,12 @@ class VisualOdometryNodelet : public nodelet::Nodelet {
     pnh.param<std::string>("odom_frame", odom_frame_, "vo_odom");
     pnh.param<std::string>("child_frame", child_frame_, "");
     pnh.param("publish_tf", publish_tf_, false);
-    sigma::VisualOdometryParams p;
-    double d;
-    int i;
-    bool b;
-    pnh.param("match_ratio", d, static_cast<double>(p.match_ratio));
-    p.match_ratio = static_cast<float>(d);
-    pnh.param("mutual", p.mutual, p.mutual);
-    pnh.param("max_depth", p.max_depth, p.max_depth);
-    pnh.param("essential_init", p.essential_init, p.essential_init);
-    pnh.param("ransac_threshold_px", p.essential.threshold_px, p.essential.threshold_px);
-    pnh.param("ransac_iterations", p.essential.max_iterations, p.essential.max_iterations);
-    pnh.param("seed", i, 0);
-    p.essential.seed = static_cast<unsigned>(i);
-    pnh.param("pixel_sigma", p.refiner.pixel_sigma, p.refiner.pixel_sigma);
-    pnh.param("huber_sigmas", p.refiner.huber_sigmas, p.refiner.huber_sigmas);
-    pnh.param("max_iterations", p.refiner.max_iterations, p.refiner.max_iterations);
-    pnh.param("use_right_image", b, p.refiner.use_right_image);
-    p.refiner.use_right_image = b;
-    pnh.param("symmetric", b, p.refiner.symmetric);
-    p.refiner.symmetric = b;
-    pnh.param("inlier_px", p.inlier_px, p.inlier_px);
-    pnh.param("min_matches", p.min_matches, p.min_matches);
-    pnh.param("min_inliers", p.min_inliers, p.min_inliers);
-    pnh.param("max_translation", p.max_translation, p.max_translation);
-    pnh.param("max_rotation", p.max_rotation, p.max_rotation);
-    vo_ = std::make_unique<sigma::VisualOdometry>(sigma::StereoCamera(), p);
+    vo_ = std::make_unique<sigma::VisualOdometry>(sigma::StereoCamera());
+    // VO parameters -> dynamic_reconfigure server (it reads the ~params as initial values and
+    // calls configure() once now).
+    reconfigure_ =
+        std::make_unique<dynamic_reconfigure::Server<VisualOdometryConfig>>(reconfigure_mutex_, pnh);
+    reconfigure_->setCallback([this](VisualOdometryConfig& c, uint32_t) { configure(c); });
 
     odom_pub_ = nh.advertise<nav_msgs::Odometry>("vo/odom", 20);
     left_info_sub_ = nh.subscribe<sensor_msgs::CameraInfo>(
@@ -87,6 +72,35 @@ class VisualOdometryNodelet : public nodelet::Nodelet {
   }
 
  private:
+  // Applied under mutex_, i.e. between two frames (onFeatures holds it for a whole frame).
+  void configure(const VisualOdometryConfig& c) {
+    sigma::VisualOdometryParams p;
+    p.match_ratio = static_cast<float>(c.match_ratio);
+    p.max_descriptor_distance = static_cast<float>(c.max_descriptor_distance);
+    p.mutual = c.mutual;
+    p.max_depth = c.max_depth;
+    p.essential_init = c.essential_init;
+    p.essential.threshold_px = c.ransac_threshold_px;
+    p.essential.max_iterations = c.ransac_iterations;
+    p.essential.confidence = c.ransac_confidence;
+    p.essential.seed = static_cast<unsigned>(c.seed);
+    p.refiner.pixel_sigma = c.pixel_sigma;
+    p.refiner.huber_sigmas = c.huber_sigmas;
+    p.refiner.max_iterations = c.max_iterations;
+    p.refiner.use_right_image = c.use_right_image;
+    p.refiner.symmetric = c.symmetric;
+    p.refiner.scale_covariance = c.scale_covariance;
+    p.inlier_px = c.inlier_px;
+    p.min_matches = c.min_matches;
+    p.min_inliers = c.min_inliers;
+    p.max_translation = c.max_translation;
+    p.max_rotation = c.max_rotation;
+    std::lock_guard<std::mutex> lock(mutex_);
+    vo_->setParams(p);
+    NODELET_DEBUG("visual_odometry: parameters updated (min_matches %d, min_inliers %d)",
+                  p.min_matches, p.min_inliers);
+  }
+
   void onFeatures(const StereoFeaturesConstPtr& msg) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (!left_info_ || !right_info_) {
@@ -170,8 +184,10 @@ class VisualOdometryNodelet : public nodelet::Nodelet {
     }
   }
 
-  std::mutex mutex_;
+  std::mutex mutex_;  // guards vo_ (frames and parameter updates), the camera_info and stamps
   std::unique_ptr<sigma::VisualOdometry> vo_;
+  boost::recursive_mutex reconfigure_mutex_;
+  std::unique_ptr<dynamic_reconfigure::Server<VisualOdometryConfig>> reconfigure_;
   sigma::TrajectoryCovariance trajectory_cov_;
   sensor_msgs::CameraInfoConstPtr left_info_, right_info_;
   ros::Subscriber left_info_sub_, right_info_sub_, features_sub_;
