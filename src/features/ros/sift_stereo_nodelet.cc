@@ -74,8 +74,17 @@ class SiftStereoNodelet : public nodelet::Nodelet {
     pnh.param("approximate_sync", approximate, false);
     pnh.param("queue_size", queue, 10);
     pnh.param("sync_warn_period", warn_period_, 5.0);
-    std::string mode;
-    pnh.param<std::string>("rectified", mode, "auto");
+    // roslaunch turns value="true"/"false" into a bool: accept both types.
+    std::string mode = "auto";
+    XmlRpc::XmlRpcValue v;
+    if (pnh.getParam("rectified", v)) {
+      if (v.getType() == XmlRpc::XmlRpcValue::TypeBoolean)
+        mode = static_cast<bool>(v) ? "true" : "false";
+      else if (v.getType() == XmlRpc::XmlRpcValue::TypeString)
+        mode = static_cast<std::string>(v);
+      else
+        mode = v.toXml();
+    }
     try {
       mode_ = sigma::parseRectifiedMode(mode);
     } catch (const std::invalid_argument& e) {
@@ -200,7 +209,8 @@ class SiftStereoNodelet : public nodelet::Nodelet {
         NODELET_INFO("sift_stereo: raw camera_info on %s (%s%s): matching unrectified images, "
                      "%s, rectified fx %.2f, baseline %.4f m", infoTopics().c_str(),
                      mode_ == sigma::RectifiedMode::kAuto ? "auto: " : "forced",
-                     why.c_str(), li.distortion_model.c_str(), g->cam.fx, g->cam.baseline);
+                     mode_ == sigma::RectifiedMode::kAuto ? why.c_str() : "",
+                     li.distortion_model.c_str(), g->cam.fx, g->cam.baseline);
         const sigma::StereoCamera& c = g->cam;
         if (std::abs(c.fx - li.P[0]) > 0.5 || std::abs(c.cx - li.P[2]) > 0.5 ||
             std::abs(c.cy - li.P[6]) > 0.5)
