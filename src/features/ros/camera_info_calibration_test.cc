@@ -13,6 +13,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "common/expect_error.h"
 #include "common/ros/conversions.h"
 #include "features/ros/camera_info_calibration.h"
 #include "features/sift_stereo_matcher.h"
@@ -215,42 +216,37 @@ TEST(CameraInfoCalibration, NamedErrors) {
   cameraInfoFromCalibration(handCalibration(), 0.0, &l, &r);
   l.header.frame_id = "cam_left";
   r.header.frame_id = "cam_right";
-  auto expectError = [](const CameraInfo& a, const CameraInfo& b, const std::string& part) {
+  auto expectCalibError = [](const CameraInfo& a, const CameraInfo& b, const std::string& part) {
     StereoCalibration c;
-    try {
-      calibrationFromInfo(a, b, &c);
-      ADD_FAILURE() << "expected an error containing '" << part << "'";
-    } catch (const std::runtime_error& e) {
-      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
-    }
+    expectError([&] { calibrationFromInfo(a, b, &c); }, part);
   };
   CameraInfo fish = r;
   fish.distortion_model = "equidistant";
   fish.D.resize(4);
-  expectError(l, fish, "right camera_info (frame 'cam_right'): distortion_model 'equidistant' is "
-                       "not supported");
+  expectCalibError(l, fish, "right camera_info (frame 'cam_right'): distortion_model "
+                            "'equidistant' is not supported");
   CameraInfo few = l;
   few.distortion_model = "plumb_bob";
   few.D.resize(4);
-  expectError(few, r, "plumb_bob needs 5 coefficients D, has 4");
+  expectCalibError(few, r, "plumb_bob needs 5 coefficients D, has 4");
   CameraInfo rat = l;
   rat.D.resize(5);
-  expectError(rat, r, "rational_polynomial needs 8");
+  expectCalibError(rat, r, "rational_polynomial needs 8");
   CameraInfo uncal = l;
   uncal.K = {};
-  expectError(uncal, r, "left camera_info (frame 'cam_left'): camera matrix K has fx=0");
+  expectCalibError(uncal, r, "left camera_info (frame 'cam_left'): camera matrix K has fx=0");
   CameraInfo badr = l;
   badr.R[0] = 2;
-  expectError(badr, r, "rectification matrix R is not a rotation");
+  expectCalibError(badr, r, "rectification matrix R is not a rotation");
   CameraInfo vert = r;
   vert.P[7] = 3;
-  expectError(l, vert, "vertical stereo pairs are not supported");
+  expectCalibError(l, vert, "vertical stereo pairs are not supported");
   CameraInfo swapped = r;
   swapped.P[3] = -swapped.P[3];
-  expectError(l, swapped, "no positive baseline");
+  expectCalibError(l, swapped, "no positive baseline");
   CameraInfo small = r;
   small.width = 320;
-  expectError(l, small, "must be equal");
+  expectCalibError(l, small, "must be equal");
   // No model and no distortion is a pinhole camera.
   CameraInfo none = l, none_r = r;
   none.distortion_model = none_r.distortion_model = "";

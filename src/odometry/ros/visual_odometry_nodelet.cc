@@ -52,8 +52,8 @@ class VisualOdometryNodelet : public nodelet::Nodelet {
     vo_ = std::make_unique<sigma::VisualOdometry>(sigma::StereoCamera());
     // VO parameters -> dynamic_reconfigure server (it reads the ~params as initial values and
     // calls configure() once now).
-    reconfigure_ =
-        std::make_unique<dynamic_reconfigure::Server<VisualOdometryConfig>>(reconfigure_mutex_, pnh);
+    reconfigure_ = std::make_unique<dynamic_reconfigure::Server<VisualOdometryConfig>>(
+        reconfigure_mutex_, pnh);
     reconfigure_->setCallback([this](VisualOdometryConfig& c, uint32_t) { configure(c); });
 
     odom_pub_ = nh.advertise<nav_msgs::Odometry>("vo/odom", 20);
