@@ -1,5 +1,6 @@
 #include "features/stereo_calibration.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -33,6 +34,11 @@ double readNumber(const cv::FileStorage& fs, const std::string& path, const std:
     throw std::runtime_error(path + ": missing number '" + key + "'");
   return static_cast<double>(n);
 }
+
+// cv::undistortPoints' default (5 iterations) leaves ~0.03 px at the image corners of a
+// k1 = -0.2 lens; these iterate to 1e-6 px.
+const cv::TermCriteria kUndistortCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 30,
+                                          1e-9);
 
 Eigen::Matrix3d toEigen3(const cv::Mat& m) {
   Eigen::Matrix3d e;
@@ -183,20 +189,87 @@ StereoRectification::StereoRectification(const StereoCalibration& calib, double 
     cv::Mat Q;
     cv::stereoRectify(calib.K1, calib.D1, calib.K2, calib.D2, calib.size, calib.R, calib.T,
                       R1_, R2_, P1_, P2_, Q, cv::CALIB_ZERO_DISPARITY, alpha, calib.size);
-    if (std::abs(P2_.at<double>(1, 3)) > 1e-6 * std::abs(P2_.at<double>(0, 3)) + 1e-9)
-      throw std::runtime_error("StereoRectification: vertical stereo pairs are not supported");
-    camera_.width = calib.size.width;
-    camera_.height = calib.size.height;
-    camera_.fx = P1_.at<double>(0, 0);
-    camera_.fy = P1_.at<double>(1, 1);
-    camera_.cx = P1_.at<double>(0, 2);
-    camera_.cy = P1_.at<double>(1, 2);
-    camera_.baseline = -P2_.at<double>(0, 3) / P2_.at<double>(0, 0);
-    if (camera_.baseline <= 0)
-      throw std::runtime_error("StereoRectification: the right camera is not to the right of "
-                               "the left one (baseline " + std::to_string(camera_.baseline) +
-                               "); swap the images");
+    setCameraFromProjections();
   }
+  initMaps();
+}
+
+StereoRectification::StereoRectification(const StereoCalibration& calib, const cv::Mat& R1,
+                                         const cv::Mat& R2, const cv::Mat& P1,
+                                         const cv::Mat& P2)
+    : calib_(calib) {
+  if (calib.rectified)
+    throw std::runtime_error("StereoRectification: a given R1, R2, P1, P2 needs a raw "
+                             "calibration (K1, D1, K2, D2, R, T), not a rectified one");
+  auto check = [](const cv::Mat& m, int rows, int cols, const char* name) {
+    if (m.rows != rows || m.cols != cols || m.channels() != 1)
+      throw std::runtime_error(std::string("StereoRectification: ") + name + " must be " +
+                               std::to_string(rows) + "x" + std::to_string(cols) + ", is " +
+                               std::to_string(m.rows) + "x" + std::to_string(m.cols));
+    cv::Mat d;
+    m.convertTo(d, CV_64F);
+    return d;
+  };
+  R1_ = check(R1, 3, 3, "R1");
+  R2_ = check(R2, 3, 3, "R2");
+  P1_ = check(P1, 3, 4, "P1");
+  P2_ = check(P2, 3, 4, "P2");
+  for (const cv::Mat* R : {&R1_, &R2_}) {
+    const Eigen::Matrix3d e = toEigen3(*R);
+    const double orth = (e.transpose() * e - Eigen::Matrix3d::Identity()).norm();
+    if (!(orth < 1e-6) || !(e.determinant() > 0))
+      throw std::runtime_error(std::string("StereoRectification: ") +
+                               (R == &R1_ ? "R1" : "R2") + " is not a rotation (|R^T R - I| = " +
+                               std::to_string(orth) + ")");
+  }
+  auto same = [](double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(a)); };
+  for (int k = 0; k < 3; ++k)
+    for (int c = 0; c < 3; ++c)
+      if (!same(P1_.at<double>(k, c), P2_.at<double>(k, c)))
+        throw std::runtime_error("StereoRectification: P1 and P2 differ in element (" +
+                                 std::to_string(k) + "," + std::to_string(c) + "): " +
+                                 std::to_string(P1_.at<double>(k, c)) + " vs " +
+                                 std::to_string(P2_.at<double>(k, c)) +
+                                 " (a rectified pair shares fx, fy, cx, cy)");
+  if (P1_.at<double>(0, 3) != 0 || P1_.at<double>(1, 3) != 0 || P1_.at<double>(2, 3) != 0)
+    throw std::runtime_error("StereoRectification: P1's last column must be zero");
+  if (!(P1_.at<double>(0, 0) > 0) || !(P1_.at<double>(1, 1) > 0))
+    throw std::runtime_error("StereoRectification: P1 focal lengths must be > 0");
+  setCameraFromProjections();
+  // The given rectification must be the one of R, T: both rectified cameras share one
+  // orientation (R2 R R1^T = I) and the right one sits at +baseline on the rectified x axis.
+  const Eigen::Matrix3d Rr = toEigen3(R2_) * toEigen3(calib_.R) * toEigen3(R1_).transpose();
+  const Eigen::Vector3d t(calib_.T.at<double>(0), calib_.T.at<double>(1), calib_.T.at<double>(2));
+  const Eigen::Vector3d tr = toEigen3(R2_) * t;
+  const double rot_err = (Rr - Eigen::Matrix3d::Identity()).norm();
+  const double t_err = (tr - Eigen::Vector3d(-camera_.baseline, 0, 0)).norm();
+  if (!(rot_err < 1e-5) || !(t_err < 1e-5 * std::max(1.0, t.norm()) + 1e-6))
+    throw std::runtime_error(
+        "StereoRectification: R1, R2, P1, P2 do not rectify the calibration's R, T "
+        "(|R2 R R1^T - I| = " + std::to_string(rot_err) + ", |R2 T + (baseline, 0, 0)| = " +
+        std::to_string(t_err) + " m)");
+  initMaps();
+}
+
+void StereoRectification::setCameraFromProjections() {
+  if (std::abs(P2_.at<double>(1, 3)) > 1e-6 * std::abs(P2_.at<double>(0, 3)) + 1e-9)
+    throw std::runtime_error("StereoRectification: vertical stereo pairs are not supported");
+  camera_.width = calib_.size.width;
+  camera_.height = calib_.size.height;
+  camera_.fx = P1_.at<double>(0, 0);
+  camera_.fy = P1_.at<double>(1, 1);
+  camera_.cx = P1_.at<double>(0, 2);
+  camera_.cy = P1_.at<double>(1, 2);
+  camera_.baseline = -P2_.at<double>(0, 3) / P2_.at<double>(0, 0);
+  if (!(camera_.baseline > 0))
+    throw std::runtime_error("StereoRectification: the right camera is not to the right of "
+                             "the left one (baseline " + std::to_string(camera_.baseline) +
+                             "); swap the images");
+}
+
+Eigen::Matrix3d StereoRectification::leftRotation() const { return toEigen3(R1_); }
+
+void StereoRectification::initMaps() {
   cv::initUndistortRectifyMap(calib_.K1, calib_.D1, R1_, P1_, calib_.size, CV_32FC1, map1x_,
                               map1y_);
   cv::initUndistortRectifyMap(calib_.K2, calib_.D2, R2_, P2_, calib_.size, CV_32FC1, map2x_,
@@ -213,28 +286,34 @@ StereoRectification::StereoRectification(const StereoCalibration& calib, double 
 std::vector<cv::Point2f> StereoRectification::rectifyLeft(
     const std::vector<cv::Point2f>& raw) const {
   std::vector<cv::Point2f> out;
-  if (!raw.empty()) cv::undistortPoints(raw, out, calib_.K1, calib_.D1, R1_, P1_);
+  if (!raw.empty())
+    cv::undistortPoints(raw, out, calib_.K1, calib_.D1, R1_, P1_, kUndistortCriteria);
   return out;
 }
 
 std::vector<cv::Point2f> StereoRectification::rectifyRight(
     const std::vector<cv::Point2f>& raw) const {
   std::vector<cv::Point2f> out;
-  if (!raw.empty()) cv::undistortPoints(raw, out, calib_.K2, calib_.D2, R2_, P2_);
+  if (!raw.empty())
+    cv::undistortPoints(raw, out, calib_.K2, calib_.D2, R2_, P2_, kUndistortCriteria);
   return out;
 }
 
 std::vector<cv::Point2f> StereoRectification::undistortLeft(
     const std::vector<cv::Point2f>& raw) const {
   std::vector<cv::Point2f> out;
-  if (!raw.empty()) cv::undistortPoints(raw, out, calib_.K1, calib_.D1, cv::noArray(), calib_.K1);
+  if (!raw.empty())
+    cv::undistortPoints(raw, out, calib_.K1, calib_.D1, cv::noArray(), calib_.K1,
+                        kUndistortCriteria);
   return out;
 }
 
 std::vector<cv::Point2f> StereoRectification::undistortRight(
     const std::vector<cv::Point2f>& raw) const {
   std::vector<cv::Point2f> out;
-  if (!raw.empty()) cv::undistortPoints(raw, out, calib_.K2, calib_.D2, cv::noArray(), calib_.K2);
+  if (!raw.empty())
+    cv::undistortPoints(raw, out, calib_.K2, calib_.D2, cv::noArray(), calib_.K2,
+                        kUndistortCriteria);
   return out;
 }
 

@@ -44,10 +44,20 @@ class StereoRectification {
  public:
   // alpha as in cv::stereoRectify (0 = only valid pixels, -1 = OpenCV default).
   explicit StereoRectification(const StereoCalibration& calib, double alpha = 0);
+  // A given rectification (e.g. a camera_info pair's R and P, image_geometry's convention):
+  // R1, R2 (3x3: x_rect = R x_raw of each camera) and P1, P2 (3x4 rectified projections,
+  // P2(0,3) = -fx' * baseline) instead of cv::stereoRectify's, for a raw calibration. The
+  // rectified pixels then are exactly in P1/P2's geometry and camera() is P's camera. Throws
+  // std::runtime_error when R1/R2 are not rotations, P1 and P2 differ in fx, fy, cx, cy or
+  // skew, P1(0,3) != 0, the pair is vertical (P2(1,3) != 0) or the baseline is not > 0.
+  StereoRectification(const StereoCalibration& calib, const cv::Mat& R1, const cv::Mat& R2,
+                      const cv::Mat& P1, const cv::Mat& P2);
 
   const StereoCalibration& calibration() const { return calib_; }
   // The rectified camera (common intrinsics, baseline) of the rectified pixel coordinates.
   const StereoCamera& camera() const { return camera_; }
+  // x_rect = R1 x_raw of the left camera (identity for an already rectified calibration).
+  Eigen::Matrix3d leftRotation() const;
   // Raw pixels -> rectified pixels.
   std::vector<cv::Point2f> rectifyLeft(const std::vector<cv::Point2f>& raw) const;
   std::vector<cv::Point2f> rectifyRight(const std::vector<cv::Point2f>& raw) const;
@@ -68,6 +78,9 @@ class StereoRectification {
   cv::Mat R1_, R2_, P1_, P2_;
   cv::Mat map1x_, map1y_, map2x_, map2y_;
   Eigen::Matrix3d F_;
+
+  void setCameraFromProjections();  // camera_ from P1_, P2_ (throws: vertical, baseline <= 0)
+  void initMaps();  // remap tables and F_ from calib_, R1_, R2_, P1_, P2_
 };
 
 }  // namespace sigma

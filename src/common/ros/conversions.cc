@@ -18,7 +18,7 @@ std::string describe(const sensor_msgs::CameraInfo& info, const char* side) {
 }
 
 // Checks one side on its own: size, projection, rectification.
-void checkOne(const sensor_msgs::CameraInfo& info, const char* side) {
+void checkOne(const sensor_msgs::CameraInfo& info, const char* side, bool zero_d) {
   const std::string who = describe(info, side);
   if (info.width == 0 || info.height == 0) {
     throw std::runtime_error(who + ": image size is " + std::to_string(info.width) + "x" +
@@ -30,7 +30,7 @@ void checkOne(const sensor_msgs::CameraInfo& info, const char* side) {
       << " (must be > 0; is the camera calibrated?)";
     throw std::runtime_error(s.str());
   }
-  for (size_t i = 0; i < info.D.size(); ++i) {
+  for (size_t i = 0; zero_d && i < info.D.size(); ++i) {
     if (std::abs(info.D[i]) > 1e-9) {
       std::ostringstream s;
       s << who << ": distortion coefficient D[" << i << "] = " << info.D[i]
@@ -44,8 +44,15 @@ void checkOne(const sensor_msgs::CameraInfo& info, const char* side) {
 
 StereoCamera stereoCameraFromInfo(const sensor_msgs::CameraInfo& left,
                                   const sensor_msgs::CameraInfo& right) {
-  checkOne(left, "left");
-  checkOne(right, "right");
+  checkOne(left, "left", true);
+  checkOne(right, "right", true);
+  return stereoCameraFromProjection(left, right);
+}
+
+StereoCamera stereoCameraFromProjection(const sensor_msgs::CameraInfo& left,
+                                        const sensor_msgs::CameraInfo& right) {
+  checkOne(left, "left", false);
+  checkOne(right, "right", false);
   if (left.width != right.width || left.height != right.height) {
     std::ostringstream s;
     s << "left and right camera_info sizes differ: " << left.width << "x" << left.height

@@ -9,10 +9,16 @@
 
 namespace sigma {
 
-// Throws std::runtime_error saying what is wrong (zero focal length, different intrinsics or
-// sizes, right projection without a baseline term, non-rectified distortion...).
+// The StereoCamera of an already rectified pair (strict: non-zero D is an error; raw pairs go
+// through features/ros/stereo_info_geometry.h). Throws std::runtime_error saying what is wrong
+// (zero focal length, different intrinsics or sizes, right projection without a baseline term,
+// non-rectified distortion...).
 StereoCamera stereoCameraFromInfo(const sensor_msgs::CameraInfo& left,
                                   const sensor_msgs::CameraInfo& right);
+// The rectified camera of the projection matrices P alone (fx, fy, cx, cy of P, baseline from
+// the right P[3] = -fx * B), whatever K, D and R say; the same checks on sizes and P.
+StereoCamera stereoCameraFromProjection(const sensor_msgs::CameraInfo& left,
+                                        const sensor_msgs::CameraInfo& right);
 // camera_info pair for a StereoCamera (plumb_bob, zero distortion, rectified).
 void cameraInfoFromStereo(const StereoCamera& cam, sensor_msgs::CameraInfo* left,
                           sensor_msgs::CameraInfo* right);

@@ -145,10 +145,7 @@ std::string whyNotRectified(const CameraInfo& left, const CameraInfo& right) {
 }
 
 StereoCamera rectifiedCameraFromInfo(const CameraInfo& left, const CameraInfo& right) {
-  CameraInfo l = left, r = right;
-  l.D.assign(l.D.size(), 0.0);
-  r.D.assign(r.D.size(), 0.0);
-  return stereoCameraFromInfo(l, r);
+  return stereoCameraFromProjection(left, right);
 }
 
 void calibrationFromInfo(const CameraInfo& left, const CameraInfo& right,

@@ -13,8 +13,9 @@
 // (K, D plumb_bob / rational_polynomial, R = rectification rotation, P = rectified
 // projection) and are matched with the epipolar constraint of that calibration
 // (SiftStereoMatcher::matchUnrectified). In both cases the feature pixels are rectified pixels
-// and the 3D points and covariances are in the left camera_info's frame (the raw left optical
-// frame). The rectification is rebuilt only when a camera_info changes. Unusable camera_info
+// in the geometry of the camera_info's own R and P (image_geometry's convention; not a
+// re-computed rectification) and the 3D points and covariances are in the left camera_info's
+// frame (the raw left optical frame; features/ros/stereo_info_geometry.h). The rectification is rebuilt only when a camera_info changes. Unusable camera_info
 // (e.g. an unsupported distortion_model) gives a throttled error and nothing is published.
 // Parameters (private; the matcher ones are also in cfg/SiftStereo.cfg, dynamic_reconfigure):
 //   ~rectified (string, "auto")      "auto": decide from camera_info; "true": the images are
@@ -50,6 +51,7 @@
 
 #include "common/ros/conversions.h"
 #include "features/ros/camera_info_calibration.h"
+#include "features/ros/stereo_info_geometry.h"
 #include "features/sift_stereo_matcher.h"
 #include "features/stereo_calibration.h"
 
@@ -74,23 +76,10 @@ class SiftStereoNodelet : public nodelet::Nodelet {
     pnh.param("approximate_sync", approximate, false);
     pnh.param("queue_size", queue, 10);
     pnh.param("sync_warn_period", warn_period_, 5.0);
-    // roslaunch turns value="true"/"false" into a bool: accept both types.
-    std::string mode = "auto";
-    XmlRpc::XmlRpcValue v;
-    if (pnh.getParam("rectified", v)) {
-      if (v.getType() == XmlRpc::XmlRpcValue::TypeBoolean)
-        mode = static_cast<bool>(v) ? "true" : "false";
-      else if (v.getType() == XmlRpc::XmlRpcValue::TypeString)
-        mode = static_cast<std::string>(v);
-      else
-        mode = v.toXml();
-    }
-    try {
-      mode_ = sigma::parseRectifiedMode(mode);
-    } catch (const std::invalid_argument& e) {
-      NODELET_ERROR("sift_stereo: ~%s; using \"auto\"", e.what());
-      mode_ = sigma::RectifiedMode::kAuto;
-    }
+    // roslaunch turns value="true"/"false" into a bool: both types are accepted.
+    std::string mode_error;
+    mode_ = sigma::rectifiedModeParam(pnh, &mode_error);
+    if (!mode_error.empty()) NODELET_ERROR("sift_stereo: %s", mode_error.c_str());
 
     // Parameters -> dynamic_reconfigure server (it reads ~params as its initial values).
     reconfigure_ = std::make_unique<dynamic_reconfigure::Server<SiftStereoConfig>>(reconfigure_mutex_, pnh);
@@ -173,10 +162,7 @@ class SiftStereoNodelet : public nodelet::Nodelet {
   struct Geometry {
     CameraInfo left, right;  // what it was built from
     std::string error;       // non-empty: the pair is unusable
-    bool rectified = true;
-    sigma::StereoCamera cam;  // rectified pixels (both paths)
-    std::unique_ptr<sigma::StereoRectification> rect;  // raw path
-    Eigen::Matrix3d R1 = Eigen::Matrix3d::Identity();  // raw path: x_rect = R1 x_raw_left
+    sigma::StereoInfoGeometry g;
   };
 
   std::string infoTopics() const {
@@ -191,33 +177,18 @@ class SiftStereoNodelet : public nodelet::Nodelet {
     auto g = std::make_unique<Geometry>();
     g->left = li;
     g->right = ri;
-    const std::string why = sigma::whyNotRectified(li, ri);
-    g->rectified = mode_ == sigma::RectifiedMode::kRectified ||
-                   (mode_ == sigma::RectifiedMode::kAuto && why.empty());
     try {
-      if (g->rectified) {
-        g->cam = sigma::rectifiedCameraFromInfo(li, ri);
+      g->g = sigma::stereoGeometryFromInfo(li, ri, mode_);
+      const sigma::StereoCamera& c = g->g.camera;
+      const char* how = mode_ == sigma::RectifiedMode::kAuto ? "auto" : "forced";
+      if (g->g.rectified)
         NODELET_INFO("sift_stereo: rectified camera_info on %s (%s): fx %.2f, baseline %.4f m",
-                     infoTopics().c_str(), mode_ == sigma::RectifiedMode::kAuto ? "auto" : "forced",
-                     g->cam.fx, g->cam.baseline);
-      } else {
-        sigma::StereoCalibration calib;
-        sigma::calibrationFromInfo(li, ri, &calib);
-        g->rect = std::make_unique<sigma::StereoRectification>(calib);
-        g->cam = g->rect->camera();
-        g->R1 = sigma::leftRectificationRotation(calib);
-        NODELET_INFO("sift_stereo: raw camera_info on %s (%s%s): matching unrectified images, "
-                     "%s, rectified fx %.2f, baseline %.4f m", infoTopics().c_str(),
-                     mode_ == sigma::RectifiedMode::kAuto ? "auto: " : "forced",
-                     mode_ == sigma::RectifiedMode::kAuto ? why.c_str() : "",
-                     li.distortion_model.c_str(), g->cam.fx, g->cam.baseline);
-        const sigma::StereoCamera& c = g->cam;
-        if (std::abs(c.fx - li.P[0]) > 0.5 || std::abs(c.cx - li.P[2]) > 0.5 ||
-            std::abs(c.cy - li.P[6]) > 0.5)
-          NODELET_WARN("sift_stereo: the rectification from K, D, R, P (alpha 0) has fx %.2f "
-                       "cx %.2f cy %.2f, camera_info P has %.2f %.2f %.2f: feature pixels are "
-                       "in the former", c.fx, c.cx, c.cy, li.P[0], li.P[2], li.P[6]);
-      }
+                     infoTopics().c_str(), how, c.fx, c.baseline);
+      else
+        NODELET_INFO("sift_stereo: raw camera_info on %s (%s: %s): matching unrectified images, "
+                     "%s, rectified (camera_info R, P) fx %.2f cx %.2f cy %.2f, baseline %.4f m",
+                     infoTopics().c_str(), how, g->g.why_raw.c_str(), li.distortion_model.c_str(),
+                     c.fx, c.cx, c.cy, c.baseline);
     } catch (const std::exception& e) {
       g->error = e.what();
     }
@@ -229,13 +200,14 @@ class SiftStereoNodelet : public nodelet::Nodelet {
               const CameraInfoConstPtr& ri) {
     ++synced_count_;
     updateGeometry(*li, *ri);
-    const Geometry& g = *geometry_;
-    if (!g.error.empty()) {
+    const Geometry& geo = *geometry_;
+    const sigma::StereoInfoGeometry& g = geo.g;
+    if (!geo.error.empty()) {
       NODELET_ERROR_THROTTLE(5.0, "sift_stereo: unusable camera_info on %s: %s; not publishing "
-                             "features", infoTopics().c_str(), g.error.c_str());
+                             "features", infoTopics().c_str(), geo.error.c_str());
       return;
     }
-    const sigma::StereoCamera& cam = g.cam;
+    const sigma::StereoCamera& cam = g.camera;
     cv_bridge::CvImageConstPtr lc, rc;
     try {
       lc = cv_bridge::toCvShare(l, "mono8");
@@ -253,14 +225,10 @@ class SiftStereoNodelet : public nodelet::Nodelet {
       return;
     }
     sigma::StereoFrame frame;
-    {
+    {  // raw pairs: matchUnrectified, points rotated into the raw left optical frame
       std::lock_guard<std::mutex> lock(params_mutex_);
-      frame = g.rectified ? matcher_.match(lc->image, rc->image, cam)
-                          : matcher_.matchUnrectified(lc->image, rc->image, *g.rect);
+      frame = sigma::matchStereoPair(matcher_, g, lc->image, rc->image);
     }
-    // matchUnrectified triangulates in the rectified left frame; the message's frame is the
-    // raw left optical frame.
-    if (!g.rectified) sigma::rectifiedToRawLeft(g.R1, &frame);
     frame.stamp = l->header.stamp.toSec();
     StereoFeatures msg = sigma::toMsg(frame, li->header.frame_id);
     msg.header.stamp = l->header.stamp;
@@ -268,8 +236,8 @@ class SiftStereoNodelet : public nodelet::Nodelet {
     NODELET_DEBUG("sift_stereo: %d/%d keypoints, %zu matches", frame.left_keypoints,
                   frame.right_keypoints, frame.features.size());
     if (debug_pub_.getNumSubscribers() > 0) {
-      cv::Mat dl = lc->image, dr = rc->image;
-      if (!g.rectified) g.rect->rectifyImages(lc->image, rc->image, &dl, &dr);
+      cv::Mat dl, dr;
+      sigma::rectifiedImages(g, lc->image, rc->image, &dl, &dr);
       cv_bridge::CvImage out(l->header, "bgr8", sigma::drawStereoMatches(dl, dr, frame));
       debug_pub_.publish(out.toImageMsg());
     }
