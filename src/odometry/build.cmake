@@ -10,7 +10,7 @@ sigma_gtest(odometry_core_test src/odometry/essential_ransac_test.cc
 
 # ROS bridge: sigma_robot/VisualOdometryNodelet (nodelet_plugins.xml) and visual_odometry_node.
 add_library(sigma_odometry_ros src/odometry/ros/visual_odometry_nodelet.cc)
-target_link_libraries(sigma_odometry_ros sigma_odometry sigma_common_ros ${catkin_LIBRARIES})
+target_link_libraries(sigma_odometry_ros sigma_odometry sigma_features_info sigma_common_ros ${catkin_LIBRARIES})
 add_dependencies(sigma_odometry_ros ${SIGMA_GEN_DEPS})
 add_executable(visual_odometry_node src/odometry/ros/visual_odometry_node_main.cc)
 target_link_libraries(visual_odometry_node ${catkin_LIBRARIES})
@@ -18,7 +18,7 @@ add_dependencies(visual_odometry_node sigma_odometry_ros)
 
 # rosrun sigma_robot vo_offline --bag BAG --out vo.tum
 add_executable(vo_offline src/odometry/tools/vo_offline_main.cc)
-target_link_libraries(vo_offline sigma_odometry sigma_features sigma_common_ros)
+target_link_libraries(vo_offline sigma_odometry sigma_features_info sigma_common_ros)
 add_dependencies(vo_offline ${SIGMA_GEN_DEPS})
 
 install(TARGETS sigma_odometry sigma_odometry_ros visual_odometry_node vo_offline

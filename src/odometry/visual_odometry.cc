@@ -16,18 +16,38 @@ MotionEstimate failure(MotionEstimate m, MotionEstimate::Status s, const std::st
   return m;
 }
 
-std::vector<int> usable(const StereoFrame& f, double max_depth) {
+// Depth along the rectified optical axis (R1 P).z().
+std::vector<int> usable(const StereoFrame& f, double max_depth, const Eigen::Matrix3d& R1) {
   std::vector<int> idx;
   for (size_t i = 0; i < f.features.size(); ++i) {
     const StereoFeature& s = f.features[i];
-    if (!(s.P.z() > 0) || !s.P.allFinite()) continue;
-    if (max_depth > 0 && s.P.z() > max_depth) continue;
+    const double z = R1.row(2).dot(s.P);
+    if (!(z > 0) || !s.P.allFinite()) continue;
+    if (max_depth > 0 && z > max_depth) continue;
     idx.push_back(static_cast<int>(i));
   }
   return idx;
 }
 
 }  // namespace
+
+void motionInOtherFrame(const Eigen::Matrix3d& R, Eigen::Isometry3d* delta, Matrix6d* covariance) {
+  Eigen::Isometry3d Rt = Eigen::Isometry3d::Identity();
+  Rt.linear() = R;  // x_A = R x_B
+  auto f = [&](const Vector6d& v) { return rpyXyzFromPose(Rt.inverse() * poseFromRpyXyz(v) * Rt); };
+  const Vector6d v0 = rpyXyzFromPose(*delta);
+  Matrix6d J;
+  const double h = 1e-6;
+  for (int k = 0; k < 6; ++k) {
+    Vector6d a = v0, b = v0;
+    a(k) += h;
+    b(k) -= h;
+    J.col(k) = (f(a) - f(b)) / (2 * h);
+  }
+  *delta = Rt.inverse() * *delta * Rt;
+  const Matrix6d C = J * *covariance * J.transpose();
+  *covariance = 0.5 * (C + C.transpose());
+}
 
 const char* statusName(MotionEstimate::Status s) {
   switch (s) {
@@ -46,7 +66,7 @@ VisualOdometry::VisualOdometry(const StereoCamera& cam, const VisualOdometryPara
 MotionEstimate VisualOdometry::estimate(const StereoFrame& prev, const StereoFrame& cur) const {
   const VisualOdometryParams& p = params_;
   MotionEstimate m;
-  const std::vector<int> ip = usable(prev, p.max_depth), ic = usable(cur, p.max_depth);
+  const std::vector<int> ip = usable(prev, p.max_depth, R1_), ic = usable(cur, p.max_depth, R1_);
   if (static_cast<int>(ip.size()) < p.min_matches || static_cast<int>(ic.size()) < p.min_matches)
     return failure(m, MotionEstimate::Status::kTooFewMatches,
                    "too few stereo features: " + std::to_string(ip.size()) + " previous, " +
@@ -77,8 +97,8 @@ MotionEstimate VisualOdometry::estimate(const StereoFrame& prev, const StereoFra
   for (size_t k = 0; k < matches.size(); ++k) {
     const StereoFeature& a = prev.features[ip[matches[k].train]];
     const StereoFeature& b = cur.features[ic[matches[k].query]];
-    corr[k].P_prev = a.P;
-    corr[k].P_cur = b.P;
+    corr[k].P_prev = R1_ * a.P;  // rectified left frame of the pixels
+    corr[k].P_cur = R1_ * b.P;
     corr[k].uvd_prev = Eigen::Vector3d(a.u_left, a.v_left, a.u_left - a.u_right);
     corr[k].uvd_cur = Eigen::Vector3d(b.u_left, b.v_left, b.u_left - b.u_right);
     xp[k] = Eigen::Vector2d((a.u_left - cam_.cx) / cam_.fx, (a.v_left - cam_.cy) / cam_.fy);
@@ -165,6 +185,7 @@ MotionEstimate VisualOdometry::estimate(const StereoFrame& prev, const StereoFra
   m.status = MotionEstimate::Status::kOk;
   m.delta = best.delta;
   m.covariance = best.covariance;
+  if (!R1_.isIdentity(0)) motionInOtherFrame(R1_, &m.delta, &m.covariance);  // -> raw frame
   return m;
 }
 

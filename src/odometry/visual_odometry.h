@@ -42,6 +42,13 @@ class VisualOdometry {
   void setParams(const VisualOdometryParams& params) { params_ = params; }
   const StereoCamera& camera() const { return cam_; }
   void setCamera(const StereoCamera& cam) { cam_ = cam; }
+  // Raw cameras (features/ros/stereo_info_geometry.h): the features' pixels are rectified
+  // pixels of camera() but their 3D points are in the raw left optical frame, x_rect = R1 x_raw.
+  // estimate() then rotates the points into the rectified frame (P_rect = R1 P) for the
+  // reprojection and returns delta, its covariance and (process) pose() in the raw left frame:
+  // T_raw = R1^T T_rect R1 (motionInOtherFrame). Identity (default): rectified cameras.
+  void setRectification(const Eigen::Matrix3d& R1) { R1_ = R1; }
+  const Eigen::Matrix3d& rectification() const { return R1_; }
 
   // Motion of `cur` relative to `prev` (delta = current camera pose in the previous camera
   // frame). Stateless.
@@ -58,6 +65,7 @@ class VisualOdometry {
 
  private:
   StereoCamera cam_;
+  Eigen::Matrix3d R1_ = Eigen::Matrix3d::Identity();
   VisualOdometryParams params_;
   bool has_prev_ = false;
   StereoFrame prev_;
@@ -66,5 +74,9 @@ class VisualOdometry {
 };
 
 const char* statusName(MotionEstimate::Status s);
+
+// A motion in frame A expressed in frame B, x_A = R x_B: delta_B = R^T delta_A R, and the
+// covariance of its [roll, pitch, yaw, x, y, z] through the first-order Jacobian of that map.
+void motionInOtherFrame(const Eigen::Matrix3d& R, Eigen::Isometry3d* delta, Matrix6d* covariance);
 
 }  // namespace sigma

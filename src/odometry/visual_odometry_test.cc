@@ -4,6 +4,7 @@
 
 #include <Eigen/LU>
 
+#include <cstdio>
 #include <random>
 
 #include "common/descriptor_index.h"
@@ -84,6 +85,55 @@ TEST(VisualOdometry, RecoversMotionWithWrongDepthsAndMatches) {
   const Vector6d e = rpyXyzFromPose(m.delta) - rpyXyzFromPose(delta);
   EXPECT_GT(m.covariance.llt().matrixL().determinant(), 0);
   EXPECT_LT(e.dot(m.covariance.inverse() * e), 40.0);
+}
+
+// Raw camera: pixels rectified, 3D points in the raw left frame (x_rect = R1 x_raw). With
+// setRectification(R1) the motion is the rectified one conjugated into the raw frame, with the
+// covariance rotated accordingly; without it, the points and pixels disagree.
+TEST(VisualOdometry, RawFramePointsGiveTheMotionInTheRawFrame) {
+  const SyntheticWorld w = makeWorld(400, 5);
+  const Eigen::Matrix3d R1 = (Eigen::AngleAxisd(1.0 * M_PI / 180, Eigen::Vector3d::UnitX()) *
+                              Eigen::AngleAxisd(1.5 * M_PI / 180, Eigen::Vector3d::UnitY()))
+                                 .toRotationMatrix();
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = R1;  // x_rect = X x_raw
+  const Eigen::Isometry3d delta_rect =
+      poseFromRpyXyz((Vector6d() << 0.01, 0.06, -0.02, 0.05, 0.01, 0.15).finished());
+  const Eigen::Isometry3d delta_raw = X.inverse() * delta_rect * X;
+  const StereoFrame a = observe(w, kCam, Eigen::Isometry3d::Identity(), 0.3, 2);
+  const StereoFrame b = observe(w, kCam, delta_rect, 0.3, 3);
+  StereoFrame a_raw = a, b_raw = b;
+  for (StereoFrame* f : {&a_raw, &b_raw})
+    for (StereoFeature& s : f->features) s.P = R1.transpose() * s.P;
+  VisualOdometry rect(kCam), raw(kCam);
+  raw.setRectification(R1);
+  const MotionEstimate mr = rect.estimate(a, b), mw = raw.estimate(a_raw, b_raw);
+  ASSERT_TRUE(mr.ok()) << mr.message;
+  ASSERT_TRUE(mw.ok()) << mw.message;
+  EXPECT_EQ(mw.inliers, mr.inliers);
+  const Eigen::Isometry3d conj = X.inverse() * mr.delta * X;
+  EXPECT_LT((mw.delta.matrix() - conj.matrix()).norm(), 1e-9);
+  EXPECT_LT((mw.delta.translation() - delta_raw.translation()).norm(), 0.01);
+  EXPECT_LT(rotationAngle(mw.delta, delta_raw) * 180 / M_PI, 0.1);
+  // Translation block: exactly R1^T C_t R1 (t_raw = R1^T t_rect).
+  const Eigen::Matrix3d Ct = R1.transpose() * mr.covariance.block<3, 3>(3, 3) * R1;
+  EXPECT_LT((mw.covariance.block<3, 3>(3, 3) - Ct).norm(), 1e-6 * Ct.norm());
+  // Rotation block near identity: R1^T C_r R1 to first order.
+  const Eigen::Matrix3d Cr = R1.transpose() * mr.covariance.block<3, 3>(0, 0) * R1;
+  EXPECT_LT((mw.covariance.block<3, 3>(0, 0) - Cr).norm(), 0.1 * Cr.norm());
+  const Vector6d e = rpyXyzFromPose(mw.delta) - rpyXyzFromPose(delta_raw);
+  EXPECT_LT(e.dot(mw.covariance.inverse() * e), 40.0);
+  // Stateful chain: pose() in the raw frame.
+  raw.process(a_raw);
+  ASSERT_TRUE(raw.process(b_raw).ok());
+  EXPECT_LT((raw.pose().matrix() - conj.matrix()).norm(), 1e-9);
+  // Without the rotation the raw points do not fit the rectified pixels.
+  const MotionEstimate wrong = rect.estimate(a_raw, b_raw);
+  const double wrong_t = wrong.ok() ? (wrong.delta.translation() - delta_raw.translation()).norm() : -1;
+  std::printf("raw-frame motion error %.4f m / %.4f deg; without setRectification: %s, %.4f m\n",
+              (mw.delta.translation() - delta_raw.translation()).norm(),
+              rotationAngle(mw.delta, delta_raw) * 180 / M_PI, statusName(wrong.status), wrong_t);
+  EXPECT_TRUE(!wrong.ok() || wrong.inliers < mw.inliers / 2 || wrong_t > 0.02);
 }
 
 TEST(VisualOdometry, SlamModeWithoutEssentialStepAlsoWorks) {

@@ -60,7 +60,7 @@ bool DenseMapper::addFrame(double stamp, const cv::Mat& left, const cv::Mat& rig
     for (int v = 0; v < disp16.rows; v += step) {
       const double d = disp16.at<int16_t>(v, u) / 16.0;
       if (d <= 0.5) continue;
-      const Eigen::Vector3d P = cam_.triangulate(u, v, d);
+      const Eigen::Vector3d P = R1t_ * cam_.triangulate(u, v, d);  // raw left frame
       const Eigen::Vector3d Pb = base_to_cam_ * P;
       const double range = Pb.head<2>().norm();
       if (range < p_.min_range || range > p_.max_range) continue;

@@ -46,6 +46,11 @@ class DenseMapper {
   DenseMapper(const StereoCamera& cam, const Eigen::Isometry3d& base_to_cam,
               const DenseMapperParams& params = {});
   ~DenseMapper();
+  // Raw cameras (features/ros/stereo_info_geometry.h): the images given to addFrame are the
+  // rectified ones, but base_to_cam and the poses are of the raw left optical frame, with
+  // x_rect = R1 x_raw. Keyframe points are then stored in the raw frame (R1^T P_rect).
+  // Identity (default): rectified cameras.
+  void setRectification(const Eigen::Matrix3d& R1) { R1t_ = R1.transpose(); }
   // Adds a keyframe from a rectified 8-bit stereo pair if the camera moved enough since the
   // last one (by `T_map_cam`, the current estimate). Returns true if it was added.
   bool addFrame(double stamp, const cv::Mat& left, const cv::Mat& right,
@@ -60,6 +65,7 @@ class DenseMapper {
  private:
   struct Keyframe;
   StereoCamera cam_;
+  Eigen::Matrix3d R1t_ = Eigen::Matrix3d::Identity();  // raw <- rectified left
   Eigen::Isometry3d base_to_cam_;
   DenseMapperParams p_;
   std::vector<Keyframe> keyframes_;

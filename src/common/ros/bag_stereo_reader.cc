@@ -89,6 +89,7 @@ struct BagStereoReader::Impl {
   BagStereoTopics topics;
   rosbag::Bag bag;
   StereoCamera camera;
+  sensor_msgs::CameraInfo left_info, right_info;
   std::string camera_frame, base_frame = "base_link";
   Eigen::Isometry3d base_to_camera = Eigen::Isometry3d::Identity();
   bool has_tf = false;
@@ -142,12 +143,14 @@ BagStereoReader::BagStereoReader(const std::string& bag_path, const BagStereoTop
     }
   }
   try {
-    d.camera = stereoCameraFromInfo(*info[0], *info[1]);
+    d.camera = stereoCameraFromProjection(*info[0], *info[1]);  // raw or rectified
   } catch (const std::runtime_error& e) {
     throw std::runtime_error("bag " + bag_path + ", topics " + info_topic[0] + " and " +
                              info_topic[1] + ": " + e.what());
   }
   d.camera_frame = info[0]->header.frame_id;
+  d.left_info = *info[0];
+  d.right_info = *info[1];
 
   // Images, paired by equal stamps.
   std::map<uint64_t, rosbag::MessageInstance> left, right;
@@ -250,6 +253,8 @@ BagStereoReader::BagStereoReader(const std::string& bag_path, const BagStereoTop
 BagStereoReader::~BagStereoReader() = default;
 
 const StereoCamera& BagStereoReader::camera() const { return impl_->camera; }
+const sensor_msgs::CameraInfo& BagStereoReader::leftInfo() const { return impl_->left_info; }
+const sensor_msgs::CameraInfo& BagStereoReader::rightInfo() const { return impl_->right_info; }
 const Eigen::Isometry3d& BagStereoReader::baseToCamera() const { return impl_->base_to_camera; }
 size_t BagStereoReader::size() const { return impl_->pairs.size(); }
 size_t BagStereoReader::unpairedImages() const { return impl_->unpaired; }

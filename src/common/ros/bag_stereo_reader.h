@@ -1,12 +1,15 @@
 // Reads a simulator or robot bag as a sequence of synchronized stereo frames for the offline
 // runners (vo_offline, slam_offline, mcl_offline). Left/right images are paired by equal
-// stamps; camera_info gives the rectified StereoCamera; odom is interpolated to each frame.
+// stamps; camera_info gives the rectified StereoCamera (of P); odom is interpolated to each
+// frame. Raw (distorted, unrectified) cameras: the runners build the geometry from leftInfo()
+// / rightInfo() with features/ros/stereo_info_geometry.h (stereoGeometryFromInfo).
 #pragma once
 #include <memory>
 #include <string>
 #include <vector>
 
 #include <opencv2/core.hpp>
+#include <sensor_msgs/CameraInfo.h>
 
 #include "common/stereo_camera.h"
 #include "common/tum_io.h"
@@ -24,7 +27,7 @@ struct BagStereoTopics {
 
 struct BagStereoPair {
   double stamp = 0;
-  cv::Mat left, right;  // 8-bit grey, rectified
+  cv::Mat left, right;  // 8-bit grey, as recorded (rectified or raw: see leftInfo())
   bool has_odom = false;
   Eigen::Isometry3d odom_base = Eigen::Isometry3d::Identity();  // odom -> base_link at stamp
 };
@@ -36,7 +39,12 @@ class BagStereoReader {
   BagStereoReader(const std::string& bag_path, const BagStereoTopics& topics = {});
   ~BagStereoReader();
 
+  // The rectified camera of the camera_info's P (stereoCameraFromProjection): the camera of
+  // the images only when they are rectified (D zero, R identity).
   const StereoCamera& camera() const;
+  // The first camera_info of each side.
+  const sensor_msgs::CameraInfo& leftInfo() const;
+  const sensor_msgs::CameraInfo& rightInfo() const;
   // base_link -> left optical frame at the first frame (from /tf_static or /tf); identity
   // with a warning on stderr if the bag has no such transform.
   const Eigen::Isometry3d& baseToCamera() const;

@@ -1,5 +1,7 @@
 #include "features/ros/stereo_info_geometry.h"
 
+#include <stdexcept>
+
 #include <ros/node_handle.h>
 #include <xmlrpcpp/XmlRpcValue.h>
 
@@ -25,7 +27,14 @@ cv::Mat projectionOf(const sensor_msgs::CameraInfo& info) {
 
 StereoInfoGeometry stereoGeometryFromInfo(const sensor_msgs::CameraInfo& left,
                                           const sensor_msgs::CameraInfo& right,
-                                          RectifiedMode mode) {
+                                          RectifiedMode mode, const std::string& where) {
+  if (!where.empty()) {
+    try {
+      return stereoGeometryFromInfo(left, right, mode);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(where + ": " + e.what());
+    }
+  }
   StereoInfoGeometry g;
   const std::string why = whyNotRectified(left, right);
   g.rectified = mode == RectifiedMode::kRectified || (mode == RectifiedMode::kAuto && why.empty());
@@ -60,13 +69,6 @@ void rectifiedImages(const StereoInfoGeometry& g, const cv::Mat& left, const cv:
     return;
   }
   g.rectification->rectifyImages(left, right, left_rect, right_rect);
-}
-
-Eigen::Isometry3d rectifiedLeftPose(const StereoInfoGeometry& g,
-                                    const Eigen::Isometry3d& T_x_left) {
-  Eigen::Isometry3d T_left_rect = Eigen::Isometry3d::Identity();
-  T_left_rect.linear() = g.R1.transpose();  // x_left = R1^T x_rect
-  return T_x_left * T_left_rect;
 }
 
 RectifiedMode rectifiedModeParam(const ros::NodeHandle& pnh, std::string* error) {

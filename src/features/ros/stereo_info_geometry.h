@@ -12,8 +12,9 @@
 // In both cases StereoFeatures carry rectified pixels (u, v, disparity in P's geometry) and 3D
 // points / covariances in the left camera_info's frame. Whoever projects points with the
 // rectified camera (visual odometry) rotates them by R1 first (P_rect = R1 P) and expresses its
-// motion back in the raw frame (T_raw = R1^T T_rect R1); whoever uses rectified images
-// (dense grid) rectifies the raw ones and places the rectified frame at T_x_raw * R1^T.
+// motion back in the raw frame (T_raw = R1^T T_rect R1: VisualOdometry::setRectification);
+// whoever uses rectified images (dense grid) rectifies the raw ones (rectifiedImages) and
+// rotates what it triangulates from them into the raw frame (DenseMapper::setRectification).
 #pragma once
 #include <memory>
 #include <string>
@@ -49,10 +50,12 @@ struct StereoInfoGeometry {
 // takes the images as rectified (P only: e.g. image_rect with the raw camera_info; R1 = I);
 // kUnrectified always rectifies with K, D, R, P. Throws std::runtime_error with the reason
 // (unusable raw calibration: calibrationFromInfo's message; inconsistent P:
-// rectifiedCameraFromInfo's) -- there is no fallback from one kind to the other.
+// rectifiedCameraFromInfo's) -- there is no fallback from one kind to the other. A non-empty
+// `where` (e.g. "bag x.bag, topics /l/camera_info and /r/camera_info") prefixes the message.
 StereoInfoGeometry stereoGeometryFromInfo(const sensor_msgs::CameraInfo& left,
                                           const sensor_msgs::CameraInfo& right,
-                                          RectifiedMode mode = RectifiedMode::kAuto);
+                                          RectifiedMode mode = RectifiedMode::kAuto,
+                                          const std::string& where = "");
 
 // Stereo features of one pair as sift_stereo publishes them: rectified pairs -> match();
 // raw pairs -> matchUnrectified() with the geometry's rectification, points and covariances
@@ -65,10 +68,6 @@ StereoFrame matchStereoPair(const SiftStereoMatcher& matcher, const StereoInfoGe
 // with K, D, R, P for raw ones.
 void rectifiedImages(const StereoInfoGeometry& g, const cv::Mat& left, const cv::Mat& right,
                      cv::Mat* left_rect, cv::Mat* right_rect);
-
-// Pose of the rectified left frame given the pose of the left camera_info's frame:
-// T_x_rect = T_x_left * [R1^T | 0] (identity rotation for rectified pairs).
-Eigen::Isometry3d rectifiedLeftPose(const StereoInfoGeometry& g, const Eigen::Isometry3d& T_x_left);
 
 // The ~rectified parameter of a nodelet ("auto" when unset; roslaunch's bool true/false and
 // the strings "auto"/"true"/"false"). An invalid value: *error says why, kAuto is returned.

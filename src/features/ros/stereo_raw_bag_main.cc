@@ -202,7 +202,7 @@ int main(int argc, char** argv) {
             throw std::runtime_error("bag " + in + ", topic " + topic +
                                      ": image size differs from camera_info");
           cv::Mat raw;
-          cv::remap(cv->image, raw, s.map_x, s.map_y, cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+          cv::remap(cv->image, raw, s.map_x, s.map_y, cv::INTER_LANCZOS4, cv::BORDER_CONSTANT);
           cv->image = raw;
           bo.write(topic, m.getTime(), cv->toImageMsg());
           ++images;

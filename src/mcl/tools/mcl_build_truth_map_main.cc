@@ -17,6 +17,7 @@
 #include "common/descriptor_index.h"
 #include "common/landmark.h"
 #include "common/ros/bag_stereo_reader.h"
+#include "features/ros/stereo_info_geometry.h"
 #include "features/sift_stereo_matcher.h"
 #include "common/cli_args.h"
 #include "common/offline_tools.h"
@@ -54,7 +55,11 @@ int main(int argc, char** argv) {
   }
   try {
     BagStereoReader reader(bag);
-    const StereoCamera cam = reader.camera();
+    // Rectified or raw camera (features/ros/stereo_info_geometry.h), as the nodelets do.
+    const StereoInfoGeometry geo = stereoGeometryFromInfo(
+        reader.leftInfo(), reader.rightInfo(), RectifiedMode::kAuto,
+        "bag " + bag + ", topics /stereo/left/camera_info and /stereo/right/camera_info");
+    const StereoCamera cam = geo.camera;
     const auto gt = reader.groundTruthCamera();
     if (gt.empty())
       throw std::runtime_error(bag + " has no ground truth (/ground_truth/odom): a truth map "
@@ -72,7 +77,7 @@ int main(int argc, char** argv) {
         ++skipped;
         continue;
       }
-      const StereoFrame f = matcher.match(pair.left, pair.right, cam);
+      const StereoFrame f = matchStereoPair(matcher, geo, pair.left, pair.right);
       const Eigen::Matrix3d R = g->pose.linear();
       // Landmarks seen recently: the candidates for re-observation.
       std::vector<int> recent;

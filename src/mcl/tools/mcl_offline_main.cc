@@ -26,6 +26,7 @@
 
 #include "common/ros/bag_stereo_reader.h"
 #include "common/tum_io.h"
+#include "features/ros/stereo_info_geometry.h"
 #include "features/sift_stereo_matcher.h"
 #include "mcl/sigma_mcl.h"
 #include "common/cli_args.h"
@@ -79,13 +80,18 @@ int main(int argc, char** argv) {
   try {
     auto map = mcl::LandmarkMap::load(map_dir, index);
     BagStereoReader reader(bag);
-    const StereoCamera cam = reader.camera();
+    // Rectified or raw camera (features/ros/stereo_info_geometry.h), as the nodelets do.
+    const StereoInfoGeometry geo = stereoGeometryFromInfo(
+        reader.leftInfo(), reader.rightInfo(), RectifiedMode::kAuto,
+        "bag " + bag + ", topics /stereo/left/camera_info and /stereo/right/camera_info");
+    const StereoCamera cam = geo.camera;
     const Eigen::Isometry3d T_base_cam = reader.baseToCamera();
     const std::vector<StampedPose> gt = reader.groundTruthCamera();
     const SiftStereoMatcher matcher;
     VisualOdometryParams vp;
     vp.essential.seed = static_cast<unsigned>(params.seed);
     VisualOdometry vo(cam, vp);
+    vo.setRectification(geo.R1);  // motion in the raw left optical frame
     mcl::SigmaMcl filter(map, params);
     if (init != "global") {
       double x, y, yaw;
@@ -117,7 +123,7 @@ int main(int argc, char** argv) {
       }
       const BagStereoPair pair = reader.pair(i);
       auto t0 = std::chrono::steady_clock::now();
-      StereoFrame frame = matcher.match(pair.left, pair.right, cam);
+      StereoFrame frame = matchStereoPair(matcher, geo, pair.left, pair.right);
       frame.stamp = pair.stamp;
       features_ms += msSince(t0);
       t0 = std::chrono::steady_clock::now();

@@ -2,7 +2,10 @@
 // stereo/features and sigma::VisualOdometry.
 //
 // Subscribes  stereo/features (sigma_robot/StereoFeatures), stereo/left/camera_info and
-//             stereo/right/camera_info (rectified intrinsics and baseline)
+//             stereo/right/camera_info (rectified or raw pair, features/ros/stereo_info_geometry.h:
+//             the features' pixels are in P's rectified geometry; for a raw pair their points
+//             are in the raw left optical frame, VO projects R1 P and publishes the motion
+//             conjugated back into the raw frame, T_raw = R1^T T_rect R1)
 // Publishes   vo/odom (nav_msgs/Odometry): header.frame_id = ~odom_frame, the left optical
 //             frame of the first frame; child_frame_id = ~child_frame (default: the features'
 //             frame, i.e. the left camera optical frame now). pose = accumulated camera pose
@@ -13,6 +16,8 @@
 //             tf ~odom_frame -> ~child_frame when ~publish_tf.
 // Parameters (private, docs/odometry.md):
 //   ~odom_frame (vo_odom) ~child_frame ("") ~publish_tf (false)   read once
+//   ~rectified ("auto")  as sift_stereo's: "auto" decides from camera_info, "true" = the images
+//                        were rectified (P only, R ignored), "false" = raw (K, D, R, P); read once
 //   live-tunable (dynamic_reconfigure cfg/VisualOdometry.cfg, defaults of
 //   sigma::VisualOdometryParams; applied between two frames, the ~params are the initial values):
 //   ~match_ratio (0.8) ~max_descriptor_distance (0 = off) ~mutual (true) ~max_depth (0 = off)
@@ -36,6 +41,7 @@
 #include <tf2_ros/transform_broadcaster.h>
 
 #include "common/ros/conversions.h"
+#include "features/ros/stereo_info_geometry.h"
 #include "odometry/trajectory_covariance.h"
 #include "odometry/visual_odometry.h"
 
@@ -49,6 +55,9 @@ class VisualOdometryNodelet : public nodelet::Nodelet {
     pnh.param<std::string>("odom_frame", odom_frame_, "vo_odom");
     pnh.param<std::string>("child_frame", child_frame_, "");
     pnh.param("publish_tf", publish_tf_, false);
+    std::string mode_error;
+    mode_ = sigma::rectifiedModeParam(pnh, &mode_error);
+    if (!mode_error.empty()) NODELET_ERROR("visual_odometry: %s", mode_error.c_str());
     vo_ = std::make_unique<sigma::VisualOdometry>(sigma::StereoCamera());
     // VO parameters -> dynamic_reconfigure server (it reads the ~params as initial values and
     // calls configure() once now).
@@ -109,10 +118,29 @@ class VisualOdometryNodelet : public nodelet::Nodelet {
                             right_info_sub_.getTopic().c_str());
       return;
     }
-    try {
-      vo_->setCamera(sigma::stereoCameraFromInfo(*left_info_, *right_info_));
-    } catch (const std::exception& e) {
-      NODELET_WARN_THROTTLE(5.0, "visual_odometry: bad camera_info: %s", e.what());
+    if (!info_ok_ || !sigma::sameCalibration(*left_info_, built_left_) ||
+        !sigma::sameCalibration(*right_info_, built_right_)) {
+      built_left_ = *left_info_;
+      built_right_ = *right_info_;
+      try {
+        const sigma::StereoInfoGeometry g =
+            sigma::stereoGeometryFromInfo(*left_info_, *right_info_, mode_);
+        vo_->setCamera(g.camera);
+        vo_->setRectification(g.R1);
+        info_ok_ = true;
+        info_error_.clear();
+        NODELET_INFO("visual_odometry: %s camera: fx %.2f, baseline %.4f m%s",
+                     g.rectified ? "rectified" : "raw", g.camera.fx, g.camera.baseline,
+                     g.rectified ? "" : "; motion in the raw left optical frame");
+      } catch (const std::exception& e) {
+        info_ok_ = false;
+        info_error_ = e.what();
+      }
+    }
+    if (!info_ok_) {
+      NODELET_WARN_THROTTLE(5.0, "visual_odometry: unusable camera_info on %s / %s: %s",
+                            left_info_sub_.getTopic().c_str(), right_info_sub_.getTopic().c_str(),
+                            info_error_.c_str());
       return;
     }
     if (!last_stamp_.isZero() && msg->header.stamp < last_stamp_) {
@@ -190,6 +218,10 @@ class VisualOdometryNodelet : public nodelet::Nodelet {
   std::unique_ptr<dynamic_reconfigure::Server<VisualOdometryConfig>> reconfigure_;
   sigma::TrajectoryCovariance trajectory_cov_;
   sensor_msgs::CameraInfoConstPtr left_info_, right_info_;
+  sensor_msgs::CameraInfo built_left_, built_right_;  // the camera of vo_ is built from these
+  bool info_ok_ = false;
+  std::string info_error_;
+  sigma::RectifiedMode mode_ = sigma::RectifiedMode::kAuto;
   ros::Subscriber left_info_sub_, right_info_sub_, features_sub_;
   ros::Publisher odom_pub_;
   tf2_ros::TransformBroadcaster tf_;

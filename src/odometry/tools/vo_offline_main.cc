@@ -3,6 +3,12 @@
 //   rosrun sigma_robot vo_offline --bag BAG --out vo.tum [--gt-out gt.tum] [--every N]
 //       [--max-frames N] [--max-keypoints N] [--seed N] [--no-anchor] [--essential-init 0|1]
 //       [--left-topic T] [--right-topic T] [--left-info T] [--right-info T]
+//       [--rectified auto|true|false]
+//
+// Raw (distorted, unrectified) cameras work as in the nodelets (features/ros/
+// stereo_info_geometry.h): --rectified auto (default) decides from the camera_info pair; raw
+// pairs are matched unrectified with the camera_info's K, D, R, P, VO runs on P's rectified
+// camera and its motion is expressed in the raw left optical frame (the camera_info's frame).
 //
 // Writes a TUM trajectory of the left camera optical frame (one row for the first frame and
 // for every frame whose motion was estimated; frames with a failure status are left out).
@@ -20,6 +26,7 @@
 #include "common/offline_tools.h"
 #include "common/ros/bag_stereo_reader.h"
 #include "common/tum_io.h"
+#include "features/ros/stereo_info_geometry.h"
 #include "features/sift_stereo_matcher.h"
 #include "odometry/visual_odometry.h"
 
@@ -28,7 +35,8 @@ namespace {
 const char* kUsage =
     "usage: vo_offline --bag BAG --out vo.tum [--gt-out gt.tum] [--every N] [--max-frames N]\n"
     "       [--max-keypoints N] [--seed N] [--no-anchor] [--essential-init 0|1]\n"
-    "       [--left-topic T] [--right-topic T] [--left-info T] [--right-info T]\n";
+    "       [--left-topic T] [--right-topic T] [--left-info T] [--right-info T]\n"
+    "       [--rectified auto|true|false]\n";
 
 }  // namespace
 
@@ -39,6 +47,7 @@ int main(int argc, char** argv) {
   sigma::BagStereoTopics topics;
   sigma::SiftStereoParams fp;
   sigma::VisualOdometryParams vp;
+  sigma::RectifiedMode mode = sigma::RectifiedMode::kAuto;
   try {
     for (sigma::ArgCursor args(argc, argv); args.next();) {
       const std::string a = args.flag();
@@ -56,6 +65,7 @@ int main(int argc, char** argv) {
       else if (a == "--right-topic") topics.right_image = value();
       else if (a == "--left-info") topics.left_info = value();
       else if (a == "--right-info") topics.right_info = value();
+      else if (a == "--rectified") mode = sigma::parseRectifiedMode(value());
       else if (a == "-h" || a == "--help") { std::fputs(kUsage, stdout); return 0; }
       else throw std::invalid_argument("unknown argument " + a);
     }
@@ -66,10 +76,17 @@ int main(int argc, char** argv) {
   }
   try {
     sigma::BagStereoReader reader(bag, topics);
-    const sigma::StereoCamera cam = reader.camera();
+    const sigma::StereoInfoGeometry geo = sigma::stereoGeometryFromInfo(
+        reader.leftInfo(), reader.rightInfo(), mode,
+        "bag " + bag + ", topics " + topics.left_info + " and " + topics.right_info);
+    if (!geo.rectified)
+      std::fprintf(stderr, "vo_offline: raw camera (%s): matching unrectified images\n",
+                   geo.why_raw.c_str());
+    const sigma::StereoCamera cam = geo.camera;
     const std::vector<sigma::StampedPose> gt = reader.groundTruthCamera();
     const sigma::SiftStereoMatcher matcher(fp);
     sigma::VisualOdometry vo(cam, vp);
+    vo.setRectification(geo.R1);  // motion in the raw left optical frame
     size_t n = reader.size();
     if (max_frames > 0) n = std::min(n, static_cast<size_t>(max_frames) * every);
     if (n == 0) throw std::runtime_error(bag + ": no synchronized stereo pairs on " +
@@ -82,7 +99,7 @@ int main(int argc, char** argv) {
     for (size_t i = 0; i < n; i += every) {
       const sigma::BagStereoPair pair = reader.pair(i);
       auto t0 = std::chrono::steady_clock::now();
-      sigma::StereoFrame frame = matcher.match(pair.left, pair.right, cam);
+      sigma::StereoFrame frame = sigma::matchStereoPair(matcher, geo, pair.left, pair.right);
       frame.stamp = pair.stamp;
       features_ms += sigma::msSince(t0);
       t0 = std::chrono::steady_clock::now();

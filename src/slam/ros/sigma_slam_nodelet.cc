@@ -3,8 +3,11 @@
 //
 // Subscribes  stereo/features (sigma_robot/StereoFeatures), vo/odom (nav_msgs/Odometry from the
 //             visual_odometry nodelet), tf odom -> base_link (wheel odometry, the fallback when
-//             no vo/odom arrives for a frame), and for the grid the rectified pair
-//             stereo/left/image_raw + stereo/right/image_raw (exact stamps) + stereo/left/camera_info.
+//             no vo/odom arrives for a frame), and for the grid the stereo pair
+//             stereo/left/image_raw + stereo/right/image_raw (exact stamps) + both camera_infos
+//             (rectified or raw: raw images are rectified with the camera_info's K, D, R, P and
+//             the grid points rotated into the raw left optical frame of tf; ~rectified as
+//             sift_stereo's, features/ros/stereo_info_geometry.h).
 // Publishes   tf map -> odom (post-dated by ~transform_tolerance, so that map -> odom ->
 //             base_link gives the most likely particle's pose), map + map_metadata (latched),
 //             ~landmarks (PointCloud2, most likely particle's map), ~particles (PoseArray of
@@ -16,7 +19,7 @@
 //   writes exactly there, as launch/pipeline.launch sets it) ~vo_wait (0.5 s: a frame without vo/odom after this
 //   uses wheel odometry) ~map_update_interval (5 s: grid/landmark publishing) ~dense_grid (true)
 //   ~match_ratio (0.8) ~match_max_distance (300) ~global_subset (4) ~max_new_sigma (0.8 m)
-//   ~min_observations_to_save (2), and every cfg/SigmaSlam.cfg parameter (dynamic_reconfigure).
+//   ~min_observations_to_save (2) ~rectified ("auto"), and every cfg/SigmaSlam.cfg parameter (dynamic_reconfigure).
 #include <deque>
 #include <map>
 #include <memory>
@@ -42,6 +45,7 @@
 #include <sigma_robot/StereoFeatures.h>
 
 #include "common/ros/conversions.h"
+#include "features/ros/stereo_info_geometry.h"
 #include "slam/dense_mapper.h"
 #include "slam/map_io.h"
 #include "slam/ros/slam_messages.h"
@@ -79,6 +83,9 @@ class SigmaSlamNodelet : public nodelet::Nodelet {
     pnh.param("vo_wait", vo_wait_, 0.5);
     pnh.param("map_update_interval", map_update_interval_, 5.0);
     pnh.param("dense_grid", dense_grid_, true);
+    std::string mode_error;
+    mode_ = sigma::rectifiedModeParam(pnh, &mode_error);
+    if (!mode_error.empty()) NODELET_ERROR("sigma_slam: %s", mode_error.c_str());
     // Core parameters that are not live-tunable (defaults: SlamParams in slam/sigma_slam.h).
     double ratio = params_.association.ratio, max_dist = params_.association.max_distance;
     pnh.param("match_ratio", ratio, ratio);
@@ -242,13 +249,21 @@ class SigmaSlamNodelet : public nodelet::Nodelet {
       if (p != pairs_.end()) {
         if (!dense_) {
           try {
-            dense_.reset(new sigma::slam::DenseMapper(
-                sigma::stereoCameraFromInfo(*left_info_, *right_info_), params_.base_to_cam));
+            geometry_ = sigma::stereoGeometryFromInfo(*left_info_, *right_info_, mode_);
+            dense_.reset(new sigma::slam::DenseMapper(geometry_.camera, params_.base_to_cam));
+            dense_->setRectification(geometry_.R1);
           } catch (const std::exception& e) {
-            NODELET_ERROR_THROTTLE(10, "sigma_slam: bad stereo camera_info: %s", e.what());
+            NODELET_ERROR_THROTTLE(10, "sigma_slam: unusable stereo camera_info on %s / %s: %s",
+                                   info_sub_.getTopic().c_str(), right_info_sub_.getTopic().c_str(),
+                                   e.what());
           }
         }
-        if (dense_) dense_->addFrame(t.toSec(), p->second.first, p->second.second, best);
+        if (dense_) {
+          cv::Mat left_rect, right_rect;
+          sigma::rectifiedImages(geometry_, p->second.first, p->second.second, &left_rect,
+                                 &right_rect);
+          dense_->addFrame(t.toSec(), left_rect, right_rect, best);
+        }
       }
     }
     if (has_odom) {  // map -> odom such that map -> odom -> base_link = best * cam_to_base
@@ -335,6 +350,8 @@ class SigmaSlamNodelet : public nodelet::Nodelet {
   SlamParams params_;
   std::unique_ptr<SigmaSlam> slam_;
   std::unique_ptr<sigma::slam::DenseMapper> dense_;
+  sigma::StereoInfoGeometry geometry_;  // of the grid's images (built with dense_)
+  sigma::RectifiedMode mode_ = sigma::RectifiedMode::kAuto;
   std::string map_frame_, odom_frame_, base_frame_, cam_frame_, maps_root_, map_name_, map_dir_;
   double transform_tolerance_ = 0.1, vo_wait_ = 0.5, map_update_interval_ = 5.0;
   bool dense_grid_ = true;

@@ -22,6 +22,7 @@
 #include "common/offline_tools.h"
 #include "common/ros/bag_stereo_reader.h"
 #include "common/tum_io.h"
+#include "features/ros/stereo_info_geometry.h"
 #include "features/sift_stereo_matcher.h"
 #include "odometry/visual_odometry.h"
 #include "slam/dense_mapper.h"
@@ -80,7 +81,14 @@ int main(int argc, char** argv) {
   }
   try {
     sigma::BagStereoReader reader(bag);
-    const sigma::StereoCamera cam = reader.camera();
+    // Rectified or raw camera (features/ros/stereo_info_geometry.h), as the nodelets do.
+    const sigma::StereoInfoGeometry geo = sigma::stereoGeometryFromInfo(
+        reader.leftInfo(), reader.rightInfo(), sigma::RectifiedMode::kAuto,
+        "bag " + bag + ", topics /stereo/left/camera_info and /stereo/right/camera_info");
+    if (!geo.rectified)
+      std::fprintf(stderr, "slam_offline: raw camera (%s): matching unrectified images\n",
+                   geo.why_raw.c_str());
+    const sigma::StereoCamera cam = geo.camera;
     const std::vector<sigma::StampedPose> gt = reader.groundTruthCamera();
     if (reader.unpairedImages() > 0)
       std::fprintf(stderr, "slam_offline: %s: %zu left images had no right image with the same "
@@ -92,7 +100,8 @@ int main(int argc, char** argv) {
                                "equal stamps)");
     sp.base_to_cam = reader.baseToCamera();
     const sigma::SiftStereoMatcher matcher(fp);
-    const sigma::VisualOdometry vo(cam, vp);
+    sigma::VisualOdometry vo(cam, vp);
+    vo.setRectification(geo.R1);  // motion in the raw left optical frame
 
     const sigma::BagStereoPair first = reader.pair(0);
     Eigen::Isometry3d T0 = (first.has_odom ? first.odom_base : Eigen::Isometry3d::Identity()) *
@@ -101,7 +110,10 @@ int main(int argc, char** argv) {
       if (const sigma::StampedPose* g = sigma::poseAt(gt, first.stamp)) T0 = g->pose;
     sigma::slam::SigmaSlam slam(sp, T0);
     std::unique_ptr<sigma::slam::DenseMapper> dense;
-    if (!out_map.empty()) dense.reset(new sigma::slam::DenseMapper(cam, sp.base_to_cam));
+    if (!out_map.empty()) {
+      dense.reset(new sigma::slam::DenseMapper(cam, sp.base_to_cam));
+      dense->setRectification(geo.R1);
+    }
 
     FILE* log = nullptr;
     if (!log_path.empty()) {
@@ -118,7 +130,7 @@ int main(int argc, char** argv) {
     for (size_t i = 0; i < n; i += every) {
       const sigma::BagStereoPair pair = i == 0 ? first : reader.pair(i);
       const auto t0 = std::chrono::steady_clock::now();
-      sigma::StereoFrame frame = matcher.match(pair.left, pair.right, cam);
+      sigma::StereoFrame frame = sigma::matchStereoPair(matcher, geo, pair.left, pair.right);
       frame.stamp = pair.stamp;
       sigma::MotionEstimate m;
       if (i > 0) m = vo.estimate(prev, frame);
@@ -127,7 +139,11 @@ int main(int argc, char** argv) {
       if (frame.features.empty()) ++empty_frames;
       const auto t1 = std::chrono::steady_clock::now();
       const sigma::slam::StepReport r = slam.process(frame, m, pair.has_odom, pair.odom_base);
-      if (dense) dense->addFrame(pair.stamp, pair.left, pair.right, slam.bestPose());
+      if (dense) {
+        cv::Mat left_rect, right_rect;
+        sigma::rectifiedImages(geo, pair.left, pair.right, &left_rect, &right_rect);
+        dense->addFrame(pair.stamp, left_rect, right_rect, slam.bestPose());
+      }
       slam_ms += sigma::msSince(t1);
       front_ms += f_ms;
       ms.push_back(sigma::msSince(t0));
