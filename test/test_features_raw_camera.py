@@ -1,0 +1,197 @@
+#!/usr/bin/python3
+"""A raw (distorted, unrectified) stereo camera through features -> VO -> sigma-SLAM offline.
+
+Records 24 m of the office loop's first legs with sim_record (320x240, 3 Hz, 211 frames),
+re-writes the bag as a raw camera with stereo_raw_bag (plumb_bob k1 = -0.2, k2 = 0.05, raw
+focal lengths 1.15 x P's, rectification rotations R1 = (1.0, 1.5, 0) deg and R2 = (1.0, 0.8,
+0.3) deg as rotation vectors; camera_info K, D, R, P and the tf optical frames describing
+exactly that) and runs vo_offline and slam_offline on both bags (the two in parallel):
+  - the raw bag's ground-truth camera frame is the rectified one turned by R1 (the raw left
+    optical frame of tf);
+  - VO on the raw bag: aligned ATE (evo_ape -a) <= 2x the rectified run's and <= 2 % of the
+    distance, rotation error within 0.5 * |R1| of the rectified run's;
+  - the trajectory is the raw left optical frame: the same VO without the conjugation
+    T_raw = R1^T T_rect R1 (computed from the output) has a rotation error larger by about |R1|
+    and a clearly larger unaligned end-point error;
+  - sigma-SLAM (50 particles) on the raw bag: ATE <= 2x the rectified run's and <= 2 %.
+Measured (idle machine): VO ATE 0.025 m rectified / 0.04 m raw; SLAM 0.032 / 0.056 m.
+Runtime: about 35 s on 2 cores."""
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.realpath(__file__))
+sys.path.insert(0, os.path.join(HERE, '..', 'src'))
+from sigma_robot import evaluation  # noqa: E402
+from sigma_robot.testing import exe, last_json, run  # noqa: E402
+
+LEFT_ROT = (1.0, 1.5, 0.0)   # degrees, rotation vector of R1 (x_rect = R1 x_raw)
+RIGHT_ROT = (1.0, 0.8, 0.3)
+PATH = [(4, 3), (12, 3), (14.5, 5), (17.2, 5), (17.2, 15)]  # office_loop50's first legs
+
+
+def rodrigues(deg):
+    v = np.radians(np.asarray(deg, dtype=float))
+    a = np.linalg.norm(v)
+    if a == 0:
+        return np.eye(3)
+    k = v / a
+    K = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
+    return np.eye(3) + math.sin(a) * K + (1 - math.cos(a)) * K @ K
+
+
+def matrix_to_quat(R):
+    w = math.sqrt(max(0.0, 1 + R[0, 0] + R[1, 1] + R[2, 2])) / 2
+    x = math.copysign(math.sqrt(max(0.0, 1 + R[0, 0] - R[1, 1] - R[2, 2])) / 2, R[2, 1] - R[1, 2])
+    y = math.copysign(math.sqrt(max(0.0, 1 - R[0, 0] + R[1, 1] - R[2, 2])) / 2, R[0, 2] - R[2, 0])
+    z = math.copysign(math.sqrt(max(0.0, 1 - R[0, 0] - R[1, 1] + R[2, 2])) / 2, R[1, 0] - R[0, 1])
+    return np.array([x, y, z, w])
+
+
+def poses(tum):
+    t, p, q = evaluation.read_tum(tum)
+    out = []
+    for i in range(len(t)):
+        T = np.eye(4)
+        T[:3, :3] = evaluation.quat_to_matrix(q[i])
+        T[:3, 3] = p[i]
+        out.append(T)
+    return t, out
+
+
+def write_tum(path, stamps, Ts):
+    with open(path, 'w') as f:
+        for t, T in zip(stamps, Ts):
+            q = matrix_to_quat(T[:3, :3])
+            f.write('%.6f %.9f %.9f %.9f %.9f %.9f %.9f %.9f\n' % ((t,) + tuple(T[:3, 3]) + tuple(q)))
+
+
+def parallel(cmds):
+    procs = [subprocess.Popen(c, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                              universal_newlines=True) for c in cmds]
+    outs = []
+    for c, p in zip(cmds, procs):
+        out, err = p.communicate()
+        if p.returncode != 0:
+            raise RuntimeError('%s failed (%d):\n%s' % (' '.join(c), p.returncode, err[-2000:]))
+        outs.append(out)
+    return outs
+
+
+class TestFeaturesRawCamera(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = t = tempfile.mkdtemp(prefix='features_raw_camera_')
+        path_csv = os.path.join(t, 'path.csv')
+        with open(path_csv, 'w') as f:
+            f.write(''.join('%g,%g\n' % p for p in PATH))
+        cls.rect_bag = os.path.join(t, 'rect.bag')
+        cls.raw_bag = os.path.join(t, 'raw.bag')
+        run([exe('sim_record'), '--world', 'office', '--path', path_csv, '--out', cls.rect_bag,
+             '--seed', '4', '--rate', '3', '--speed', '0.5', '--turn-rate', '30'])
+        r = run([exe('stereo_raw_bag'), '--in', cls.rect_bag, '--out', cls.raw_bag,
+                 '--k1', '-0.2', '--k2', '0.05', '--left-rot', '%g,%g,%g' % LEFT_ROT,
+                 '--right-rot', '%g,%g,%g' % RIGHT_ROT])
+        cls.rawbag_summary = last_json(r.stdout)
+        f = {k: os.path.join(t, k) for k in ('vo_rect.tum', 'gt_rect.tum', 'vo_raw.tum',
+                                              'gt_raw.tum', 'sl_rect.tum', 'slg_rect.tum',
+                                              'sl_raw.tum', 'slg_raw.tum', 'vo_noconj.tum')}
+        cls.f = f
+        outs = parallel([
+            [exe('vo_offline'), '--bag', cls.rect_bag, '--out', f['vo_rect.tum'], '--gt-out',
+             f['gt_rect.tum']],
+            [exe('vo_offline'), '--bag', cls.raw_bag, '--out', f['vo_raw.tum'], '--gt-out',
+             f['gt_raw.tum']]])
+        cls.vo_summary = [last_json(o) for o in outs]
+        outs = parallel([
+            [exe('slam_offline'), '--bag', b, '--particles', '50', '--seed', '1', '--out-traj',
+             f[tr], '--gt-out', f[g]]
+            for b, tr, g in ((cls.rect_bag, 'sl_rect.tum', 'slg_rect.tum'),
+                             (cls.raw_bag, 'sl_raw.tum', 'slg_raw.tum'))])
+        cls.slam_summary = [last_json(o) for o in outs]
+        cls.R1 = rodrigues(LEFT_ROT)
+        # What VO would give without the conjugation: N = g0 X g0^-1 E X^-1, X = [R1 | 0].
+        stamps, E = poses(f['vo_raw.tum'])
+        X = np.eye(4)
+        X[:3, :3] = cls.R1
+        g0 = E[0]
+        N = [g0 @ X @ np.linalg.inv(g0) @ e @ np.linalg.inv(X) for e in E]
+        write_tum(f['vo_noconj.tum'], stamps, N)
+        cls.distance = evaluation.path_length(f['gt_rect.tum'])
+        ape = evaluation.evo_ape
+        cls.ate = {k: ape(f[g], f[e], align=True)['rmse'] for k, g, e in (
+            ('rect', 'gt_rect.tum', 'vo_rect.tum'), ('raw', 'gt_raw.tum', 'vo_raw.tum'),
+            ('noconj', 'gt_raw.tum', 'vo_noconj.tum'),
+            ('slam_rect', 'slg_rect.tum', 'sl_rect.tum'), ('slam_raw', 'slg_raw.tum', 'sl_raw.tum'))}
+        cls.rot = {k: ape(f[g], f[e], align=True, extra=['-r', 'angle_deg'])['rmse']
+                   for k, g, e in (('rect', 'gt_rect.tum', 'vo_rect.tum'),
+                                   ('raw', 'gt_raw.tum', 'vo_raw.tum'),
+                                   ('noconj', 'gt_raw.tum', 'vo_noconj.tum'))}
+        cls.end = {k: evaluation.per_frame_errors(f[g], f[e])['position'][-1] for k, g, e in (
+            ('rect', 'gt_rect.tum', 'vo_rect.tum'), ('raw', 'gt_raw.tum', 'vo_raw.tum'),
+            ('noconj', 'gt_raw.tum', 'vo_noconj.tum'))}
+        cls.r1_deg = math.degrees(np.linalg.norm(np.radians(LEFT_ROT)))
+        print('stereo_raw_bag: %s' % json.dumps(cls.rawbag_summary))
+        print('vo_offline rectified: %s\nvo_offline raw: %s' % tuple(
+            json.dumps(s) for s in cls.vo_summary))
+        print('distance %.2f m; VO ATE (evo_ape -a) rectified %.4f m, raw %.4f m (%.2fx, %.2f %%), '
+              'raw without the conjugation %.4f m' % (
+                  cls.distance, cls.ate['rect'], cls.ate['raw'], cls.ate['raw'] / cls.ate['rect'],
+                  100 * cls.ate['raw'] / cls.distance, cls.ate['noconj']))
+        print('VO rotation rmse (aligned) rectified %.3f deg, raw %.3f deg, without the '
+              'conjugation %.3f deg (|R1| = %.2f deg)' % (cls.rot['rect'], cls.rot['raw'],
+                                                          cls.rot['noconj'], cls.r1_deg))
+        print('VO unaligned end point error rectified %.3f m, raw %.3f m, without the '
+              'conjugation %.3f m' % (cls.end['rect'], cls.end['raw'], cls.end['noconj']))
+        print('slam_offline ATE rectified %.4f m, raw %.4f m (%.2fx)' % (
+            cls.ate['slam_rect'], cls.ate['slam_raw'], cls.ate['slam_raw'] / cls.ate['slam_rect']))
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp, ignore_errors=True)
+
+    def test_raw_bag_is_a_raw_camera(self):
+        s = self.rawbag_summary
+        self.assertEqual(s['pairs'], 211)
+        self.assertEqual(s['tf_changed'], 2)
+        self.assertLess(s['max_model_error_px'], 1e-3)
+        # The raw bag's camera frame (tf) is the rectified one turned by R1: T_rect^-1 T_raw = X.
+        _, g_rect = poses(self.f['gt_rect.tum'])
+        _, g_raw = poses(self.f['gt_raw.tum'])
+        self.assertEqual(len(g_rect), len(g_raw))
+        for a, b in zip(g_rect[::20], g_raw[::20]):
+            rel = np.linalg.inv(a) @ b
+            self.assertLess(np.abs(rel[:3, :3] - self.R1).max(), 1e-6)
+            self.assertLess(np.abs(rel[:3, 3]).max(), 1e-6)
+
+    def test_vo_runs_on_every_frame(self):
+        for s in self.vo_summary:
+            self.assertEqual(s['frames'], 211)
+            self.assertLessEqual(s['failed'], 2)
+
+    def test_vo_raw_ate_close_to_rectified_and_below_2_percent(self):
+        self.assertGreater(self.distance, 20.0)
+        self.assertLessEqual(self.ate['raw'], 2.0 * self.ate['rect'])
+        self.assertLessEqual(self.ate['raw'], 0.02 * self.distance)
+
+    def test_vo_trajectory_is_the_raw_left_optical_frame(self):
+        self.assertLess(self.rot['raw'], self.rot['rect'] + 0.5 * self.r1_deg)
+        self.assertGreater(self.rot['noconj'], self.rot['raw'] + 0.5 * self.r1_deg)
+        self.assertGreater(self.end['noconj'], 2 * self.end['raw'])
+
+    def test_slam_raw_ate_close_to_rectified(self):
+        for s in self.slam_summary:
+            self.assertEqual(s['frames'], 211)
+        self.assertLessEqual(self.ate['slam_raw'], 2.0 * self.ate['slam_rect'])
+        self.assertLessEqual(self.ate['slam_raw'], 0.02 * self.distance)
+
+
+if __name__ == '__main__':
+    unittest.main()
