@@ -3,7 +3,9 @@
 //   features_bench [--frames N] [--data DIR]
 //
 // Input: the rectified Middlebury "aloe" pair shipped by Debian's opencv-doc (aloeL/aloeR.jpg),
-// resized to 320x240 and 640x480; keypoint budgets 600 (default) and unlimited.
+// resized to 320x240 and 640x480; keypoint budgets 600 (default) and unlimited; each with the
+// default disparity uniqueness check and without it (uniqueness_ratio 0, the baseline of the
+// same run: "match_ms_vs_no_check" is the ratio of the two match times).
 // ms_per_frame is wall time (both images are processed concurrently); cpu_ms_per_frame is the
 // process CPU time, which does not depend on what else runs on the machine.
 #include <algorithm>
@@ -35,12 +37,15 @@ int main(int argc, char** argv) {
   }
   for (const cv::Size size : {cv::Size(320, 240), cv::Size(640, 480)}) {
     for (const int budget : {600, 0}) {
+     double no_check_match_ms = 0;
+     for (const double uniqueness : {0.0, sigma::SiftStereoParams().uniqueness_ratio}) {
       cv::Mat l, r;
       cv::resize(L, l, size, 0, 0, cv::INTER_AREA);
       cv::resize(R, r, size, 0, 0, cv::INTER_AREA);
       sigma::SiftStereoParams p;
       p.max_keypoints = budget;
       p.max_disparity = size.width * 0.3;
+      p.uniqueness_ratio = uniqueness;
       const sigma::SiftStereoMatcher matcher(p);
       const auto cam = sigma::StereoCamera::fromFov(size.width, size.height, 1.0, 0.12);
       matcher.match(l, r, cam);  // warm-up
@@ -66,13 +71,17 @@ int main(int argc, char** argv) {
         return s / v.size();
       };
       std::sort(total.begin(), total.end());
+      if (uniqueness == 0) no_check_match_ms = mean(match);
       std::printf("{\"bench\":\"features_sift_stereo\",\"width\":%d,\"height\":%d,"
-                  "\"max_keypoints\":%d,\"frames\":%d,\"left_keypoints\":%d,\"matches\":%zu,"
-                  "\"extract_ms\":%.2f,\"match_ms\":%.2f,\"ms_per_frame\":%.2f,"
+                  "\"max_keypoints\":%d,\"uniqueness_ratio\":%.2f,\"frames\":%d,"
+                  "\"left_keypoints\":%d,\"matches\":%zu,\"extract_ms\":%.2f,"
+                  "\"match_ms\":%.2f,\"match_ms_vs_no_check\":%.2f,\"ms_per_frame\":%.2f,"
                   "\"median_ms\":%.2f,\"cpu_ms_per_frame\":%.2f}\n",
-                  size.width, size.height, budget, frames, kl, matches, mean(extract),
-                  mean(match), mean(total), total[total.size() / 2], cpu_ms);
+                  size.width, size.height, budget, uniqueness, frames, kl, matches,
+                  mean(extract), mean(match), mean(match) / no_check_match_ms, mean(total),
+                  total[total.size() / 2], cpu_ms);
       std::fflush(stdout);
+     }
     }
   }
   return 0;

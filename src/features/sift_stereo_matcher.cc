@@ -156,6 +156,62 @@ bool refineDisparity(const cv::Mat& L, const cv::Mat& R, double ul, double vl, d
   return true;
 }
 
+// True when the left patch at rectified (ul, vl) correlates along the right row, somewhere more
+// than 2 px from disparity d (over [min_disparity, max_disparity]), at least
+// p.uniqueness_ratio times as well as within 2 px of d: the match is one of several equally
+// good positions (repetitive texture) or not the best one. Patches leaving the image are
+// skipped; a match whose own patch leaves the image is kept (nothing to compare).
+bool ambiguousDisparity(const cv::Mat& L, const cv::Mat& R, double ul, double vl, double d,
+                        const SiftStereoParams& p) {
+  const int w = p.uniqueness_half_window;
+  const int ui = static_cast<int>(std::lround(ul)), vi = static_cast<int>(std::lround(vl));
+  if (vi - w < 0 || vi + w >= L.rows || ui - w < 0 || ui + w >= L.cols) return false;
+  const int k_lo = std::max(static_cast<int>(std::ceil(p.min_disparity)), ui + w - (R.cols - 1));
+  const int k_hi = std::min(static_cast<int>(std::floor(p.max_disparity)), ui - w);
+  const int kd = static_cast<int>(std::lround(d));
+  if (k_hi < k_lo || kd < k_lo || kd > k_hi) return false;
+  // ZNCC profile: the left patch is made zero-mean once, so each disparity needs only
+  // sum(a' b), sum(b) and sum(b^2) over the right patch (integer pixels, exact sums).
+  const int side = 2 * w + 1, n = side * side;
+  std::vector<float> a(n);
+  double mean = 0;
+  for (int dy = -w, i = 0; dy <= w; ++dy)
+    for (int dx = -w; dx <= w; ++dx, ++i) mean += a[i] = L.ptr<uint8_t>(vi + dy)[ui + dx];
+  mean /= n;
+  double saa = 0;
+  for (float& x : a) {
+    x -= static_cast<float>(mean);
+    saa += x * x;
+  }
+  if (saa <= 1e-6 * n) return false;  // flat left patch: nothing to compare
+  std::vector<double> s(k_hi - k_lo + 1);
+  for (int k = k_lo; k <= k_hi; ++k) {
+    float sab = 0;
+    int sb = 0, sbb = 0;
+    for (int dy = -w, i = 0; dy <= w; ++dy) {
+      const uint8_t* pr = R.ptr<uint8_t>(vi + dy) + ui - k;
+      for (int dx = -w; dx <= w; ++dx, ++i) {
+        const int b = pr[dx];
+        sab += a[i] * b;
+        sb += b;
+        sbb += b * b;
+      }
+    }
+    const double vb = sbb - static_cast<double>(sb) * sb / n;
+    s[k - k_lo] = vb <= 1e-6 * n ? -1.0 : sab / std::sqrt(saa * vb);
+  }
+  double own = -1, other = -1;
+  for (int k = k_lo; k <= k_hi; ++k) {
+    const double v = s[k - k_lo];
+    if (std::abs(k - kd) <= 2) {
+      own = std::max(own, v);
+    } else if ((k == k_lo || v >= s[k - 1 - k_lo]) && (k == k_hi || v >= s[k + 1 - k_lo])) {
+      other = std::max(other, v);  // a local maximum away from the match
+    }
+  }
+  return own <= 0 || other >= p.uniqueness_ratio * own;
+}
+
 void sortFeatures(std::vector<StereoFeature>* f) {
   std::sort(f->begin(), f->end(), [](const StereoFeature& a, const StereoFeature& b) {
     if (a.v_left != b.v_left) return a.v_left < b.v_left;
@@ -257,6 +313,10 @@ StereoFrame SiftStereoMatcher::match(const cv::Mat& left_in, const cv::Mat& righ
     const cv::KeyPoint& a = kl[i];
     const cv::KeyPoint& b = kr[j];
     double d = a.pt.x - b.pt.x;
+    if (p.uniqueness_ratio > 0 && ambiguousDisparity(left, right, a.pt.x, a.pt.y, d, p)) {
+      ++st.ambiguous;
+      continue;
+    }
     if (p.subpixel && refineDisparity(left, right, a.pt.x, a.pt.y, d, p, &d)) ++st.subpixel_refined;
     if (d < p.min_disparity || d > p.max_disparity) continue;
     StereoFeature f;
@@ -313,11 +373,18 @@ StereoFrame SiftStereoMatcher::matchUnrectified(const cv::Mat& left_in, const cv
   }
   const auto pairs = uniqueLocations(
       selectMatches(cands, static_cast<int>(kl.size()), static_cast<int>(kr.size()), p, &st), kl);
+  cv::Mat left_rect, right_rect;  // for the uniqueness check along rectified rows
+  if (p.uniqueness_ratio > 0 && !pairs.empty()) rect.rectifyImages(left, right, &left_rect, &right_rect);
   StereoFrame frame;
   frame.left_keypoints = static_cast<int>(kl.size());
   frame.right_keypoints = static_cast<int>(kr.size());
   for (const auto& [i, j] : pairs) {
     const double d = rl[i].x - rr[j].x;
+    if (p.uniqueness_ratio > 0 &&
+        ambiguousDisparity(left_rect, right_rect, rl[i].x, rl[i].y, d, p)) {
+      ++st.ambiguous;
+      continue;
+    }
     StereoFeature f;
     f.u_left = rl[i].x;
     f.v_left = rl[i].y;

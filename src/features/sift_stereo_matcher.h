@@ -33,6 +33,11 @@ struct SiftStereoParams {
   bool subpixel = true;             // refine disparity by ZNCC + parabola along the row
   int subpixel_half_window = 3;     // ZNCC patch (2w+1)^2
   double subpixel_min_zncc = 0.7;   // below this, keep the keypoint disparity
+  // --- disparity uniqueness (repetitive texture: tiles, chessboards, window rows) ---
+  double uniqueness_ratio = 0.98;   // drop a match when the ZNCC profile of its left patch
+                                    // along the right row has another peak (> 2 px away, over
+                                    // the whole disparity range) >= ratio * its own peak (0 = off)
+  int uniqueness_half_window = 4;   // ZNCC patch (2w+1)^2 of that check
   // --- uncertainty ---
   double pixel_sigma = 0.5;         // std of u and v [px]
   double disparity_sigma = 0.35;    // std of the disparity [px]
@@ -44,6 +49,7 @@ struct StereoMatchStats {
   int ratio_rejected = 0;   // failed the ratio test or absolute distance cap
   int mutual_rejected = 0;  // not mutual best
   int subpixel_refined = 0; // disparities refined by ZNCC
+  int ambiguous = 0;        // dropped by the disparity uniqueness check
   double extract_ms = 0, match_ms = 0;
 };
 

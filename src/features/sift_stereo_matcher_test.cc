@@ -120,11 +120,13 @@ TEST(SiftStereoMatcher, SlantedPlaneWithinClaimedCovariance) {
   StereoMatchStats stats;
   const StereoFrame frame = matcher.match(left, right, cam, &stats);
   const PlaneErrors e = evaluate(frame, plane, cam);
-  std::printf("plane: %d left, %d right keypoints, %d matches, %d refined, %d outliers, "
-              "%.1f %% inside 3 sigma, median |dz| %.4f m\n", frame.left_keypoints,
-              frame.right_keypoints, e.n, stats.subpixel_refined, e.outliers,
+  std::printf("plane: %d left, %d right keypoints, %d matches, %d refined, %d ambiguous "
+              "dropped, %d outliers, %.1f %% inside 3 sigma, median |dz| %.4f m\n",
+              frame.left_keypoints, frame.right_keypoints, e.n, stats.subpixel_refined,
+              stats.ambiguous, e.outliers,
               100.0 * e.inside3 / std::max(1, e.n), e.median_depth_error);
   ASSERT_GE(e.n, 100);
+  EXPECT_LT(stats.ambiguous, 0.05 * e.n);  // non-repeating texture: the check costs little
   EXPECT_LT(e.outliers, 0.05 * e.n);
   EXPECT_GE(e.inside3, 0.90 * e.n);
   EXPECT_LT(e.median_depth_error, 0.05);
@@ -137,6 +139,42 @@ TEST(SiftStereoMatcher, SlantedPlaneWithinClaimedCovariance) {
       EXPECT_FALSE(f.u_left == g.u_left && f.v_left == g.v_left) << "duplicate at " << f.u_left;
     }
   }
+}
+
+// A fronto-parallel plane tiled with one 96x96 crop of graf1 (period 16 px in the image, true
+// disparity ~1 period): SIFT descriptors repeat, so ratio + mutual let wrong disparities
+// through; the uniqueness check along the row drops them (and the ambiguous right ones).
+// (Left points whose true match falls outside the right image cannot be checked: none here.)
+TEST(SiftStereoMatcher, UniquenessCheckDropsRepetitiveTextureMismatches) {
+  const cv::Mat g = loadGrey("graf1.png");
+  ASSERT_FALSE(g.empty());
+  cv::Mat tex;
+  const int tile = 96;
+  const double period = 16;  // [px] in the image
+  cv::repeat(g(cv::Rect(300, 200, tile, tile)), 8, 12, tex);
+  const StereoCamera cam = StereoCamera::fromFov(320, 240, 66.0 * M_PI / 180.0, 0.12);
+  TexturedPlane plane;
+  plane.e1 = Eigen::Vector3d(1, 0, 0);
+  plane.e2 = Eigen::Vector3d(0, 1, 0);
+  const double z = 2.0;  // true disparity 14.8 px, about one period
+  plane.m = period / tile * z / cam.fx;
+  plane.O = Eigen::Vector3d(0, 0, z) - plane.e1 * (0.5 * tex.cols * plane.m) -
+            plane.e2 * (0.5 * tex.rows * plane.m);
+  cv::Mat left, right;
+  renderPair(plane, tex, cam, 11, &left, &right);
+  const SiftStereoParams on;
+  SiftStereoParams off = on;
+  off.uniqueness_ratio = 0;
+  StereoMatchStats st_on, st_off;
+  const PlaneErrors a = evaluate(SiftStereoMatcher(off).match(left, right, cam, &st_off), plane, cam);
+  const PlaneErrors b = evaluate(SiftStereoMatcher(on).match(left, right, cam, &st_on), plane, cam);
+  std::printf("tiled plane: without the check %d matches, %d wrong (|d - d_true| > 2 px); with "
+              "it %d matches, %d wrong, %d dropped as ambiguous\n", a.n, a.outliers, b.n,
+              b.outliers, st_on.ambiguous);
+  EXPECT_EQ(st_off.ambiguous, 0);
+  ASSERT_GE(a.outliers, 5);  // the scene does fool ratio + mutual
+  EXPECT_LE(b.outliers, 0.1 * a.outliers);
+  EXPECT_LE(b.outliers, std::max(1, b.n / 20));
 }
 
 TEST(SiftStereoMatcher, SubpixelDisparityKeepsDepthAccurate) {

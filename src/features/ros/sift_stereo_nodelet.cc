@@ -138,6 +138,8 @@ class SiftStereoNodelet : public nodelet::Nodelet {
     p.subpixel = c.subpixel;
     p.subpixel_half_window = c.subpixel_half_window;
     p.subpixel_min_zncc = c.subpixel_min_zncc;
+    p.uniqueness_ratio = c.uniqueness_ratio;
+    p.uniqueness_half_window = c.uniqueness_half_window;
     p.pixel_sigma = c.pixel_sigma;
     p.disparity_sigma = c.disparity_sigma;
     std::lock_guard<std::mutex> lock(params_mutex_);
