@@ -168,7 +168,7 @@ class FeaturesUnrectified(unittest.TestCase):
             fs.write(k, v)
         fs.release()
         run([exe('stereo_match'), DATA + 'left01.jpg', DATA + 'right01.jpg', '--calib', calib,
-             '--json', out, '--max-disparity', str(MAX_DISPARITY)])
+             '--json', out, '--max-disparity', str(MAX_DISPARITY), '--uniqueness', '0'])
         with open(out) as f:
             tool = json.load(f)
         tool_uv = np.array([[t['ul'], t['vl']] for t in tool['features']])

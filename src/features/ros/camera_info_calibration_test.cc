@@ -300,6 +300,7 @@ TEST(CameraInfoCalibration, ChessboardMatchesLieOnTheBoardInTheRawLeftFrame) {
 
   SiftStereoParams p;
   p.max_disparity = 200;
+  p.uniqueness_ratio = 0;  // a chessboard is the repetitive texture that check drops
   const SiftStereoMatcher matcher(p);
   StereoFrame frame = matcher.matchUnrectified(left, right, rect);
   const StereoFrame rectified_frame = frame;

@@ -2,6 +2,7 @@
 //
 //   rosrun sigma_robot stereo_match LEFT RIGHT [--calib stereo.yaml] [--json out.json]
 //          [--max-keypoints N] [--ratio R] [--row-tolerance PX] [--max-disparity PX]
+//          [--uniqueness R]   (SiftStereoParams::uniqueness_ratio; 0 = off)
 //
 // Without --calib the pair is taken as rectified and only pixels and disparities are output.
 // With a raw calibration (K1 D1 K2 D2 R T, see features/stereo_calibration.h) the pair is
@@ -29,7 +30,7 @@ void usage() {
   std::fprintf(stderr,
                "usage: stereo_match LEFT RIGHT [--calib stereo.yaml] [--json out.json]\n"
                "       [--max-keypoints N] [--ratio R] [--row-tolerance PX] "
-               "[--max-disparity PX]\n");
+               "[--max-disparity PX] [--uniqueness R]\n");
 }
 
 }  // namespace
@@ -47,6 +48,7 @@ int main(int argc, char** argv) {
       else if (a == "--ratio") params.ratio = std::stod(value());
       else if (a == "--row-tolerance") params.row_tolerance = std::stod(value());
       else if (a == "--max-disparity") params.max_disparity = std::stod(value());
+      else if (a == "--uniqueness") params.uniqueness_ratio = std::stod(value());
       else if (a == "-h" || a == "--help") { usage(); return 0; }
       else args.positional({&left_path, &right_path});
     }
