@@ -3,19 +3,22 @@
 
 Records 24 m of the office loop's first legs with sim_record (320x240, 3 Hz, 211 frames),
 re-writes the bag as a raw camera with stereo_raw_bag (plumb_bob k1 = -0.2, k2 = 0.05, raw
-focal lengths 1.15 x P's, rectification rotations R1 = (1.0, 1.5, 0) deg and R2 = (1.0, 0.8,
+focal lengths 1.05 x P's (a narrower raw view loses features: 1.15 x gives ~1.6x the ATE), rectification rotations R1 = (1.0, 1.5, 0) deg and R2 = (1.0, 0.8,
 0.3) deg as rotation vectors; camera_info K, D, R, P and the tf optical frames describing
 exactly that) and runs vo_offline and slam_offline on both bags (the two in parallel):
   - the raw bag's ground-truth camera frame is the rectified one turned by R1 (the raw left
     optical frame of tf);
-  - VO on the raw bag: aligned ATE (evo_ape -a) <= 2x the rectified run's and <= 2 % of the
+  - VO on the raw bag: aligned ATE (evo_ape -a) <= 1.5x the rectified run's and <= 2 % of the
     distance, rotation error within 0.5 * |R1| of the rectified run's;
   - the trajectory is the raw left optical frame: the same VO without the conjugation
     T_raw = R1^T T_rect R1 (computed from the output) has a rotation error larger by about |R1|
     and a clearly larger unaligned end-point error;
-  - sigma-SLAM (50 particles) on the raw bag: ATE <= 2x the rectified run's and <= 2 %.
-Measured (idle machine): VO ATE 0.025 m rectified / 0.04 m raw; SLAM 0.032 / 0.056 m.
-Runtime: about 35 s on 2 cores."""
+  - sigma-SLAM (50 particles) on the raw bag: ATE <= 1.5x the rectified run's and <= 2 %.
+Single short runs are noisy (other sim seeds: raw/rectified VO ATE 0.4x .. 1.3x).
+Measured: VO ATE 0.0249 m rectified / 0.0325 m raw (1.30x; without the conjugation: rotation
+error 1.67 deg instead of 0.51 deg, unaligned end point 0.46 m instead of 0.13 m); SLAM ATE
+0.0322 / 0.0414 m (1.28x).
+Runtime: about 40 s on 2 idle cores (65 s on a busy machine)."""
 import json
 import math
 import os
@@ -34,6 +37,7 @@ from sigma_robot.testing import exe, last_json, run  # noqa: E402
 
 LEFT_ROT = (1.0, 1.5, 0.0)   # degrees, rotation vector of R1 (x_rect = R1 x_raw)
 RIGHT_ROT = (1.0, 0.8, 0.3)
+FOCAL_SCALE = 1.05  # raw K = 1.05 x P's focal lengths (barrel corners: ~8 % black pixels)
 PATH = [(4, 3), (12, 3), (14.5, 5), (17.2, 5), (17.2, 15)]  # office_loop50's first legs
 
 
@@ -97,7 +101,7 @@ class TestFeaturesRawCamera(unittest.TestCase):
         run([exe('sim_record'), '--world', 'office', '--path', path_csv, '--out', cls.rect_bag,
              '--seed', '4', '--rate', '3', '--speed', '0.5', '--turn-rate', '30'])
         r = run([exe('stereo_raw_bag'), '--in', cls.rect_bag, '--out', cls.raw_bag,
-                 '--k1', '-0.2', '--k2', '0.05', '--left-rot', '%g,%g,%g' % LEFT_ROT,
+                 '--k1', '-0.2', '--k2', '0.05', '--focal-scale', str(FOCAL_SCALE), '--left-rot', '%g,%g,%g' % LEFT_ROT,
                  '--right-rot', '%g,%g,%g' % RIGHT_ROT])
         cls.rawbag_summary = last_json(r.stdout)
         f = {k: os.path.join(t, k) for k in ('vo_rect.tum', 'gt_rect.tum', 'vo_raw.tum',
@@ -178,7 +182,7 @@ class TestFeaturesRawCamera(unittest.TestCase):
 
     def test_vo_raw_ate_close_to_rectified_and_below_2_percent(self):
         self.assertGreater(self.distance, 20.0)
-        self.assertLessEqual(self.ate['raw'], 2.0 * self.ate['rect'])
+        self.assertLessEqual(self.ate['raw'], 1.5 * self.ate['rect'])
         self.assertLessEqual(self.ate['raw'], 0.02 * self.distance)
 
     def test_vo_trajectory_is_the_raw_left_optical_frame(self):
@@ -189,7 +193,7 @@ class TestFeaturesRawCamera(unittest.TestCase):
     def test_slam_raw_ate_close_to_rectified(self):
         for s in self.slam_summary:
             self.assertEqual(s['frames'], 211)
-        self.assertLessEqual(self.ate['slam_raw'], 2.0 * self.ate['slam_rect'])
+        self.assertLessEqual(self.ate['slam_raw'], 1.5 * self.ate['slam_rect'])
         self.assertLessEqual(self.ate['slam_raw'], 0.02 * self.distance)
 
 

@@ -15,8 +15,11 @@
 // optical frames); every other message is copied, except other images in those two frames
 // (e.g. the simulator's rectified depth), which no longer match them. Writes the bag
 // atomically (temp + rename) and prints one JSON line:
-//   {"pairs":..,"images":..,"tf_changed":..,"dropped":..,"max_model_error_px":..}
-// where max_model_error_px checks the map against the forward model (projectPoints).
+//   {"pairs":..,"images":..,"tf_changed":..,"dropped":..,"max_model_error_px":..,
+//    "outside_share":[left, right]}
+// where max_model_error_px checks the map against the forward model (projectPoints) and
+// outside_share is the share of raw pixels outside the rectified image (black; a real raw
+// sensor has none: raise --focal-scale until it is 0).
 #include <cstdio>
 #include <cstdlib>
 #include <unistd.h>
@@ -60,6 +63,7 @@ cv::Mat rotationFromDegrees(const std::string& text, const std::string& flag) {
 struct RawSide {
   cv::Mat K, D, R, P;
   cv::Mat map_x, map_y;  // raw pixel -> rectified pixel
+  double outside = 0;    // share of raw pixels that see no rectified pixel (black)
   std::string frame;
 };
 
@@ -81,6 +85,10 @@ double buildSide(const sensor_msgs::CameraInfo& info, double scale, const cv::Ma
   std::vector<cv::Point2f> rect;
   cv::undistortPoints(raw, rect, s->K, s->D, s->R, s->P,
                       cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-12));
+  long outside = 0;
+  for (const cv::Point2f& r : rect)
+    outside += r.x < 0 || r.y < 0 || r.x > w - 1 || r.y > h - 1;
+  s->outside = static_cast<double>(outside) / rect.size();
   s->map_x.create(h, w, CV_32F);
   s->map_y.create(h, w, CV_32F);
   for (int y = 0; y < h; ++y)
@@ -246,7 +254,8 @@ int main(int argc, char** argv) {
       throw std::runtime_error("cannot rename " + tmp + " to " + out);
     guard.done = true;
     std::printf("{\"pairs\":%ld,\"images\":%ld,\"tf_changed\":%ld,\"dropped\":%ld,"
-                "\"max_model_error_px\":%.6f}\n", pairs, images, tf_changed, dropped, err);
+                "\"max_model_error_px\":%.6f,\"outside_share\":[%.5f,%.5f]}\n", pairs, images,
+                tf_changed, dropped, err, side[0].outside, side[1].outside);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "stereo_raw_bag: %s\n", e.what());
     return 1;
