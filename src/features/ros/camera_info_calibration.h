@@ -40,7 +40,7 @@ inline bool isRectifiedPair(const sensor_msgs::CameraInfo& left,
 
 // The rectified camera of P alone (fx, fy, cx, cy, baseline), ignoring K, D and R: for images
 // that are rectified whatever the camera_info's D says (e.g. image_rect with the raw info).
-// Throws std::runtime_error (see common/ros/conversions.h stereoCameraFromInfo).
+// Throws std::runtime_error (common/ros/conversions.h stereoCameraFromProjection).
 StereoCamera rectifiedCameraFromInfo(const sensor_msgs::CameraInfo& left,
                                      const sensor_msgs::CameraInfo& right);
 
@@ -58,8 +58,9 @@ void calibrationFromInfo(const sensor_msgs::CameraInfo& left,
 void cameraInfoFromCalibration(const StereoCalibration& calib, double alpha,
                                sensor_msgs::CameraInfo* left, sensor_msgs::CameraInfo* right);
 
-// R1 of cv::stereoRectify for the calibration (as StereoRectification computes it):
-// x_rect_left = R1 x_raw_left. Independent of alpha.
+// R1 of cv::stereoRectify for the calibration (as StereoRectification(calib, alpha) computes
+// it): x_rect_left = R1 x_raw_left. Independent of alpha. The nodelets and runners use the
+// camera_info's own R instead (features/ros/stereo_info_geometry.h).
 Eigen::Matrix3d leftRectificationRotation(const StereoCalibration& calib);
 
 // Expresses every point and covariance of `frame` (in the rectified left frame, as
