@@ -373,22 +373,27 @@ StereoFrame SiftStereoMatcher::matchUnrectified(const cv::Mat& left_in, const cv
   }
   const auto pairs = uniqueLocations(
       selectMatches(cands, static_cast<int>(kl.size()), static_cast<int>(kr.size()), p, &st), kl);
-  cv::Mat left_rect, right_rect;  // for the uniqueness check along rectified rows
-  if (p.uniqueness_ratio > 0 && !pairs.empty()) rect.rectifyImages(left, right, &left_rect, &right_rect);
+  // Rectified images for the checks along rectified rows (uniqueness, subpixel disparity).
+  cv::Mat left_rect, right_rect;
+  if ((p.uniqueness_ratio > 0 || p.subpixel) && !pairs.empty())
+    rect.rectifyImages(left, right, &left_rect, &right_rect);
   StereoFrame frame;
   frame.left_keypoints = static_cast<int>(kl.size());
   frame.right_keypoints = static_cast<int>(kr.size());
   for (const auto& [i, j] : pairs) {
-    const double d = rl[i].x - rr[j].x;
+    double d = rl[i].x - rr[j].x;
     if (p.uniqueness_ratio > 0 &&
         ambiguousDisparity(left_rect, right_rect, rl[i].x, rl[i].y, d, p)) {
       ++st.ambiguous;
       continue;
     }
+    if (p.subpixel && refineDisparity(left_rect, right_rect, rl[i].x, rl[i].y, d, p, &d))
+      ++st.subpixel_refined;
+    if (d < p.min_disparity || d > p.max_disparity) continue;
     StereoFeature f;
     f.u_left = rl[i].x;
     f.v_left = rl[i].y;
-    f.u_right = rr[j].x;
+    f.u_right = static_cast<float>(rl[i].x - d);
     f.v_right = rr[j].y;
     fillPointAndKey(cam, f.u_left, f.v_left, d, kl[i], dl.ptr<float>(i), &f);
     frame.features.push_back(f);

@@ -29,7 +29,7 @@ struct SiftStereoParams {
   double min_disparity = 0.5;       // [px]; > 0 keeps points in front of the camera
   double max_disparity = 96;        // [px]; bounds the nearest depth (fx*baseline/max)
   double max_scale_ratio = 1.6;     // left/right SIFT size ratio allowed (0 = off)
-  // --- subpixel disparity (rectified pairs) ---
+  // --- subpixel disparity (both paths; raw pairs on the rectified images) ---
   bool subpixel = true;             // refine disparity by ZNCC + parabola along the row
   int subpixel_half_window = 3;     // ZNCC patch (2w+1)^2
   double subpixel_min_zncc = 0.7;   // below this, keep the keypoint disparity
