@@ -132,6 +132,7 @@ class SiftStereoNodelet : public nodelet::Nodelet {
     p.mutual = c.mutual;
     p.max_descriptor_distance = c.max_descriptor_distance;
     p.row_tolerance = c.row_tolerance;
+    p.epipolar_tolerance = c.epipolar_tolerance;
     p.min_disparity = c.min_disparity;
     p.max_disparity = c.max_disparity;
     p.max_scale_ratio = c.max_scale_ratio;
