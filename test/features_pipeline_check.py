@@ -12,10 +12,10 @@ from nav_msgs.msg import Odometry
 from sensor_msgs.msg import CameraInfo, Image
 
 from sigma_robot.msg import StereoFeatures
-from sigma_robot.testing import ros_wait
+from sigma_robot.testing import CollectingTest
 
 
-class FeaturesPipeline(unittest.TestCase):
+class FeaturesPipeline(CollectingTest, unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node('features_pipeline_check')
@@ -35,15 +35,6 @@ class FeaturesPipeline(unittest.TestCase):
                          lambda m: setattr(cls, 'info', m), queue_size=5)
         cls.cmd = rospy.Publisher('/cmd_vel', Twist, queue_size=5)
         cls.wait(lambda: len(cls.features) >= 3 and cls.info is not None, 60)
-
-    @classmethod
-    def _add(cls, lst, m):
-        with cls.lock:
-            lst.append(m)
-
-    @classmethod
-    def wait(cls, cond, timeout):
-        return ros_wait(cond, timeout, cls.lock)
 
     def test_1_features_content(self):
         with self.lock:

@@ -23,7 +23,7 @@ from rosgraph_msgs.msg import Log
 from sensor_msgs.msg import CameraInfo, Image
 
 from sigma_robot.msg import StereoFeatures
-from sigma_robot.testing import exe, ros_wait, run
+from sigma_robot.testing import CollectingTest, exe, run
 
 DATA = '/usr/share/doc/opencv-doc/examples/data/'
 PATTERN = (9, 6)
@@ -98,7 +98,7 @@ def image_msg(img, frame):
     return m
 
 
-class FeaturesUnrectified(unittest.TestCase):
+class FeaturesUnrectified(CollectingTest, unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node('features_unrectified_check')
@@ -127,15 +127,6 @@ class FeaturesUnrectified(unittest.TestCase):
     @classmethod
     def tearDownClass(cls):
         cls.stop = True
-
-    @classmethod
-    def _add(cls, lst, m):
-        with cls.lock:
-            lst.append(m)
-
-    @classmethod
-    def wait(cls, cond, timeout):
-        return ros_wait(cond, timeout, cls.lock)
 
     @classmethod
     def _publish(cls):

@@ -29,7 +29,7 @@ from sigma_robot.srv import LocalizeOnce
 from std_srvs.srv import Empty
 from tf2_msgs.msg import TFMessage
 
-from sigma_robot.testing import exe
+from sigma_robot.testing import CollectingTest, exe
 
 FX, CX, CY, W, H, B = 300.0, 160.0, 120.0, 320, 240, 0.12
 CAM_Z = 1.0
@@ -79,7 +79,7 @@ def yaw_of(q):
     return math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
 
 
-class TestMclNode(unittest.TestCase):
+class TestMclNode(CollectingTest, unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node('mcl_node_check')
@@ -122,11 +122,6 @@ class TestMclNode(unittest.TestCase):
         cls.node.terminate()
         cls.node.wait(10)
         shutil.rmtree(cls.tmp, ignore_errors=True)
-
-    @classmethod
-    def _add(cls, lst, m):
-        with cls.lock:
-            lst.append(m)
 
     @classmethod
     def _on_tf(cls, msg):

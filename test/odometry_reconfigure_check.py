@@ -11,10 +11,10 @@ from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Log
 
 from sigma_robot.msg import StereoFeatures
-from sigma_robot.testing import ros_wait
+from sigma_robot.testing import CollectingTest
 
 
-class OdometryReconfigure(unittest.TestCase):
+class OdometryReconfigure(CollectingTest, unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node('odometry_reconfigure_check')
@@ -25,14 +25,6 @@ class OdometryReconfigure(unittest.TestCase):
         rospy.Subscriber('/vo/odom', Odometry, lambda m: cls._add(cls.odom, m), queue_size=100)
         rospy.Subscriber('/rosout', Log, lambda m: cls._add(cls.logs, m), queue_size=100)
         cls.client = Client('/visual_odometry', timeout=30)
-
-    @classmethod
-    def _add(cls, lst, m):
-        with cls.lock:
-            lst.append(m)
-
-    def wait(self, cond, timeout):
-        return ros_wait(cond, timeout, self.lock)
 
     def count(self):
         with self.lock:

@@ -15,10 +15,10 @@ from sensor_msgs.msg import PointCloud2
 from std_msgs.msg import Float64
 
 from sigma_robot.srv import SaveMap
-from sigma_robot.testing import ros_wait
+from sigma_robot.testing import CollectingTest
 
 
-class SlamNode(unittest.TestCase):
+class SlamNode(CollectingTest, unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node('slam_node_check')
@@ -52,10 +52,6 @@ class SlamNode(unittest.TestCase):
     def _set(cls, topic, m):
         with cls.lock:
             cls.got[topic] = m
-
-    @classmethod
-    def wait(cls, cond, timeout):
-        return ros_wait(cond, timeout, cls.lock)
 
     def test_1_topics(self):
         with self.lock:

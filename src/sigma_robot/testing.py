@@ -45,3 +45,18 @@ def ros_wait(cond, timeout, lock=None):
                     return True
         rospy.sleep(0.1)
     return False
+
+
+class CollectingTest(object):
+    """Mixin for rostest check classes (before unittest.TestCase in the bases): subscriber
+    callbacks append messages under cls.lock (set it in setUpClass), tests wait on them."""
+    lock = None
+
+    @classmethod
+    def _add(cls, lst, m):
+        with cls.lock:
+            lst.append(m)
+
+    @classmethod
+    def wait(cls, cond, timeout):
+        return ros_wait(cond, timeout, cls.lock)
