@@ -12,11 +12,10 @@
 
 #include "features/match_refinement.h"
 #include "features/sift_stereo_matcher.h"
+#include "features/test_data.h"
 
 namespace sigma {
 namespace {
-
-const std::string kOpenCvData = "/usr/share/doc/opencv-doc/examples/data/";
 
 TEST(RefineMatchesAffine, RecoversKnownAffineWarpToSubpixel) {
   const cv::Mat g1 = cv::imread(kOpenCvData + "graf1.png", cv::IMREAD_GRAYSCALE);

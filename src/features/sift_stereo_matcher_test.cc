@@ -13,11 +13,10 @@
 #include <opencv2/imgproc.hpp>
 
 #include "features/sift_stereo_matcher.h"
+#include "features/test_data.h"
 
 namespace sigma {
 namespace {
-
-const std::string kOpenCvData = "/usr/share/doc/opencv-doc/examples/data/";
 
 // A plane through O spanned by e1, e2 (left optical frame), textured with `tex`: texture
 // pixel (a, b) sits at O + a*m*e1 + b*m*e2.

@@ -12,50 +12,15 @@
 
 #include "features/sift_stereo_matcher.h"
 #include "features/stereo_calibration.h"
+#include "features/test_data.h"
 
 namespace sigma {
 namespace {
 
-const std::string kOpenCvData = "/usr/share/doc/opencv-doc/examples/data/";
-const cv::Size kPattern(9, 6);  // inner corners of the sample board
-constexpr double kSquare = 0.025;  // [m] (nominal; only scales the baseline)
-
-struct Views {
-  std::vector<cv::Mat> left, right;
-  std::vector<std::string> names;
-};
-
-const Views& sampleViews() {
-  static Views v = [] {
-    Views out;
-    for (int i = 1; i <= 14; ++i) {
-      char l[32], r[32];
-      std::snprintf(l, sizeof l, "left%02d.jpg", i);
-      std::snprintf(r, sizeof r, "right%02d.jpg", i);
-      cv::Mat a = cv::imread(kOpenCvData + l, cv::IMREAD_GRAYSCALE);
-      cv::Mat b = cv::imread(kOpenCvData + r, cv::IMREAD_GRAYSCALE);
-      if (a.empty() || b.empty()) continue;  // left10/right10 are not shipped
-      out.left.push_back(a);
-      out.right.push_back(b);
-      out.names.push_back(l);
-    }
-    return out;
-  }();
-  return v;
-}
-
-const StereoCalibration& sampleCalibration() {
-  static StereoCalibration c = [] {
-    const Views& v = sampleViews();
-    return calibrateStereoChessboard(v.left, v.right, kPattern, kSquare);
-  }();
-  return c;
-}
-
 TEST(StereoCalibration, ChessboardPairsRectifyToEqualRows) {
-  const Views& v = sampleViews();
+  const ChessboardViews& v = chessboardViews();
   ASSERT_GE(v.left.size(), 10u) << "OpenCV sample chessboard pairs missing in " << kOpenCvData;
-  const StereoCalibration& calib = sampleCalibration();
+  const StereoCalibration& calib = chessboardCalibration();
   std::printf("stereo calibration: rms %.3f px, baseline %.4f m\n", calib.rms,
               cv::norm(calib.T));
   EXPECT_LT(calib.rms, 1.0);
@@ -64,7 +29,7 @@ TEST(StereoCalibration, ChessboardPairsRectifyToEqualRows) {
   std::vector<double> dy;
   for (size_t i = 0; i < v.left.size(); ++i) {
     std::vector<cv::Point2f> cl, cr;
-    if (!findChessboard(v.left[i], kPattern, &cl) || !findChessboard(v.right[i], kPattern, &cr))
+    if (!findChessboard(v.left[i], kChessboardPattern, &cl) || !findChessboard(v.right[i], kChessboardPattern, &cr))
       continue;
     // Raw corners are far from row-aligned; rectified ones must be.
     const auto rl = rect.rectifyLeft(cl), rr = rect.rectifyRight(cr);
@@ -80,9 +45,9 @@ TEST(StereoCalibration, ChessboardPairsRectifyToEqualRows) {
 }
 
 TEST(StereoCalibration, UnrectifiedSiftMatchesLieOnRectifiedRows) {
-  const Views& v = sampleViews();
+  const ChessboardViews& v = chessboardViews();
   ASSERT_GE(v.left.size(), 10u);
-  const StereoRectification rect(sampleCalibration());
+  const StereoRectification rect(chessboardCalibration());
   SiftStereoParams p;
   p.max_disparity = 200;
   SiftStereoMatcher matcher(p);
@@ -108,7 +73,7 @@ TEST(StereoCalibration, UnrectifiedSiftMatchesLieOnRectifiedRows) {
 TEST(StereoCalibration, SaveLoadRoundTripAndNamedErrors) {
   const auto dir = std::filesystem::temp_directory_path();
   const std::string path = (dir / "sigma_features_calib.yaml").string();
-  const StereoCalibration& c = sampleCalibration();
+  const StereoCalibration& c = chessboardCalibration();
   saveStereoCalibration(path, c);
   const StereoCalibration back = loadStereoCalibration(path);
   EXPECT_FALSE(back.rectified);

@@ -13,12 +13,11 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "features/sift_stereo_matcher.h"
+#include "features/test_data.h"
 #include "features/view_matcher.h"
 
 namespace sigma {
 namespace {
-
-const std::string kOpenCvData = "/usr/share/doc/opencv-doc/examples/data/";
 
 cv::Point2f apply(const cv::Matx33d& H, const cv::Point2f& p) {
   const cv::Vec3d t = H * cv::Vec3d(p.x, p.y, 1.0);

@@ -18,47 +18,12 @@
 #include "features/ros/camera_info_calibration.h"
 #include "features/sift_stereo_matcher.h"
 #include "features/stereo_calibration.h"
+#include "features/test_data.h"
 
 namespace sigma {
 namespace {
 
 using sensor_msgs::CameraInfo;
-
-const std::string kOpenCvData = "/usr/share/doc/opencv-doc/examples/data/";
-const cv::Size kPattern(9, 6);
-constexpr double kSquare = 0.025;  // [m], nominal
-
-const StereoCalibration& chessboardCalibration() {
-  static StereoCalibration c = [] {
-    std::vector<cv::Mat> l, r;
-    for (int i = 1; i <= 14; ++i) {
-      char a[32], b[32];
-      std::snprintf(a, sizeof a, "left%02d.jpg", i);
-      std::snprintf(b, sizeof b, "right%02d.jpg", i);
-      cv::Mat x = cv::imread(kOpenCvData + a, cv::IMREAD_GRAYSCALE);
-      cv::Mat y = cv::imread(kOpenCvData + b, cv::IMREAD_GRAYSCALE);
-      if (x.empty() || y.empty()) continue;
-      l.push_back(x);
-      r.push_back(y);
-    }
-    return calibrateStereoChessboard(l, r, kPattern, kSquare);
-  }();
-  return c;
-}
-
-// A hand-made raw pair: 8-coefficient distortion, toe-in and an off-axis baseline.
-StereoCalibration handCalibration() {
-  StereoCalibration c;
-  c.size = cv::Size(640, 480);
-  c.K1 = (cv::Mat_<double>(3, 3) << 500, 0, 322, 0, 505, 236, 0, 0, 1);
-  c.K2 = (cv::Mat_<double>(3, 3) << 510, 0, 315, 0, 512, 244, 0, 0, 1);
-  c.D1 = (cv::Mat_<double>(1, 8) << -0.2, 0.05, 0.001, -0.0005, 0.01, 0.02, -0.01, 0.003);
-  c.D2 = (cv::Mat_<double>(1, 8) << -0.18, 0.04, -0.001, 0.0004, 0.0, 0.01, 0.0, 0.001);
-  cv::Mat rvec = (cv::Mat_<double>(3, 1) << 0.01, -0.06, 0.02);  // ~3.6 deg
-  cv::Rodrigues(rvec, c.R);
-  c.T = (cv::Mat_<double>(3, 1) << -0.12, 0.004, -0.006);
-  return c;
-}
 
 void expectSameCalibration(const StereoCalibration& a, const StereoCalibration& b) {
   EXPECT_EQ(a.size, b.size);
@@ -74,7 +39,7 @@ void expectSameCalibration(const StereoCalibration& a, const StereoCalibration& 
 
 TEST(CameraInfoCalibration, RoundTripThroughStereoRectify) {
   const StereoCalibration chess = chessboardCalibration();
-  for (const StereoCalibration& c : {chess, handCalibration()}) {
+  for (const StereoCalibration& c : {chess, handMadeRawCalibration(true)}) {
     CameraInfo l, r;
     cameraInfoFromCalibration(c, 0.0, &l, &r);
     l.header.frame_id = "left_optical";
@@ -101,7 +66,7 @@ TEST(CameraInfoCalibration, RoundTripThroughStereoRectify) {
 // P2 [R1 x_l; 1] for the rectified pixels, the StereoRectification's rectified pixels, and
 // triangulation + rectifiedToRawLeft recovering the raw-left point.
 TEST(CameraInfoCalibration, SignConventionsByProjection) {
-  const StereoCalibration c = handCalibration();
+  const StereoCalibration c = handMadeRawCalibration(true);
   CameraInfo li, ri;
   cameraInfoFromCalibration(c, 0.0, &li, &ri);
   StereoCalibration back;
@@ -213,7 +178,7 @@ TEST(CameraInfoCalibration, RectifiedDetection) {
 
 TEST(CameraInfoCalibration, NamedErrors) {
   CameraInfo l, r;
-  cameraInfoFromCalibration(handCalibration(), 0.0, &l, &r);
+  cameraInfoFromCalibration(handMadeRawCalibration(true), 0.0, &l, &r);
   l.header.frame_id = "cam_left";
   r.header.frame_id = "cam_right";
   auto expectCalibError = [](const CameraInfo& a, const CameraInfo& b, const std::string& part) {
@@ -283,11 +248,11 @@ TEST(CameraInfoCalibration, ChessboardMatchesLieOnTheBoardInTheRawLeftFrame) {
   const cv::Mat right = cv::imread(kOpenCvData + "right01.jpg", cv::IMREAD_GRAYSCALE);
   ASSERT_FALSE(left.empty());
   std::vector<cv::Point2f> corners;
-  ASSERT_TRUE(findChessboard(left, kPattern, &corners));
+  ASSERT_TRUE(findChessboard(left, kChessboardPattern, &corners));
   std::vector<cv::Point3f> board;
-  for (int y = 0; y < kPattern.height; ++y)
-    for (int x = 0; x < kPattern.width; ++x)
-      board.emplace_back(static_cast<float>(x * kSquare), static_cast<float>(y * kSquare), 0.f);
+  for (int y = 0; y < kChessboardPattern.height; ++y)
+    for (int x = 0; x < kChessboardPattern.width; ++x)
+      board.emplace_back(static_cast<float>(x * kChessboardSquare), static_cast<float>(y * kChessboardSquare), 0.f);
   cv::Mat rvec, tvec, Rb;
   ASSERT_TRUE(cv::solvePnP(board, corners, c.K1, c.D1, rvec, tvec));
   cv::Rodrigues(rvec, Rb);

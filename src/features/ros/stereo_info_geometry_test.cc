@@ -19,24 +19,12 @@
 #include "features/ros/stereo_info_geometry.h"
 #include "features/sift_stereo_matcher.h"
 #include "features/stereo_calibration.h"
+#include "features/test_data.h"
 
 namespace sigma {
 namespace {
 
 using sensor_msgs::CameraInfo;
-
-StereoCalibration rawCalibration() {
-  StereoCalibration c;
-  c.size = cv::Size(640, 480);
-  c.K1 = (cv::Mat_<double>(3, 3) << 500, 0, 322, 0, 505, 236, 0, 0, 1);
-  c.K2 = (cv::Mat_<double>(3, 3) << 510, 0, 315, 0, 512, 244, 0, 0, 1);
-  c.D1 = (cv::Mat_<double>(1, 5) << -0.2, 0.05, 0.001, -0.0005, 0.0);
-  c.D2 = (cv::Mat_<double>(1, 5) << -0.18, 0.04, -0.001, 0.0004, 0.0);
-  cv::Mat rvec = (cv::Mat_<double>(3, 1) << 0.01, -0.06, 0.02);
-  cv::Rodrigues(rvec, c.R);
-  c.T = (cv::Mat_<double>(3, 1) << -0.12, 0.004, -0.006);
-  return c;
-}
 
 Eigen::Matrix3d mat3(const boost::array<double, 9>& a) {
   Eigen::Matrix3d m;
@@ -83,7 +71,7 @@ std::vector<Variant> variants(const StereoCalibration& c) {
 }
 
 TEST(StereoInfoGeometry, RectifiedPixelsFollowTheCameraInfosRAndP) {
-  const StereoCalibration c = rawCalibration();
+  const StereoCalibration c = handMadeRawCalibration(false);
   cv::Mat rvec;
   cv::Rodrigues(c.R, rvec);
   const std::vector<Variant> vs = variants(c);
@@ -168,7 +156,7 @@ TEST(StereoInfoGeometry, MatchedPixelsAreInTheGivenPsGeometry) {
   ASSERT_FALSE(aloe_r.empty());
   cv::resize(aloe_l, aloe_l, cv::Size(), 0.5, 0.5, cv::INTER_AREA);
   cv::resize(aloe_r, aloe_r, cv::Size(), 0.5, 0.5, cv::INTER_AREA);
-  StereoCalibration c = rawCalibration();
+  StereoCalibration c = handMadeRawCalibration(false);
   c.size = aloe_l.size();
   c.K1.at<double>(0, 2) = c.K2.at<double>(0, 2) = 0.5 * c.size.width;
   c.K1.at<double>(1, 2) = c.K2.at<double>(1, 2) = 0.5 * c.size.height;
@@ -231,7 +219,7 @@ TEST(StereoInfoGeometry, ModesAndErrors) {
   EXPECT_NEAR(q.y, 200.25, 1e-3);
   // Raw pair forced rectified: P only, R1 = I.
   CameraInfo rl, rr;
-  cameraInfoFromCalibration(rawCalibration(), 0.0, &rl, &rr);
+  cameraInfoFromCalibration(handMadeRawCalibration(false), 0.0, &rl, &rr);
   const StereoInfoGeometry t = stereoGeometryFromInfo(rl, rr, RectifiedMode::kRectified);
   EXPECT_TRUE(t.rectified);
   EXPECT_EQ(t.camera.fx, rl.P[0]);
