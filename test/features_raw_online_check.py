@@ -27,7 +27,7 @@ from nav_msgs.msg import Odometry
 from sensor_msgs.msg import CameraInfo, Image
 
 from sigma_robot.msg import StereoFeatures
-from sigma_robot.testing import exe, ros_wait, run
+from sigma_robot.testing import exe, ros_wait, run, sim_record
 
 HERE = os.path.dirname(os.path.realpath(__file__))
 PATH = [(4, 3), (10, 3), (10, 6)]
@@ -62,12 +62,8 @@ class FeaturesRawOnline(unittest.TestCase):
     def setUpClass(cls):
         rospy.init_node('features_raw_online_check')
         cls.tmp = t = tempfile.mkdtemp(prefix='features_raw_online_')
-        path_csv = os.path.join(t, 'path.csv')
-        with open(path_csv, 'w') as f:
-            f.write(''.join('%g,%g\n' % p for p in PATH))
         rect, raw = os.path.join(t, 'rect.bag'), os.path.join(t, 'raw.bag')
-        run([exe('sim_record'), '--world', 'office', '--path', path_csv, '--out', rect,
-             '--seed', '2', '--rate', '3', '--speed', '0.5', '--turn-rate', '30'])
+        sim_record(rect, PATH, seed=2, rate=3, speed=0.5, turn_rate=30)
         run([exe('stereo_raw_bag'), '--in', rect, '--out', raw, '--focal-scale', '1.05',
              '--left-rot', LEFT_ROT, '--right-rot', RIGHT_ROT])
         cls.offline = os.path.join(t, 'offline.tum')

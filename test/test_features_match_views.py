@@ -9,6 +9,7 @@ import sys
 import tempfile
 import unittest
 
+import cv2
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), '..', 'src'))
@@ -44,9 +45,9 @@ class TestMatchViews(unittest.TestCase):
         self.assertLess(s['median_error_px'], 1.0)
         # The printed homography is close to H1to3p in the middle of the wall.
         H = np.array(s['homography']).reshape(3, 3)
-        T = np.array([[7.6285898e-01, -2.9922929e-01, 2.2567123e+02],
-                      [3.3443473e-01, 1.0143901e+00, -7.6999973e+01],
-                      [3.4663091e-04, -1.4364524e-05, 1.0]])
+        fs = cv2.FileStorage(H13, cv2.FILE_STORAGE_READ)
+        T = fs.getFirstTopLevelNode().mat()
+        fs.release()
         x = np.array([400.0, 300.0, 1.0])
         a, b = H @ x, T @ x
         self.assertLess(np.linalg.norm(a[:2] / a[2] - b[:2] / b[2]), 1.0)

@@ -48,7 +48,7 @@ HERE = os.path.dirname(os.path.realpath(__file__))
 sys.path.insert(0, os.path.join(HERE, '..', 'src'))
 from sigma_robot import evaluation  # noqa: E402
 from sigma_robot.evaluation import settled_at  # noqa: E402
-from sigma_robot.testing import exe, last_json, run  # noqa: E402
+from sigma_robot.testing import exe, last_json, run, sim_record  # noqa: E402
 
 LEFT_ROT = (1.0, 1.5, 0.0)   # degrees, rotation vector of R1 (x_rect = R1 x_raw)
 RIGHT_ROT = (1.0, 0.8, 0.3)
@@ -109,13 +109,9 @@ class TestFeaturesRawCamera(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.tmp = t = tempfile.mkdtemp(prefix='features_raw_camera_')
-        path_csv = os.path.join(t, 'path.csv')
-        with open(path_csv, 'w') as f:
-            f.write(''.join('%g,%g\n' % p for p in PATH))
         cls.rect_bag = os.path.join(t, 'rect.bag')
         cls.raw_bag = os.path.join(t, 'raw.bag')
-        run([exe('sim_record'), '--world', 'office', '--path', path_csv, '--out', cls.rect_bag,
-             '--seed', '4', '--rate', '3', '--speed', '0.5', '--turn-rate', '30'])
+        sim_record(cls.rect_bag, PATH, seed=4, rate=3, speed=0.5, turn_rate=30)
         r = run([exe('stereo_raw_bag'), '--in', cls.rect_bag, '--out', cls.raw_bag,
                  '--k1', '-0.2', '--k2', '0.05', '--focal-scale', str(FOCAL_SCALE), '--left-rot', '%g,%g,%g' % LEFT_ROT,
                  '--right-rot', '%g,%g,%g' % RIGHT_ROT])

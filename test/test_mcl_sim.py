@@ -25,7 +25,7 @@ HERE = os.path.dirname(os.path.realpath(__file__))
 sys.path.insert(0, os.path.join(HERE, '..', 'src'))
 from sigma_robot import evaluation  # noqa: E402
 from sigma_robot.evaluation import settled_at  # noqa: E402
-from sigma_robot.testing import exe, last_json, run  # noqa: E402
+from sigma_robot.testing import exe, last_json, run, sim_record  # noqa: E402
 
 DATA = os.path.join(HERE, 'data', 'mcl')
 
@@ -36,8 +36,7 @@ class TestMclSim(unittest.TestCase):
         cls.tmp = tempfile.mkdtemp(prefix='mcl_sim_')
         t = cls.tmp
         for name, path, seed in (('map', 'office_a_map.csv', 1), ('loc', 'office_a_loc.csv', 2)):
-            run([exe('sim_record'), '--world', 'office', '--path', os.path.join(DATA, path),
-                 '--out', os.path.join(t, name + '.bag'), '--seed', str(seed), '--rate', '5'])
+            sim_record(os.path.join(t, name + '.bag'), os.path.join(DATA, path), seed, rate=5)
         cls.map_dir = os.path.join(t, 'office_a')
         r = run([exe('mcl_build_truth_map'), '--bag', os.path.join(t, 'map.bag'),
                  '--out', cls.map_dir, '--every', '2'])

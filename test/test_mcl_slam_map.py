@@ -27,7 +27,7 @@ HERE = os.path.dirname(os.path.realpath(__file__))
 sys.path.insert(0, os.path.join(HERE, '..', 'src'))
 from sigma_robot import evaluation  # noqa: E402
 from sigma_robot.evaluation import settled_at  # noqa: E402
-from sigma_robot.testing import exe, last_json, run  # noqa: E402
+from sigma_robot.testing import exe, last_json, run, sim_record  # noqa: E402
 
 DATA = os.path.join(HERE, 'data', 'mcl')
 
@@ -38,8 +38,7 @@ class TestMclSlamMap(unittest.TestCase):
         cls.tmp = tempfile.mkdtemp(prefix='mcl_slam_map_')
         t = cls.tmp
         for name, path, seed in (('map', 'office_a_map.csv', 1), ('loc', 'office_a_loc.csv', 2)):
-            run([exe('sim_record'), '--world', 'office', '--path', os.path.join(DATA, path),
-                 '--out', os.path.join(t, name + '.bag'), '--seed', str(seed), '--rate', '5'])
+            sim_record(os.path.join(t, name + '.bag'), os.path.join(DATA, path), seed, rate=5)
         cls.map_dir = os.path.join(t, 'maps', 'office_a')
         cls.slam_tum = os.path.join(t, 'slam.tum')
         cls.slam_gt = os.path.join(t, 'slam.gt.tum')

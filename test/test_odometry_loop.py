@@ -21,15 +21,9 @@ import unittest
 HERE = os.path.dirname(os.path.realpath(__file__))
 sys.path.insert(0, os.path.join(HERE, '..', 'src'))
 from sigma_robot import evaluation  # noqa: E402
-from sigma_robot.testing import exe, last_json, run  # noqa: E402
+from sigma_robot.testing import exe, last_json, run, sim_record  # noqa: E402
 
 ROOT = os.path.join(HERE, '..')
-
-
-
-
-
-
 
 
 class TestOdometryLoop(unittest.TestCase):
@@ -38,10 +32,8 @@ class TestOdometryLoop(unittest.TestCase):
         cls.tmp = tempfile.mkdtemp(prefix='odometry_loop_')
         t = cls.tmp
         cls.bag = os.path.join(t, 'loop.bag')
-        run([exe('sim_record'), '--world', 'office',
-             '--path', os.path.join(ROOT, 'worlds', 'paths', 'office_loop50.csv'),
-             '--out', cls.bag, '--seed', '4', '--rate', '3', '--speed', '0.5',
-             '--turn-rate', '30'])
+        sim_record(cls.bag, os.path.join(ROOT, 'worlds', 'paths', 'office_loop50.csv'), seed=4,
+                   rate=3, speed=0.5, turn_rate=30)
         cls.vo = os.path.join(t, 'vo.tum')
         cls.gt = os.path.join(t, 'gt.tum')
         r = run([exe('vo_offline'), '--bag', cls.bag, '--out', cls.vo, '--gt-out', cls.gt])

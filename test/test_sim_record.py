@@ -1,15 +1,18 @@
 #!/usr/bin/python3
 """sim_record: the bag has the documented topics and frames, run.gt.tum has one row per stereo
 frame and matches the ground truth, the same seed gives an identical bag, another seed differs.
-Needs the devel space sourced (rosrun sigma_robot sim_record)."""
+Needs the devel space sourced (sim_record on CMAKE_PREFIX_PATH)."""
 import math
 import os
 import shutil
-import subprocess
+import sys
 import tempfile
 import unittest
 
 import rosbag
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), '..', 'src'))
+from sigma_robot.testing import sim_record  # noqa: E402
 
 TOPICS = ["/stereo/left/image_raw", "/stereo/right/image_raw", "/stereo/left/camera_info",
           "/stereo/right/camera_info", "/odom", "/ground_truth/odom", "/tf", "/tf_static"]
@@ -17,12 +20,8 @@ TOPICS = ["/stereo/left/image_raw", "/stereo/right/image_raw", "/stereo/left/cam
 
 def record(tmp, name, seed, extra=()):
     out = os.path.join(tmp, name + ".bag")
-    cmd = ["rosrun", "sigma_robot", "sim_record", "--world", "office", "--path",
-           os.path.join(tmp, "path.csv"), "--out", out, "--seed", str(seed),
-           "--resolution", "160x120"] + list(extra)
-    r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    if r.returncode != 0:
-        raise AssertionError("sim_record failed: %s\n%s" % (" ".join(cmd), r.stderr))
+    sim_record(out, os.path.join(tmp, "path.csv"), seed,
+               extra=["--resolution", "160x120"] + list(extra))
     return out, os.path.join(tmp, name + ".gt.tum")
 
 
@@ -111,24 +110,21 @@ class SimRecord(unittest.TestCase):
         self.assertNotEqual([m for t, m in a if t == "/odom"], [m for t, m in c if t == "/odom"])
         self.assertEqual(read_tum(self.a[1]), read_tum(self.c[1]))
 
+    def rejected(self, name, csv_text):
+        """sim_record on a path file with csv_text: fails and writes no bag; returns stderr."""
+        path = os.path.join(self.tmp, name + ".csv")
+        with open(path, "w") as f:
+            f.write(csv_text)
+        r = sim_record(os.path.join(self.tmp, name + ".bag"), path, check=False)
+        self.assertNotEqual(r.returncode, 0)
+        self.assertFalse(os.path.exists(os.path.join(self.tmp, name + ".bag")))
+        return path, r.stderr
+
     def test_bad_path_is_rejected(self):
-        bad = os.path.join(self.tmp, "bad.csv")
-        with open(bad, "w") as f:
-            f.write("8,5\n8,abc\n")
-        r = subprocess.run(["rosrun", "sigma_robot", "sim_record", "--world", "office", "--path",
-                            bad, "--out", os.path.join(self.tmp, "bad.bag")],
-                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-        self.assertNotEqual(r.returncode, 0)
-        self.assertIn(bad + ":2:", r.stderr)
-        self.assertFalse(os.path.exists(os.path.join(self.tmp, "bad.bag")))
-        wall = os.path.join(self.tmp, "wall.csv")
-        with open(wall, "w") as f:
-            f.write("4,5\n4,15\n")
-        r = subprocess.run(["rosrun", "sigma_robot", "sim_record", "--world", "office", "--path",
-                            wall, "--out", os.path.join(self.tmp, "wall.bag")],
-                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-        self.assertNotEqual(r.returncode, 0)
-        self.assertIn("would hit an obstacle", r.stderr)
+        bad, err = self.rejected("bad", "8,5\n8,abc\n")
+        self.assertIn(bad + ":2:", err)
+        _, err = self.rejected("wall", "4,5\n4,15\n")
+        self.assertIn("would hit an obstacle", err)
 
 
 if __name__ == "__main__":

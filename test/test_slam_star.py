@@ -26,7 +26,7 @@ HERE = os.path.dirname(os.path.realpath(__file__))
 ROOT = os.path.join(HERE, '..')
 sys.path.insert(0, os.path.join(ROOT, 'src'))
 from sigma_robot import evaluation  # noqa: E402
-from sigma_robot.testing import exe, last_json, run  # noqa: E402
+from sigma_robot.testing import exe, last_json, run, sim_record  # noqa: E402
 
 MAX_ATE = 0.15  # issue #4 acceptance (measured: 0.080 m)
 
@@ -60,9 +60,8 @@ class TestSlamStar(unittest.TestCase):
         cls.tmp = tempfile.mkdtemp(prefix='slam_star_')
         t = cls.tmp
         cls.bag = os.path.join(t, 'star.bag')
-        run([exe('sim_record'), '--world', 'office', '--path',
-             os.path.join(ROOT, 'worlds', 'paths', 'office_star.csv'), '--out', cls.bag,
-             '--seed', '2', '--rate', '3', '--speed', '0.6', '--turn-rate', '30'])
+        sim_record(cls.bag, os.path.join(ROOT, 'worlds', 'paths', 'office_star.csv'), seed=2,
+                   rate=3, speed=0.6, turn_rate=30)
         cls.traj = os.path.join(t, 'slam.tum')
         cls.gt = os.path.join(t, 'gt.tum')
         cls.map = os.path.join(t, 'maps', 'office')

@@ -25,6 +25,24 @@ def run(args, check=True, timeout=None):
     return r
 
 
+def sim_record(out, path, seed=None, rate=None, speed=None, turn_rate=None, world='office',
+               extra=(), check=True):
+    """Records a simulator run to the bag `out` with sim_record (None: the tool's default).
+    `path` is a waypoint CSV file or a list of (x, y) waypoints (then written to
+    <out without .bag>.path.csv). Returns run()'s CompletedProcess."""
+    if not isinstance(path, str):
+        csv = os.path.splitext(out)[0] + '.path.csv'
+        with open(csv, 'w') as f:
+            f.write(''.join('%g,%g\n' % tuple(p) for p in path))
+        path = csv
+    args = [exe('sim_record'), '--world', world, '--path', path, '--out', out]
+    for flag, value in (('--seed', seed), ('--rate', rate), ('--speed', speed),
+                        ('--turn-rate', turn_rate)):
+        if value is not None:
+            args += [flag, str(value)]
+    return run(args + list(extra), check=check)
+
+
 def last_json(stdout):
     """The last line of stdout that is a JSON object, parsed."""
     return json.loads([l for l in stdout.splitlines() if l.startswith('{')][-1])
