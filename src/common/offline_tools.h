@@ -7,13 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "common/timing.h"
 #include "common/tum_io.h"
 
 namespace sigma {
-
-inline double msSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
 
 // Redraws "\rTOOL [####....] done/total frames EXTRA" when the percentage changes (and at the
 // end), so a log of stderr stays short.

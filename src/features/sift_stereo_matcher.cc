@@ -9,15 +9,13 @@
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "common/timing.h"
 #include "features/stereo_calibration.h"
 
 namespace sigma {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 
 cv::Mat toGrey(const cv::Mat& image, const char* which) {
   if (image.empty()) throw std::invalid_argument(std::string(which) + " image is empty");

@@ -29,15 +29,11 @@ std::vector<cv::DMatch> matchDescriptors(const cv::Mat& d1, const cv::Mat& d2, d
   return out;
 }
 
-namespace {
-
 double transferError(const cv::Matx33d& H, const cv::Point2f& a, const cv::Point2f& b) {
   const cv::Vec3d t = H * cv::Vec3d(a.x, a.y, 1.0);
   if (std::abs(t[2]) < 1e-12) return INFINITY;
   return std::hypot(t[0] / t[2] - b.x, t[1] / t[2] - b.y);
 }
-
-}  // namespace
 
 bool fitHomography(const std::vector<cv::Point2f>& p1, const std::vector<cv::Point2f>& p2,
                    const ViewMatchParams& params, cv::Matx33d* homography,

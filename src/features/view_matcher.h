@@ -53,6 +53,9 @@ struct ViewMatchResult {
 std::vector<cv::DMatch> matchDescriptors(const cv::Mat& d1, const cv::Mat& d2, double ratio,
                                          bool mutual);
 
+// |H a - b| in image-2 pixels (infinite when a maps to infinity).
+double transferError(const cv::Matx33d& H, const cv::Point2f& a, const cv::Point2f& b);
+
 // Seeded RANSAC homography p1 -> p2 (threshold = params.ransac_threshold), least-squares refit
 // on its inliers, final inliers within params.inlier_threshold of the refit. Returns false
 // (inliers all zero) when fewer than 4 points or no model is found. Throws

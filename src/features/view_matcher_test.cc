@@ -54,7 +54,7 @@ class Graf : public ::testing::Test {
     double wall() const { return n_wall ? 1.0 * good_wall / n_wall : 0; }
   };
   static void count(const cv::Point2f& p1, const cv::Point2f& p2, Rate* r) {
-    const bool good = cv::norm(apply(truth_, p1) - p2) <= 3.0;
+    const bool good = transferError(truth_, p1, p2) <= 3.0;
     ++r->n;
     r->good += good;
     if (p1.y < 500) {

@@ -8,6 +8,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
+#include "common/timing.h"
 #include "mcl/parallel_for.h"
 #include "mcl/resampling.h"
 
@@ -56,17 +57,14 @@ void SigmaMcl::predict(const MotionInput& u) {
 MclUpdateReport SigmaMcl::update(const StereoFrame& frame, const MotionInput& u) {
   MclUpdateReport rep;
   using Clock = std::chrono::steady_clock;
-  auto ms = [](Clock::time_point a) {
-    return std::chrono::duration<double, std::milli>(Clock::now() - a).count();
-  };
   auto t0 = Clock::now();
   const auto corr = findCorrespondences(*map_, frame, params_.correspondences);
   rep.correspondences = static_cast<int>(corr.size());
-  rep.ms_correspondences = ms(t0);
+  rep.ms_correspondences = msSince(t0);
   t0 = Clock::now();
   DualProposal dual(params_.dual, obs_);
   dual.generate(corr, rng_);
-  rep.ms_dual = ms(t0);
+  rep.ms_dual = msSince(t0);
   t0 = Clock::now();
   rep.candidates = static_cast<int>(dual.candidates().size());
   if (!dual.empty()) {
@@ -154,7 +152,7 @@ MclUpdateReport SigmaMcl::update(const StereoFrame& frame, const MotionInput& u)
   for (int i : idx) particles_.push_back(next[i]);
   weights_.assign(N, 1.0 / N);
   estimate();
-  rep.ms_filter = ms(t0);
+  rep.ms_filter = msSince(t0);
   return rep;
 }
 

@@ -24,6 +24,7 @@
 
 #include "common/atomic_file.h"
 #include "common/cli_args.h"
+#include "common/timing.h"
 #include "features/sift_stereo_matcher.h"
 #include "features/view_matcher.h"
 
@@ -53,11 +54,6 @@ cv::Matx33d loadHomography(const std::string& path) {
     throw std::runtime_error(path + ": first node is not a 3x3 matrix");
   H.convertTo(H, CV_64F);
   return cv::Matx33d(H.ptr<double>());
-}
-
-double transfer(const cv::Matx33d& H, const cv::Point2f& a, const cv::Point2f& b) {
-  const cv::Vec3d t = H * cv::Vec3d(a.x, a.y, 1.0);
-  return std::hypot(t[0] / t[2] - b.x, t[1] / t[2] - b.y);
 }
 
 }  // namespace
@@ -101,8 +97,7 @@ int main(int argc, char** argv) {
     const sigma::SiftStereoMatcher extractor(sift);
     extractor.extractPair(im1, im2, &k1, &d1, &k2, &d2);
     const sigma::ViewMatchResult res = sigma::matchViews(im1, im2, k1, d1, k2, d2, params);
-    const double ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const double ms = sigma::msSince(t0);
     std::string head = "\"keypoints1\":" + std::to_string(k1.size()) +
                        ",\"keypoints2\":" + std::to_string(k2.size()) +
                        ",\"ratio_mutual\":" + std::to_string(res.ratio_mutual) +
@@ -124,7 +119,7 @@ int main(int argc, char** argv) {
     }
     if (!truth_path.empty()) {
       std::vector<double> err;
-      for (const auto& m : res.matches) err.push_back(transfer(truth, m.p1, m.p2));
+      for (const auto& m : res.matches) err.push_back(sigma::transferError(truth, m.p1, m.p2));
       const double within = err.empty() ? 0.0
           : 1.0 * std::count_if(err.begin(), err.end(), [](double e) { return e <= 3.0; }) /
                 err.size();

@@ -20,6 +20,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "common/cli_args.h"
+#include "common/timing.h"
 #include "common/atomic_file.h"
 #include "features/sift_stereo_matcher.h"
 #include "features/stereo_calibration.h"
@@ -88,8 +89,7 @@ int main(int argc, char** argv) {
       frame = matcher.match(left, right,
                             sigma::StereoCamera::fromFov(left.cols, left.rows, 1.0, 1.0));
     }
-    const double ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const double ms = sigma::msSince(t0);
     char head[256];
     std::snprintf(head, sizeof head,
                   "\"left_keypoints\":%d,\"right_keypoints\":%d,\"matches\":%zu,\"ms\":%.2f",
