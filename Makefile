@@ -13,6 +13,13 @@ export ROS_HOSTNAME := localhost
 export ROS_LOG_DIR := $(ROOT)/.ros/log
 CMAKE_ARGS := -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 \
               -DPython3_EXECUTABLE=/usr/bin/python3 -DCATKIN_ENABLE_TESTING=ON
+# ccache, when a developer has it (CI does not need it): worktrees share compiled objects.
+CCACHE := $(shell command -v ccache 2>/dev/null)
+ifneq ($(CCACHE),)
+CMAKE_ARGS += -DCMAKE_CXX_COMPILER_LAUNCHER=$(CCACHE) -DCMAKE_C_COMPILER_LAUNCHER=$(CCACHE)
+export CCACHE_BASEDIR := $(ROOT)
+export CCACHE_NOHASHDIR := 1
+endif
 CATKIN_MAKE := catkin_make -C $(WS) -j$(JOBS) $(CMAKE_ARGS)
 
 .PHONY: deps venv build test demo bench clean rviz-shot
