@@ -12,7 +12,7 @@ set(SIGMA_CATKIN_COMPONENTS
   roscpp rospy nodelet pluginlib std_msgs std_srvs sensor_msgs geometry_msgs nav_msgs
   visualization_msgs tf2 tf2_ros tf2_geometry_msgs tf2_eigen image_transport
   camera_info_manager cv_bridge message_filters dynamic_reconfigure
-  rosbag actionlib move_base_msgs)
+  rosbag actionlib actionlib_msgs move_base_msgs)
 find_package(catkin REQUIRED COMPONENTS ${SIGMA_CATKIN_COMPONENTS} message_generation)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs features2d flann calib3d video videoio highgui)
 find_package(Eigen3 REQUIRED)
@@ -24,7 +24,8 @@ catkin_python_setup()
 
 add_message_files(DIRECTORY msg)
 add_service_files(DIRECTORY srv)
-generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs nav_msgs)
+add_action_files(DIRECTORY action)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs nav_msgs actionlib_msgs)
 
 # Every cfg/*.cfg is a dynamic_reconfigure definition (must be executable).
 file(GLOB SIGMA_CFG_FILES RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} cfg/*.cfg)
@@ -70,6 +71,9 @@ foreach(cap common sim camera features odometry slam mcl grid nav perception pom
 endforeach()
 
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# Python node executables (supervisor, speech, face, ...): devel relays run /usr/bin/python3.
+file(GLOB SIGMA_PY_NODES ${CMAKE_CURRENT_SOURCE_DIR}/nodes/*)
+catkin_install_python(PROGRAMS ${SIGMA_PY_NODES} DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 foreach(dir launch rviz worlds maps models cfg)
   install(DIRECTORY ${dir}/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/${dir})
 endforeach()

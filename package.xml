@@ -36,6 +36,7 @@
   <depend>dynamic_reconfigure</depend>
   <depend>rosbag</depend>
   <depend>actionlib</depend>
+  <depend>actionlib_msgs</depend>
   <depend>move_base_msgs</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>

@@ -20,6 +20,10 @@ PKGS=(
   libclang-rt-14-dev  # libFuzzer + ASan runtimes for clang (pomdp_reader_fuzz, src/pomdp)
   # textures for the simulator worlds and test images (OpenCV samples)
   opencv-doc
+  # supervisor: speech (espeak-ng, aplay; sox checks the WAVs), FSA, the robot's web page and
+  # its headless-browser test, task plots
+  espeak-ng alsa-utils sox python3-transitions python3-tornado chromium chromium-driver
+  python3-selenium python3-matplotlib
   # headless rviz screenshots
   xvfb xauth libgl1-mesa-dri x11-apps imagemagick
 )
