@@ -139,3 +139,27 @@ class FakeDock(object):
         if ok and self.nav is not None:
             self.nav.pose = self.base
         return DockResult(ok, 'docked' if ok else 'final_failed', 0.02, 1.0, ['final'])
+
+
+class FakeScreen(object):
+    """The Screen's interface without a web server; press() queues an answer."""
+
+    def __init__(self):
+        self.state, self.questions, self._answers = {}, [], []
+
+    def update(self, **fields):
+        self.state.update(fields)
+
+    def ask(self, qid, text, kind='yes_no'):
+        self.questions.append((qid, text, kind))
+        self.state['question'] = {'id': qid, 'text': text, 'kind': kind}
+
+    def clear_question(self):
+        self.state['question'] = None
+
+    def press(self, answer):
+        self._answers.append(dict(answer))
+
+    def answers(self):
+        out, self._answers = self._answers, []
+        return out

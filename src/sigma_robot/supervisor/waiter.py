@@ -1,0 +1,293 @@
+"""José the waiter's supervisor policy (thesis §2.4): the FSA of waiter_fsa.TABLE driven by the
+behaviours' small interfaces and the desirability goal planner. ROS-free: waiter_node feeds it
+the real behaviours, the tests feed it fakes. Call tick(now) at a few Hz.
+
+Behaviours it uses: nav (start/poll/cancel), dock (procedure()), tray (known/has_food/taken),
+people (clusters()), speech (say(text, expression)), face (show(expression)), look (mode(name),
+optional), screen (update/ask/clear_question/answers, optional), pose() -> (x, y, yaw) | None."""
+import math
+
+from transitions import Machine
+
+from sigma_robot.supervisor import waiter_fsa
+from sigma_robot.supervisor.waiter_fsa import UTTERANCES
+
+DEFAULTS = dict(
+    serve_pause=6.0,        # [s] the "brief pause" in Serving before checking the tray
+    take_time=8.0,          # [s] extra wait after a "yes" for the person to take food
+    replan_period=2.0,      # [s] re-run the goal planner this often while driving
+    replan_distance=1.0,    # [m] a new target this far from the current one...
+    replan_margin=0.05,     # ...and this much more desirable replaces it
+    nav_timeout=120.0,      # [s] per goal
+    refill_timeout=10.0,    # [s] at the base without food after a trip -> No-more-food
+    max_trips=0,            # trips after which Start -> Done (0 = keep serving)
+    serve_distance=0.9,     # [m] stand-off from the target (conversation distance)
+    steal_cooldown=10.0,    # [s] between two "Stop stealing food!"
+)
+
+
+class Waiter(object):
+    def __init__(self, nav, dock, tray, people, speech, face, planner, pose, look=None,
+                 screen=None, params=None, resume=None, log=None):
+        self.nav, self.dock, self.tray, self.people = nav, dock, tray, people
+        self.speech, self.face, self.look, self.screen = speech, face, look, screen
+        self.planner, self.pose_fn = planner, pose
+        self.p = dict(DEFAULTS, **(params or {}))
+        self.log_fn = log
+        self.now = 0.0
+        self.history = []          # stopping places (x, y) for C_h, oldest first
+        self.served = []           # (t, x, y) where food was offered
+        self.failed = []           # (t, x, y, reason) goals the navigator did not reach
+        self.trips = 0
+        self.target = None         # (x, y) the planner's target; goal = its serving pose
+        self.goal = None
+        self.timeline = []
+        self.dock_results = []
+        self._entered_at = 0.0
+        self._last_plan = -1e9
+        self._last_steal = -1e9
+        self._serve_until = 0.0
+        self._question = None
+        self._proc = None
+        self._pending_entry = True
+        self._planned = None
+        self._taken = 0
+        self.serving_people = False
+        initial = 'start'
+        if resume:
+            initial = resume.get('state', 'start')
+            self.history = [tuple(h) for h in resume.get('history', [])]
+            self.served = [tuple(s) for s in resume.get('served', [])]
+            self.trips = int(resume.get('trips', 0))
+        self.machine = Machine(model=self, states=waiter_fsa.STATES,
+                               transitions=waiter_fsa.transitions_list(), initial=initial,
+                               auto_transitions=False, after_state_change='_entered')
+
+    # ---------------------------------------------------------------- bookkeeping
+    def snapshot(self):
+        """What a restarted supervisor needs to resume (saved by waiter_node)."""
+        return {'state': self.state, 'history': self.history, 'served': self.served,
+                'trips': self.trips}
+
+    def event(self, kind, **data):
+        e = dict(t=round(self.now, 3), kind=kind, state=self.state, **data)
+        self.timeline.append(e)
+        if self.log_fn is not None:
+            self.log_fn(e)
+
+    def say(self, key, expression='neutral'):
+        text = UTTERANCES[key]
+        self.speech.say(text, expression)
+        self.event('say', text=text, expression=expression)
+        if self.screen is not None:
+            self.screen.update(utterance=text, expression=expression)
+
+    def show(self, expression):
+        self.face.show(expression)
+        if self.screen is not None:
+            self.screen.update(expression=expression)
+
+    def _mode(self, name):
+        if self.look is not None:
+            self.look.mode(name)
+
+    def _robot(self):
+        p = self.pose_fn()
+        return p if p is not None else None
+
+    def _entered(self):
+        self.event('state', to=self.state)
+        self._entered_at = self.now
+        if self.screen is not None:
+            self.screen.update(robot_state=self.state)
+        getattr(self, '_enter_' + self.state)()
+
+    # ---------------------------------------------------------------- planning
+    def plan(self):
+        """(target, serving pose) from the goal planner, or None (no pose or nothing reachable)."""
+        robot = self._robot()
+        if robot is None:
+            return None
+        clusters = self.people.clusters()
+        history = self.history + [(robot[0], robot[1])] if not self.history else self.history
+        best = self.planner.best(robot, clusters, history)
+        if best is None:
+            return None
+        target = (best[0], best[1])
+        near = [(x, y) for x, y, _ in clusters if math.hypot(x - target[0], y - target[1]) < 3.0]
+        if near:
+            pose = self.planner.serving_pose(robot, target, near, self.p['serve_distance'])
+            if pose is None:
+                return None
+        else:   # nobody there: wander to the spot itself
+            pose = (target[0], target[1], math.atan2(target[1] - robot[1], target[0] - robot[0]))
+        return target, pose, best[2], bool(near)
+
+    def _start_goal(self, planned):
+        self.target, self.goal, d, people = planned[0], planned[1], planned[2], planned[3]
+        self.serving_people = people
+        self._last_plan = self.now
+        self.nav.start(self.goal[0], self.goal[1], self.goal[2], self.p['nav_timeout'])
+        self.event('goal', target=list(self.target), goal=list(self.goal), D=d, people=people)
+
+    # ---------------------------------------------------------------- states
+    def _enter_start(self):
+        self._mode('drive')
+        self.show('neutral')
+
+    def _tick_start(self):
+        if not self.tray.known():
+            return
+        if self.tray.has_food():
+            planned = self.plan()
+            if planned is not None:
+                self._planned = planned
+                self.has_food_and_target()
+            return
+        waited = self.now - self._entered_at
+        if (self.p['max_trips'] and self.trips >= self.p['max_trips']) or \
+                (self.trips > 0 and waited > self.p['refill_timeout']):
+            self.no_more_food()
+
+    def _enter_to_serve_location(self):
+        self._mode('drive')
+        planned = getattr(self, '_planned', None) or self.plan()
+        self._planned = None
+        if planned is None:
+            self.goal = None
+            return
+        self._start_goal(planned)
+
+    def _tick_to_serve_location(self):
+        if not self.tray.has_food():
+            self.nav.cancel()
+            self.no_food()
+            return
+        if self.goal is None:                       # nothing plannable yet (no pose)
+            planned = self.plan()
+            if planned is not None:
+                self._start_goal(planned)
+            return
+        r = self.nav.poll()
+        if r is None:
+            if self.now - self._last_plan >= self.p['replan_period']:
+                self._last_plan = self.now
+                self._check_target_moved()
+            return
+        if r.success:
+            self.at_target()
+            return
+        # the navigator gave up: remember the place (C_h penalises it), apologise, re-plan
+        self.failed.append((self.now, self.goal[0], self.goal[1], r.reason))
+        self.history.append(self.target)
+        self.event('nav_failed', reason=r.reason, text=r.text, goal=list(self.goal))
+        if r.reason == 'aborted':
+            self.say('sorry', 'sad')
+        self.replan()
+
+    def _check_target_moved(self):
+        planned = self.plan()
+        if planned is None or self.target is None:
+            return
+        robot = self._robot()
+        moved = math.hypot(planned[0][0] - self.target[0], planned[0][1] - self.target[1])
+        if moved < self.p['replan_distance']:
+            return
+        current = self.planner.value_at(robot, self.people.clusters(), self.history,
+                                        self.target[0], self.target[1])
+        if planned[2] > current + self.p['replan_margin']:
+            self.event('target_moved', old=list(self.target), new=list(planned[0]),
+                       moved_m=round(moved, 3))
+            self.nav.cancel()
+            self._planned = planned
+            self.replan()
+
+    def _enter_serving(self):
+        robot = self._robot() or (self.goal[0], self.goal[1], 0.0)
+        self.history.append((robot[0], robot[1]))
+        if self.serving_people:
+            self.served.append((round(self.now, 3), robot[0], robot[1]))
+            self._mode('people')
+            self.say('offer', 'happy')
+            self._question = 'offer-%d' % len(self.served)
+            if self.screen is not None:
+                self.screen.ask(self._question, UTTERANCES['offer'], 'yes_no')
+            self._serve_until = self.now + self.p['serve_pause']
+        else:                                       # wandered here: look around briefly
+            self._serve_until = self.now + 1.0
+
+    def _tick_serving(self):
+        if self._taken:
+            self.say('enjoy', 'happy')
+            self.event('food_taken')
+        if self.now < self._serve_until:
+            return
+        if self.screen is not None and self._question is not None:
+            self.screen.clear_question()
+        self._question = None
+        if not self.tray.has_food():
+            self.no_food()
+            return
+        planned = self.plan()
+        if planned is not None:
+            self._planned = planned
+            self.has_food_and_target()
+
+    def on_answer(self, a):
+        """An answer from the page (or a simulated person)."""
+        self.event('answer', id=a.get('id'), kind=a.get('kind'), value=a.get('value'))
+        if self.state != 'serving' or a.get('id') != self._question:
+            return
+        if a.get('value') == 'yes':
+            self.say('help_yourself', 'happy')
+            self._serve_until = max(self._serve_until, self.now + self.p['take_time'])
+        elif a.get('value') == 'no':
+            self.say('declined', 'neutral')
+            self._serve_until = min(self._serve_until, self.now + 1.0)
+        self._question = None
+        if self.screen is not None:
+            self.screen.clear_question()
+
+    def _enter_go_to_base(self):
+        self.target = self.goal = None
+        self.say('no_food', 'sad')
+        self._mode('drive')
+        self._proc = self.dock.procedure()
+
+    def _tick_go_to_base(self):
+        r = self._proc.step()
+        if r is None:
+            return
+        self.dock_results.append(r)
+        self.event('dock', success=r.success, reason=r.reason, error_m=r.error_m,
+                   error_deg=r.error_deg, stages=r.stages)
+        if r.success:
+            self.trips += 1
+            self.reached_base()
+        else:
+            self.say('lost', 'sad')
+            self.dock_failed()
+
+    def _enter_done(self):
+        self.say('done', 'happy')
+
+    def _tick_done(self):
+        pass
+
+    # ---------------------------------------------------------------- the loop
+    def tick(self, now):
+        self.now = now
+        if self._pending_entry:         # fresh start or resumed: run the state's entry
+            self._pending_entry = False
+            self._entered()
+            return
+        if self.screen is not None:
+            for a in self.screen.answers():
+                self.on_answer(a)
+        self._taken = self.tray.taken()
+        if self._taken and self.state in ('to_serve_location', 'go_to_base'):
+            if self.now - self._last_steal >= self.p['steal_cooldown']:
+                self._last_steal = self.now
+                self.say('stealing', 'angry')
+                self.event('stealing')
+        getattr(self, '_tick_' + self.state)()
