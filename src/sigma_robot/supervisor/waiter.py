@@ -7,7 +7,11 @@ people (clusters()), speech (say(text, expression)), face (show(expression)), lo
 optional), screen (update/ask/clear_question/answers, optional), pose() -> (x, y, yaw) | None."""
 import math
 
+import logging
+
 from transitions import Machine
+
+logging.getLogger("transitions").setLevel(logging.WARNING)
 
 from sigma_robot.supervisor import waiter_fsa
 from sigma_robot.supervisor.waiter_fsa import UTTERANCES
@@ -109,7 +113,9 @@ class Waiter(object):
         if robot is None:
             return None
         clusters = self.people.clusters()
-        history = self.history + [(robot[0], robot[1])] if not self.history else self.history
+        history = list(self.history)
+        if not clusters:        # nobody seen: where the robot is counts as visited (wander)
+            history.append((robot[0], robot[1]))
         best = self.planner.best(robot, clusters, history)
         if best is None:
             return None
@@ -235,7 +241,7 @@ class Waiter(object):
 
     def on_answer(self, a):
         """An answer from the page (or a simulated person)."""
-        self.event('answer', id=a.get('id'), kind=a.get('kind'), value=a.get('value'))
+        self.event('answer', id=a.get('id'), answer_kind=a.get('kind'), value=a.get('value'))
         if self.state != 'serving' or a.get('id') != self._question:
             return
         if a.get('value') == 'yes':

@@ -1,0 +1,260 @@
+"""José's supervisor with every behaviour mocked: each FSA transition, the utterances, tray
+events, answers from the page, re-planning when the navigator fails or the target moves, and
+resuming after a restart."""
+import math
+import unittest
+
+import numpy as np
+
+from sigma_robot.supervisor import waiter_fsa
+from sigma_robot.supervisor.desirability import Desirability, Grid
+from sigma_robot.supervisor.fakes import (FakeDock, FakeFace, FakeLook, FakeNavigate,
+                                          FakePeople, FakeScreen, FakeSpeech)
+from sigma_robot.supervisor.tray import TrayState
+from sigma_robot.supervisor.waiter import Waiter
+
+BASE = (1.5, 6.0, 0.0)
+GROUP_A = (5.0, 3.0)
+GROUP_B = (9.0, 8.0)
+U = waiter_fsa.UTTERANCES
+
+
+def room():
+    occ = np.zeros((48, 56), bool)     # 14 x 12 m at 0.25 m, walls on the border
+    occ[0, :] = occ[-1, :] = occ[:, 0] = occ[:, -1] = True
+    return Grid(occ, 0.25)
+
+
+PLANNER = Desirability(room())
+
+
+class Rig(object):
+    def __init__(self, clusters=(GROUP_A + (3.0,), GROUP_B + (3.0,)), level=0.5, nav=(),
+                 dock=(), params=None, resume=None):
+        self.nav = FakeNavigate(nav, steps=3, pose=BASE)
+        self.tray = TrayState()
+        if level is not None:
+            self.tray.on_level(level)
+        self.people = FakePeople(clusters)
+        self.speech, self.face, self.look, self.screen = (FakeSpeech(), FakeFace(), FakeLook(),
+                                                          FakeScreen())
+        self.dock = FakeDock(dock, nav=self.nav, base=BASE)
+        p = dict(serve_pause=2.0, take_time=3.0, replan_period=1.0)
+        p.update(params or {})
+        self.w = Waiter(self.nav, self.dock, self.tray, self.people, self.speech, self.face,
+                        PLANNER, lambda: self.nav.pose, look=self.look, screen=self.screen,
+                        params=p, resume=resume)
+        self.t = 0.0
+
+    def tick(self, n=1, dt=0.5):
+        for _ in range(n):
+            self.t += dt
+            self.w.tick(self.t)
+        return self.w.state
+
+    def until(self, state, limit=200):
+        for _ in range(limit):
+            if self.tick() == state:
+                return True
+        return False
+
+    def said(self):
+        return [t for t, _ in self.speech.said]
+
+
+class TableTest(unittest.TestCase):
+    def test_graph(self):
+        g = waiter_fsa.fsa_graph()
+        self.assertEqual(g['states'], ['start', 'to_serve_location', 'serving', 'go_to_base', 'done'])
+        self.assertIn(['start', 'to_serve_location', 'Has-food-in-tray & Has-target-location'],
+                      g['edges'])
+        self.assertEqual(len(g['edges']), 9)
+        self.assertIn('go_to_base -> start [label="Reached-base"]', waiter_fsa.to_dot())
+
+
+class TransitionTest(unittest.TestCase):
+    def test_start_waits_for_the_tray(self):
+        r = Rig(level=None)
+        self.assertEqual(r.tick(5), 'start')
+        r.tray.on_level(0.0)                   # known, empty, no trip yet: wait for food
+        self.assertEqual(r.tick(30), 'start')
+        r.tray.on_level(0.4)
+        self.assertEqual(r.tick(), 'to_serve_location')
+
+    def test_start_to_serve_location_goes_to_the_nearest_group(self):
+        r = Rig()
+        r.tick(2)
+        self.assertEqual(r.w.state, 'to_serve_location')
+        gx, gy, gyaw = r.nav.goals[0]
+        # serving pose 0.9 m from the target, facing it; the target is group A (nearer)
+        tx, ty = r.w.target
+        self.assertLess(math.hypot(tx - GROUP_A[0], ty - GROUP_A[1]), 0.3)
+        self.assertAlmostEqual(math.hypot(gx - tx, gy - ty), 0.9, places=6)
+        self.assertAlmostEqual(gyaw, math.atan2(ty - gy, tx - gx))
+
+    def test_at_target_serving_offers_food_then_next_group(self):
+        r = Rig()
+        self.assertTrue(r.until('serving'))
+        self.assertEqual(r.said()[-1], U['offer'])
+        self.assertEqual(r.speech.said[-1][1], 'happy')
+        self.assertEqual(r.screen.questions[-1][1:], (U['offer'], 'yes_no'))
+        self.assertEqual(r.look.modes[-1], 'people')
+        self.assertTrue(r.until('to_serve_location'))          # food left: re-plan
+        tx, ty = r.w.target
+        self.assertLess(math.hypot(tx - GROUP_B[0], ty - GROUP_B[1]), 0.3)   # the other group
+        self.assertTrue(r.until('serving'))
+        self.assertEqual(len(r.w.served), 2)
+
+    def test_serving_no_food_goes_to_base_and_docks(self):
+        r = Rig(params=dict(max_trips=1))
+        self.assertTrue(r.until('serving'))
+        r.tray.on_level(0.0)
+        self.assertTrue(r.until('go_to_base'))
+        self.assertEqual(r.said()[-1], U['no_food'])
+        self.assertEqual(r.dock.runs, 1)
+        self.assertTrue(r.until('start'))
+        self.assertEqual(r.w.trips, 1)
+        self.assertTrue(r.until('done'))                       # No-more-food
+        self.assertEqual(r.said()[-1], U['done'])
+
+    def test_no_food_while_driving(self):
+        r = Rig()
+        r.tick(2)
+        self.assertEqual(r.w.state, 'to_serve_location')
+        r.tray.on_event('no_food')
+        self.assertEqual(r.tick(), 'go_to_base')
+        self.assertEqual(r.nav.cancelled, 1)
+
+    def test_refill_timeout_ends_the_task(self):
+        r = Rig(params=dict(refill_timeout=5.0))
+        r.tick(2)
+        r.tray.on_event('no_food')
+        self.assertTrue(r.until('start'))
+        self.assertEqual(r.tick(8), 'start')                 # 4 s < 5 s
+        self.assertTrue(r.until('done', limit=4))
+        r2 = Rig(params=dict(refill_timeout=5.0))            # refilled in time: serve again
+        r2.tick(2)
+        r2.tray.on_event('no_food')
+        self.assertTrue(r2.until('start'))
+        r2.tray.on_event('has_food')
+        self.assertEqual(r2.tick(), 'to_serve_location')
+
+    def test_navigator_abort_replans_elsewhere(self):
+        r = Rig(nav=['aborted'])
+        r.tick(2)
+        first = r.w.target
+        r.tick(3)                                           # the goal aborts on the 3rd poll
+        self.assertEqual(r.w.state, 'to_serve_location')
+        self.assertEqual(len(r.nav.goals), 2)
+        self.assertIn(U['sorry'], r.said())
+        self.assertEqual(r.w.failed[0][3], 'aborted')
+        self.assertGreater(math.hypot(r.w.target[0] - first[0], r.w.target[1] - first[1]), 2.0)
+        self.assertTrue(r.until('serving'))                 # never stops silently
+
+    def test_every_failure_keeps_trying(self):
+        r = Rig(nav=['aborted', 'timeout', 'rejected', 'aborted'])
+        self.assertTrue(r.until('serving'))
+        self.assertEqual([f[3] for f in r.w.failed], ['aborted', 'timeout', 'rejected', 'aborted'])
+
+    def test_target_moved_replans(self):
+        r = Rig(clusters=[GROUP_A + (3.0,)])
+        r.nav.steps = 1000                                  # a long drive
+        r.tick(2)
+        self.assertEqual(r.w.state, 'to_serve_location')
+        r.people.c = [(10.0, 9.0, 3.0)]                     # the group walked away
+        r.tick(3)
+        self.assertEqual(r.nav.cancelled, 1)
+        self.assertEqual(len(r.nav.goals), 2)
+        self.assertLess(math.hypot(r.w.target[0] - 10.0, r.w.target[1] - 9.0), 0.3)
+        self.assertTrue(any(e['kind'] == 'target_moved' for e in r.w.timeline))
+        r.tick(6)                                           # stays put while nothing moves
+        self.assertEqual(len(r.nav.goals), 2)
+
+    def test_dock_failure_retries(self):
+        r = Rig(dock=[False, True])
+        r.tick(2)
+        r.tray.on_event('no_food')
+        self.assertTrue(r.until('start'))
+        self.assertEqual(r.dock.runs, 2)
+        self.assertIn(U['lost'], r.said())
+        self.assertEqual([d.success for d in r.w.dock_results], [False, True])
+
+
+class InteractionTest(unittest.TestCase):
+    def test_yes_extends_the_stop(self):
+        r = Rig()
+        self.assertTrue(r.until('serving'))
+        qid = r.screen.questions[-1][0]
+        r.screen.press({'id': qid, 'kind': 'yes_no', 'value': 'yes'})
+        r.tick()
+        self.assertEqual(r.said()[-1], U['help_yourself'])
+        self.assertIsNone(r.screen.state['question'])
+        self.assertEqual(r.tick(5), 'serving')               # 2 s pause, 3 s take time
+        r.tray.on_level(0.3)                                # food taken
+        r.tick()
+        self.assertEqual(r.said()[-1], U['enjoy'])
+        self.assertTrue(r.until('to_serve_location', limit=4))
+
+    def test_no_leaves_early_and_stale_answers_are_ignored(self):
+        r = Rig(params=dict(serve_pause=10.0))
+        self.assertTrue(r.until('serving'))
+        r.screen.press({'id': 'offer-99', 'kind': 'yes_no', 'value': 'no'})
+        r.tick()
+        self.assertEqual(r.said()[-1], U['offer'])           # not our question
+        r.screen.press({'id': r.screen.questions[-1][0], 'kind': 'yes_no', 'value': 'no'})
+        r.tick()
+        self.assertEqual(r.said()[-1], U['declined'])
+        self.assertTrue(r.until('to_serve_location', limit=4))   # 1 s, not 10 s
+
+    def test_stealing_while_driving(self):
+        r = Rig()
+        r.nav.steps = 1000
+        r.tick(2)
+        r.tray.on_level(0.4)
+        r.tick()
+        self.assertEqual(r.speech.said[-1], (U['stealing'], 'angry'))
+        r.tray.on_level(0.3)
+        r.tick()
+        self.assertEqual(r.said().count(U['stealing']), 1)   # cooldown
+
+    def test_no_people_wanders(self):
+        r = Rig(clusters=[])
+        r.tick(2)
+        goals = []
+        for _ in range(3):
+            self.assertTrue(r.until('to_serve_location'))
+            goals.append(r.nav.goals[-1][:2])
+            self.assertTrue(r.until('serving'))
+        self.assertEqual(r.w.served, [])                     # nobody offered food
+        self.assertNotIn(U['offer'], r.said())
+        pts = [BASE[:2]] + goals
+        for a, b in zip(pts, pts[1:]):
+            self.assertGreater(math.hypot(a[0] - b[0], a[1] - b[1]), 1.5)
+
+
+class ResumeTest(unittest.TestCase):
+    def test_resume_go_to_base(self):
+        r = Rig()
+        self.assertTrue(r.until('serving'))
+        r.tray.on_event('no_food')
+        self.assertTrue(r.until('go_to_base'))
+        snap = r.w.snapshot()
+        # the supervisor restarts (respawn) from the saved snapshot
+        r2 = Rig(level=0.0, resume=snap)
+        self.assertEqual(r2.w.state, 'go_to_base')
+        self.assertEqual(r2.w.served, r.w.served)
+        r2.tick()
+        self.assertEqual(r2.dock.runs, 1)                    # the docking starts again
+        self.assertTrue(r2.until('start'))
+
+    def test_resume_to_serve_location_replans(self):
+        r = Rig()
+        r.tick(2)
+        r2 = Rig(resume=r.w.snapshot())
+        r2.tick()
+        self.assertEqual(r2.w.state, 'to_serve_location')
+        self.assertEqual(len(r2.nav.goals), 1)
+
+
+if __name__ == '__main__':
+    unittest.main()
