@@ -2,7 +2,9 @@
 run_task's self-test: a kinematic point robot that serves `move_base`, publishes `amcl_pose`,
 `particlecloud` and `/ground_truth/odom`, and answers `global_localization` (the cloud spreads,
 then shrinks over `~converge_time` s). Goals within `~unreachable_radius` of a point in
-`~unreachable` abort with "goal unreachable". Seeded (`~seed`)."""
+`~unreachable` abort with "goal unreachable". With `~map_size` [w, h] it also publishes a
+latched `/map` (an empty room with walls, `~map_resolution`), with `~people` [[x, y, w], ...]
+the perception's `people` clusters (1 Hz). Seeded (`~seed`)."""
 import math
 import random
 import threading
@@ -11,7 +13,7 @@ import actionlib
 import rospy
 from geometry_msgs.msg import Pose, PoseArray, PoseWithCovarianceStamped
 from move_base_msgs.msg import MoveBaseAction, MoveBaseResult
-from nav_msgs.msg import Odometry
+from nav_msgs.msg import OccupancyGrid, Odometry
 from std_srvs.srv import Empty, EmptyResponse
 
 from sigma_robot.supervisor.geometry import quat_of, wrap, yaw_of
@@ -38,6 +40,38 @@ class MockStack(object):
                                                    auto_start=False)
         self.server.start()
         rospy.Timer(rospy.Duration(0.1), self.publish)
+        size = rospy.get_param('~map_size', None)
+        if size:
+            self.pub_map = rospy.Publisher('map', OccupancyGrid, queue_size=1, latch=True)
+            self.pub_map.publish(self.room(size, rospy.get_param('~map_resolution', 0.25)))
+        self.people = rospy.get_param('~people', None)
+        if self.people is not None:
+            from sigma_robot.msg import PersonClusters
+            self.pub_people = rospy.Publisher('people', PersonClusters, queue_size=1)
+            rospy.Timer(rospy.Duration(1.0), self.publish_people)
+
+    def room(self, size, res):
+        m = OccupancyGrid()
+        m.header.frame_id = 'map'
+        w, h = int(round(size[0] / res)), int(round(size[1] / res))
+        m.info.resolution, m.info.width, m.info.height = res, w, h
+        m.info.origin.orientation.w = 1.0
+        data = [0] * (w * h)
+        for r in range(h):
+            for c in range(w):
+                if r in (0, h - 1) or c in (0, w - 1):
+                    data[r * w + c] = 100
+        m.data = data
+        return m
+
+    def publish_people(self, _ev):
+        from geometry_msgs.msg import Point
+        from sigma_robot.msg import PersonClusters
+        m = PersonClusters()
+        m.header.stamp, m.header.frame_id = rospy.Time.now(), 'map'
+        m.positions = [Point(p[0], p[1], 0.0) for p in self.people]
+        m.weights = [p[2] for p in self.people]
+        self.pub_people.publish(m)
 
     def on_global(self, _req):
         with self.lock:
