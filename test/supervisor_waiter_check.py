@@ -21,7 +21,7 @@ class WaiterCheck(CollectingTest, unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node('supervisor_waiter_check')
-        cls.lock = threading.Lock()
+        cls.lock = threading.RLock()
         cls.states, cls.events, cls.answers, cls.urls = [], [], [], []
         rospy.Subscriber('waiter/state', String, lambda m: cls._add(cls.states, m.data))
         rospy.Subscriber('waiter/event', String, lambda m: cls._add(cls.events, json.loads(m.data)))

@@ -39,7 +39,7 @@ class Rig(object):
         self.speech, self.face, self.look, self.screen = (FakeSpeech(), FakeFace(), FakeLook(),
                                                           FakeScreen())
         self.dock = FakeDock(dock, nav=self.nav, base=BASE)
-        p = dict(serve_pause=2.0, take_time=3.0, replan_period=1.0)
+        p = dict(serve_pause=2.0, take_time=3.0, replan_period=1.0, scan_time=0.0)
         p.update(params or {})
         self.w = Waiter(self.nav, self.dock, self.tray, self.people, self.speech, self.face,
                         PLANNER, lambda: self.nav.pose, look=self.look, screen=self.screen,

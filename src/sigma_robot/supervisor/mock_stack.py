@@ -80,6 +80,12 @@ class MockStack(object):
         return EmptyResponse()
 
     def publish(self, _ev):
+        try:
+            self._publish()
+        except rospy.ROSException:      # shutting down
+            pass
+
+    def _publish(self):
         with self.lock:
             if self.relocalize_t is not None:
                 age = (rospy.Time.now() - self.relocalize_t).to_sec()

@@ -17,6 +17,7 @@ from sigma_robot.supervisor import waiter_fsa
 from sigma_robot.supervisor.waiter_fsa import UTTERANCES
 
 DEFAULTS = dict(
+    scan_time=3.0,          # [s] look around for people at the base before the first plan
     serve_pause=6.0,        # [s] the "brief pause" in Serving before checking the tray
     take_time=8.0,          # [s] extra wait after a "yes" for the person to take food
     replan_period=2.0,      # [s] re-run the goal planner this often while driving
@@ -145,6 +146,9 @@ class Waiter(object):
         if not self.tray.known():
             return
         if self.tray.has_food():
+            if self.now - self._entered_at < self.p['scan_time']:
+                self._mode('people')        # José's visual scan before planning
+                return
             planned = self.plan()
             if planned is not None:
                 self._planned = planned
@@ -246,7 +250,7 @@ class Waiter(object):
             return
         if a.get('value') == 'yes':
             self.say('help_yourself', 'happy')
-            self._serve_until = max(self._serve_until, self.now + self.p['take_time'])
+            self._serve_until = self.now + self.p['take_time']   # time to take food, then on
         elif a.get('value') == 'no':
             self.say('declined', 'neutral')
             self._serve_until = min(self._serve_until, self.now + 1.0)

@@ -35,6 +35,8 @@ def world_home_base(world):
 
 def write_json(path, obj):
     """Atomically (temp file, then rename)."""
+    d = os.path.dirname(os.path.abspath(path))
+    os.makedirs(d, exist_ok=True)
     tmp = path + '.tmp'
     with open(tmp, 'w') as f:
         json.dump(obj, f, indent=1)
