@@ -126,7 +126,8 @@ def main():
             save()
         talking = speech.busy()
         screen.update(talking=talking, **({} if talking else {'utterance': ''}),
-                      info={'tray_level': w.tray.level, 'goal': w.goal,
+                      info={'tray_level': None if w.tray.level is None else round(w.tray.level, 2),
+                            'goal': None if w.goal is None else [round(v, 2) for v in w.goal],
                             'groups_served': len(w.served), 'trips': w.trips})
         try:
             rate.sleep()
