@@ -52,8 +52,9 @@ class DesirabilityTest(unittest.TestCase):
     def test_more_people_stay_longer(self):
         d = Desirability(open_grid())
         P = np.zeros((3, 5))
-        P[1, 0], P[1, 4] = 2.0, 1.0            # a big group here, a small one there
-        self.assertEqual(d.best((0.5, 1.5), P, [(0.5, 1.5)])[:2], (0.5, 1.5))   # 1.1 > 0.555
+        P[1, 0], P[1, 4] = 1.0, 0.5            # sure of people here, less sure there
+        # served here: 1 - 0.9 = 0.1 > 0.5 - 0.9 * 0.75^4 - 0.04 * 4 = 0.055: it stays
+        self.assertEqual(d.best((0.5, 1.5), P, [(0.5, 1.5)])[:2], (0.5, 1.5))
 
     def test_no_people_wander(self):
         g = Grid(np.zeros((8, 12), bool), 1.0)
@@ -89,9 +90,13 @@ class DesirabilityTest(unittest.TestCase):
 
     def test_clusters(self):
         d = Desirability(open_grid(), people_sigma=1.0)
-        P = d.people_term([(2.5, 1.5, 2.0)])
-        self.assertAlmostEqual(P[1, 2], 2.0)
-        self.assertAlmostEqual(P[1, 4], 2.0 * math.exp(-4.0 / 2.0))
+        P = d.people_term([(2.5, 1.5, 3.0)])                  # weight (mass) 3 -> peak 1
+        self.assertAlmostEqual(P[1, 2], 1.0)
+        self.assertAlmostEqual(P[1, 4], math.exp(-4.0 / 2.0))
+        P = d.people_term([(2.5, 1.5, 0.5), (4.5, 1.5, 0.5)])  # probabilistic or
+        g = 0.5 * math.exp(-4.0 / 2.0)
+        self.assertAlmostEqual(P[1, 2], 1 - (1 - 0.5) * (1 - g))
+        self.assertAlmostEqual(P[1, 3], 1 - (1 - 0.5 * math.exp(-0.5)) ** 2)
         self.assertRaises(ValueError, d.people_term, np.zeros((2, 2)))
 
     def test_serving_pose(self):

@@ -13,8 +13,11 @@ Choices the thesis leaves open (docs/supervisor.md, DIGEST §11):
 - x_r(t - tau) are the robot's past *stopping places* (where it served, wandered to, or failed
   to get to), tau = 1 the most recent; c(., .) is the planned-path length in metres, so a place
   2 m from the last service is penalised by 0.75^2 * 0.9 = 0.51. tau_max = 10 (h^10 = 0.35).
-- P_p is the people map (values 0-1 per cell) or, from `people` clusters, sum_i w_i
-  exp(-r_i^2 / 2 sigma^2) (sigma 0.5 m), so more people at a place make it more desirable.
+- P_p is the people map (values 0-1 per cell) or, from `people` clusters, the probability
+  that someone is there: 1 - prod_i (1 - min(1, w_i) exp(-r_i^2 / 2 sigma^2)) (sigma 0.5 m).
+  Being a probability (<= 1), one service (C_h = 0.9 on the spot) makes any other group more
+  desirable, so every group is offered food before a group is offered it twice; a bigger group
+  covers more cells near 1, so the robot lingers around it (thesis: "stays longer").
 With nobody detected D is made of costs only; the robot's current place is in the history, so the
 maximum lies a few metres away in unvisited space: it wanders.
 """
@@ -126,18 +129,20 @@ class Desirability(object):
         return d
 
     def people_term(self, people):
-        """P_p: an array of the grid's shape is used as it is; a list of (x, y, weight)
-        clusters becomes sum_i w_i exp(-r_i^2 / 2 sigma^2)."""
+        """P_p, a probability: an array of the grid's shape (the people map, 0-1) is used as it
+        is; (x, y, weight) clusters become 1 - prod_i (1 - min(1, w_i) exp(-r_i^2 / 2 sigma^2))
+        (the chance that someone is there)."""
         if isinstance(people, np.ndarray):
             if people.shape != self.grid.shape:
                 raise ValueError('desirability: people map shape %s != grid shape %s'
                                  % (people.shape, self.grid.shape))
             return people.astype(float)
         X, Y = self.grid.centres()
-        P = np.zeros(self.grid.shape)
+        none = np.ones(self.grid.shape)
         for x, y, w in people:
-            P += w * np.exp(-((X - x) ** 2 + (Y - y) ** 2) / (2.0 * self.people_sigma ** 2))
-        return P
+            none *= 1.0 - min(1.0, max(0.0, w)) * np.exp(
+                -((X - x) ** 2 + (Y - y) ** 2) / (2.0 * self.people_sigma ** 2))
+        return 1.0 - none
 
     def history_term(self, history):
         """C_h for the stopping places `history` (oldest first; the last one is tau = 1)."""

@@ -36,14 +36,23 @@ class MockStack(object):
         self.pub_cloud = rospy.Publisher('particlecloud', PoseArray, queue_size=2)
         self.pub_gt = rospy.Publisher('/ground_truth/odom', Odometry, queue_size=2)
         rospy.Service('global_localization', Empty, self.on_global)
-        self.server = actionlib.SimpleActionServer('move_base', MoveBaseAction, self.execute,
-                                                   auto_start=False)
-        self.server.start()
+        if rospy.get_param('~serve_move_base', True):
+            self.server = actionlib.SimpleActionServer('move_base', MoveBaseAction, self.execute,
+                                                       auto_start=False)
+            self.server.start()
         rospy.Timer(rospy.Duration(0.1), self.publish)
         size = rospy.get_param('~map_size', None)
         if size:
             self.pub_map = rospy.Publisher('map', OccupancyGrid, queue_size=1, latch=True)
             self.pub_map.publish(self.room(size, rospy.get_param('~map_resolution', 0.25)))
+        self.individuals = rospy.get_param('~sim_people', None)   # [[x, y], ...] -> /sim/people
+        if self.individuals is not None:
+            from std_msgs.msg import UInt32
+            from sigma_robot.msg import PersonClusters
+            self.pub_sim_people = rospy.Publisher('/sim/people', PersonClusters, queue_size=1)
+            self.pub_contacts = rospy.Publisher('/sim/contacts', UInt32, queue_size=1, latch=True)
+            self.pub_contacts.publish(UInt32(0))
+            rospy.Timer(rospy.Duration(0.5), self.publish_individuals)
         self.people = rospy.get_param('~people', None)
         if self.people is not None:
             from sigma_robot.msg import PersonClusters
@@ -63,6 +72,18 @@ class MockStack(object):
                     data[r * w + c] = 100
         m.data = data
         return m
+
+    def publish_individuals(self, _ev):
+        from geometry_msgs.msg import Point
+        from sigma_robot.msg import PersonClusters
+        m = PersonClusters()
+        m.header.stamp, m.header.frame_id = rospy.Time.now(), 'map'
+        m.positions = [Point(p[0], p[1], 0.0) for p in self.individuals]
+        m.weights = [1.0] * len(self.individuals)
+        try:
+            self.pub_sim_people.publish(m)
+        except rospy.ROSException:
+            pass
 
     def publish_people(self, _ev):
         from geometry_msgs.msg import Point
