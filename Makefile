@@ -22,7 +22,7 @@ export CCACHE_NOHASHDIR := 1
 endif
 CATKIN_MAKE := catkin_make -C $(WS) -j$(JOBS) $(CMAKE_ARGS)
 
-.PHONY: deps venv build test demo bench clean rviz-shot
+.PHONY: deps venv build test demo bench clean rviz-shot eval-waiter
 
 deps:
 	@bash scripts/install_deps.sh
@@ -50,6 +50,10 @@ demo: build venv
 
 bench: build venv
 	@source $(WS)/devel/setup.bash && bash bench/run_all.sh
+
+# José the waiter over 20 seeded runs in the reception (docs/supervisor.md); not in `make test`.
+eval-waiter: build
+	@source $(WS)/devel/setup.bash && nice -n 10 /usr/bin/python3 bench/eval_waiter.py --runs 20 --out out/eval_waiter
 
 rviz-shot: build
 	@source $(WS)/devel/setup.bash && bash scripts/rviz_screenshot.sh
