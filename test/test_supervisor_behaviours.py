@@ -65,6 +65,14 @@ class DockTest(unittest.TestCase):
         self.assertEqual(loc.calls, 2)
         self.assertEqual(r.stages, ['approach', 'localize', 'localize', 'final'])
 
+    def test_without_global_localizer(self):
+        nav = FakeNavigate()
+        loc = FakeLocalize(nav)
+        r = run(Dock(nav, loc, base=self.base, global_localize=False).procedure())
+        self.assertTrue(r.success)
+        self.assertEqual(r.stages, ['approach', 'final'])
+        self.assertEqual(loc.calls, 0)
+
     def test_not_localized(self):
         nav = FakeNavigate()
         loc = FakeLocalize(nav, outcomes=[False, False, False])

@@ -68,6 +68,16 @@ class RunTaskTest(unittest.TestCase):
         self.assertIn('/move_base/status (the navigator', res['error'])
         self.assertNotIn('/amcl_pose', res['error'])          # the mock has sigma-MCL's topics
 
+    def test_stack_that_does_not_launch(self):
+        bad = os.path.join(self.out, 'bad_stack.launch')
+        with open(bad, 'w') as f:
+            f.write('<launch><include file="/no/such/navigation.launch"/></launch>\n')
+        r = self.task('--stack', bad, '--wait-stack', '30', timeout=90)
+        self.assertEqual(r.returncode, 2)
+        err = last_json(r.stdout)['error']
+        self.assertIn('roslaunch', err)
+        self.assertIn('/no/such/navigation.launch', err)
+
     def test_missing_stack_file(self):
         r = self.task('--stack', '/no/such/stack.launch', timeout=30)
         self.assertEqual(r.returncode, 2)

@@ -1,7 +1,6 @@
 """The robot's web page in a real browser (headless Chromium via Selenium): the page shows the
 face, state, utterance and FSA pushed by the supervisor, and its buttons/forms reach it."""
 import json
-import os
 import time
 import unittest
 import urllib.request

@@ -86,10 +86,11 @@ class TransitionTest(unittest.TestCase):
         r.tick(2)
         self.assertEqual(r.w.state, 'to_serve_location')
         gx, gy, gyaw = r.nav.goals[0]
-        # serving pose 0.9 m from the target, facing it; the target is group A (nearer)
+        # serving pose 1.3 m from the target, facing it; the target is group A (nearer)
         tx, ty = r.w.target
         self.assertLess(math.hypot(tx - GROUP_A[0], ty - GROUP_A[1]), 0.3)
-        self.assertAlmostEqual(math.hypot(gx - tx, gy - ty), 0.9, places=6)
+        self.assertAlmostEqual(math.hypot(gx - tx, gy - ty), r.w.p['serve_distance'], places=6)
+        self.assertEqual(r.w.p['serve_distance'], 1.3)
         self.assertAlmostEqual(gyaw, math.atan2(ty - gy, tx - gx))
 
     def test_at_target_serving_offers_food_then_next_group(self):

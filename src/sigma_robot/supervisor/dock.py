@@ -1,7 +1,8 @@
 """Dock behaviour: José's docking procedure (thesis §2.3.1/§2.5). Drive to a point
 `approach_distance` (2 m) in front of the base, turn to face it, localize globally, then make the
 final approach to the base pose with a move_base goal (the navigator's goal tolerance is its
-precise mode). ROS-free: it drives the Navigate / Localize / Look interfaces, so it is tested
+precise mode). Without a global localizer (global_localize=False, e.g. the simulator's
+ground-truth localization) the localize stage is skipped. ROS-free: it drives the Navigate / Localize / Look interfaces, so it is tested
 with fakes.
 
     proc = Dock(nav, loc, look, base=(1.5, 6.0, 0.0)).procedure()
@@ -40,13 +41,15 @@ class Procedure(object):
 class Dock(object):
     def __init__(self, navigate, localize, look=None, base=(0.0, 0.0, 0.0),
                  approach_distance=2.0, nav_timeout=120.0, localize_timeout=30.0,
-                 localize_retries=2, final_retries=1, tolerance_m=0.10, tolerance_deg=5.0):
+                 localize_retries=2, final_retries=1, tolerance_m=0.10, tolerance_deg=5.0,
+                 global_localize=True):
         self.nav, self.loc, self.look = navigate, localize, look
         self.base = tuple(base)
         self.approach_distance = approach_distance
         self.nav_timeout, self.localize_timeout = nav_timeout, localize_timeout
         self.localize_retries, self.final_retries = localize_retries, final_retries
         self.tolerance_m, self.tolerance_deg = tolerance_m, tolerance_deg
+        self.global_localize = global_localize   # False: no global localizer (trust the pose)
 
     def approach_pose(self):
         """The pre-docking pose: approach_distance in front of the base, facing the base."""
@@ -78,8 +81,8 @@ class Dock(object):
         # 2. global localization, facing the base
         if self.look is not None:
             self.look.mode('localize')
-        localized = False
-        for _ in range(1 + self.localize_retries):
+        localized = not self.global_localize
+        for _ in range(1 + self.localize_retries if self.global_localize else 0):
             stages.append('localize')
             self.loc.start(self.localize_timeout)
             while self.loc.poll() is None:

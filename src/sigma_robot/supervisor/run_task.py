@@ -12,7 +12,7 @@ import argparse
 import json
 import math
 import os
-import shutil
+import re
 import socket
 import subprocess
 import sys
@@ -24,13 +24,15 @@ REQUIRED = [  # (kind, name, what provides it)
     ('topic', '/move_base/status', 'the navigator (move_base action server)'),
     ('topic', '/map', 'the static map (σMCL / map server)'),
     ('topic', '/amcl_pose', 'σMCL'),
-    ('topic', '/particlecloud', 'σMCL'),
-    ('service', '/global_localization', 'σMCL'),
     ('topic', '/people', 'the perception (person clusters)'),
     ('topic', '/tray/level', 'the tray monitor (or sim_people ~simulate_tray)'),
     ('topic', '/ground_truth/odom', 'the simulator'),
     ('topic', '/sim/people', 'the simulator (true people)'),
     ('topic', '/sim/contacts', 'the simulator (contact counter)'),
+]
+OPTIONAL = [  # without them the waiter docks without global localization
+    ('topic', '/particlecloud', 'σMCL'),
+    ('service', '/global_localization', 'σMCL'),
 ]
 
 
@@ -102,7 +104,10 @@ def launch_xml(args, world_path, world, out):
                   '    <arg name="seed" value="%d"/>' % args.seed,
                   '    <arg name="publish_clock" value="true"/>',
                   '    <arg name="realtime_factor" value="%g"/>' % args.realtime_factor, '  </include>',
-                  '  <include file="%s"/>' % args.stack]
+                  '  <include file="%s">' % args.stack]
+        if os.path.basename(args.stack) == 'waiter_stack.launch':
+            lines.append('    <arg name="world" value="%s"/>' % args.world)
+        lines.append('  </include>')
     for k, v in sorted(args.param.items()):
         lines.append('  <param name="%s" value="%s"/>' % (k, v))
     lines += ['  <include file="$(find sigma_robot)/launch/waiter.launch">',
@@ -115,8 +120,8 @@ def launch_xml(args, world_path, world, out):
     return '\n'.join(lines) + '\n'
 
 
-def missing_interfaces(timeout):
-    """The REQUIRED entries not present within timeout wall seconds."""
+def missing_interfaces(timeout, required=REQUIRED, alive=lambda: True):
+    """The `required` entries not present within timeout wall seconds."""
     import rosgraph
     import rosservice
     master = rosgraph.Master('/run_task')
@@ -127,9 +132,9 @@ def missing_interfaces(timeout):
             services = set(rosservice.get_service_list())
         except rosservice.ROSServiceIOException:
             services = set()
-        miss = [(k, n, w) for k, n, w in REQUIRED
+        miss = [(k, n, w) for k, n, w in required
                 if (k == 'topic' and n not in pubs) or (k == 'service' and n not in services)]
-        if not miss or time.time() > deadline:
+        if not miss or time.time() > deadline or not alive():
             return miss
         time.sleep(0.5)
 
@@ -209,11 +214,19 @@ def main(argv=None):
             time.sleep(0.2)
         procs.append(subprocess.Popen(['roslaunch', os.path.join(out, 'run.launch')], env=env,
                                       stdout=log, stderr=log))
-        miss = missing_interfaces(args.wait_stack)
+        miss = missing_interfaces(args.wait_stack, alive=lambda: procs[-1].poll() is None)
+        if procs[-1].poll() is not None:
+            log.flush()
+            with open(os.path.join(out, 'roslaunch.log')) as f:
+                tail = [re.sub(r'\x1b\[[0-9;]*m', '', l).strip() for l in f if l.strip()][-3:]
+            return fail('run_task: roslaunch %s exited (%d): %s' % (
+                os.path.join(out, 'run.launch'), procs[-1].returncode, ' | '.join(tail)))
         if miss:
             return fail('run_task: missing after %.0f s: %s' % (args.wait_stack, '; '.join(
                 '%s %s (%s)' % (k, n, w) for k, n, w in miss)))
-        return monitor(args, out, world, math.radians(world['home_base'][2]))
+        optional_missing = missing_interfaces(0.0, OPTIONAL)
+        return monitor(args, out, world, math.radians(world['home_base'][2]),
+                       global_localization=not optional_missing)
     finally:
         for p in reversed(procs):
             if p.poll() is None:
@@ -225,7 +238,7 @@ def main(argv=None):
         log.close()
 
 
-def monitor(args, out, world, hb_yaw):
+def monitor(args, out, world, hb_yaw, global_localization=True):
     import rospy
     from nav_msgs.msg import Odometry
     from std_msgs.msg import String, UInt32
@@ -272,7 +285,8 @@ def monitor(args, out, world, hb_yaw):
            'finished': done, 'groups_total': len(groups), 'groups_served': len(got),
            'offers': len(st['offers']), 'docking_error_m': round(err_m, 4),
            'docking_error_deg': round(err_deg, 3), 'docks': len(docks),
-           'contacts': st['contacts'], 'sim_time_s': round(sim_time, 2),
+           'contacts': st['contacts'], 'global_localization': global_localization,
+           'sim_time_s': round(sim_time, 2),
            'wall_time_s': round(time.time() - wall0, 2)}
     with open(os.path.join(out, 'timeline.json'), 'w') as f:
         json.dump({'result': res, 'events': st['events'], 'path': st['path'],

@@ -26,7 +26,7 @@ DEFAULTS = dict(
     nav_timeout=120.0,      # [s] per goal
     refill_timeout=10.0,    # [s] at the base without food after a trip -> No-more-food
     max_trips=0,            # trips after which Start -> Done (0 = keep serving)
-    serve_distance=0.9,     # [m] stand-off from the target (conversation distance)
+    serve_distance=1.3,     # [m] stand-off from the group's centre (conversation distance)
     steal_cooldown=10.0,    # [s] between two "Stop stealing food!"
 )
 

@@ -76,7 +76,14 @@ def main():
                    converged_yaw=rospy.get_param('~localize_yaw', 0.15),
                    spin_speed=rospy.get_param('~localize_spin', 0.0))
     look = Look()
-    dock = Dock(nav, loc, look, base=base,
+    global_loc = True
+    try:
+        rospy.wait_for_service(loc.service, timeout=rospy.get_param('~localizer_timeout', 10.0))
+    except rospy.ROSException:
+        global_loc = False
+        rospy.logwarn('waiter: no %s service (sigma-MCL): docking without global localization',
+                      rospy.resolve_name(loc.service))
+    dock = Dock(nav, loc, look, base=base, global_localize=global_loc,
                 approach_distance=rospy.get_param('~approach_distance', 2.0),
                 tolerance_m=rospy.get_param('~dock_tolerance_m', 0.10),
                 tolerance_deg=rospy.get_param('~dock_tolerance_deg', 5.0))
@@ -109,6 +116,7 @@ def main():
                look=look, screen=screen, params=params, resume=resume,
                log=lambda e: pub_event.publish(String(json.dumps(e))))
     last_state = [None]
+    last_save = [rospy.Time.now().to_sec()]
 
     def save():
         write_json(state_file, w.snapshot())
@@ -124,8 +132,10 @@ def main():
             last_state[0] = w.state
             pub_state.publish(String(w.state))
             save()
-        talking = speech.busy()
-        screen.update(talking=talking, **({} if talking else {'utterance': ''}),
+        if rospy.Time.now().to_sec() - last_save[0] > 10.0:      # the timeline now and then
+            last_save[0] = rospy.Time.now().to_sec()
+            save()
+        screen.update(talking=speech.busy(),       # the last utterance stays readable
                       info={'tray_level': None if w.tray.level is None else round(w.tray.level, 2),
                             'goal': None if w.goal is None else [round(v, 2) for v in w.goal],
                             'groups_served': len(w.served), 'trips': w.trips})
