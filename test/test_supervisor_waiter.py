@@ -171,6 +171,18 @@ class TransitionTest(unittest.TestCase):
         r.tick(6)                                           # stays put while nothing moves
         self.assertEqual(len(r.nav.goals), 2)
 
+    def test_target_without_serving_pose_is_skipped(self):
+        class Blocked(Desirability):          # nowhere to stand around group A
+            def serving_pose(self, robot, target, *a, **kw):
+                if math.hypot(target[0] - GROUP_A[0], target[1] - GROUP_A[1]) < 1.0:
+                    return None
+                return Desirability.serving_pose(self, robot, target, *a, **kw)
+        r = Rig()
+        r.w.planner = Blocked(room())
+        r.tick(2)
+        self.assertEqual(r.w.state, 'to_serve_location')
+        self.assertLess(math.hypot(r.w.target[0] - GROUP_B[0], r.w.target[1] - GROUP_B[1]), 0.3)
+
     def test_dock_failure_retries(self):
         r = Rig(dock=[False, True])
         r.tick(2)

@@ -96,10 +96,6 @@ class Waiter(object):
         if self.look is not None:
             self.look.mode(name)
 
-    def _robot(self):
-        p = self.pose_fn()
-        return p if p is not None else None
-
     def _entered(self):
         self.event('state', to=self.state)
         self._entered_at = self.now
@@ -109,26 +105,31 @@ class Waiter(object):
 
     # ---------------------------------------------------------------- planning
     def plan(self):
-        """(target, serving pose) from the goal planner, or None (no pose or nothing reachable)."""
-        robot = self._robot()
+        """(target, serving pose, D, people there?) from the goal planner, or None (no pose yet or
+        nothing reachable). A target with no free serving pose around it is skipped (it joins
+        the history for this plan) and the next best is tried, up to 5 times."""
+        robot = self.pose_fn()
         if robot is None:
             return None
         clusters = self.people.clusters()
         history = list(self.history)
         if not clusters:        # nobody seen: where the robot is counts as visited (wander)
             history.append((robot[0], robot[1]))
-        best = self.planner.best(robot, clusters, history)
-        if best is None:
-            return None
-        target = (best[0], best[1])
-        near = [(x, y) for x, y, _ in clusters if math.hypot(x - target[0], y - target[1]) < 3.0]
-        if near:
-            pose = self.planner.serving_pose(robot, target, near, self.p['serve_distance'])
-            if pose is None:
+        for _ in range(5):
+            best = self.planner.best(robot, clusters, history)
+            if best is None:
                 return None
-        else:   # nobody there: wander to the spot itself
-            pose = (target[0], target[1], math.atan2(target[1] - robot[1], target[0] - robot[0]))
-        return target, pose, best[2], bool(near)
+            target = (best[0], best[1])
+            near = [(x, y) for x, y, _ in clusters
+                    if math.hypot(x - target[0], y - target[1]) < 3.0]
+            if not near:        # nobody there: wander to the spot itself
+                return target, (target[0], target[1], math.atan2(target[1] - robot[1],
+                                                                 target[0] - robot[0])), best[2], False
+            pose = self.planner.serving_pose(robot, target, near, self.p['serve_distance'])
+            if pose is not None:
+                return target, pose, best[2], True
+            history.append(target)
+        return None
 
     def _start_goal(self, planned):
         self.target, self.goal, d, people = planned[0], planned[1], planned[2], planned[3]
@@ -199,7 +200,7 @@ class Waiter(object):
         planned = self.plan()
         if planned is None or self.target is None:
             return
-        robot = self._robot()
+        robot = self.pose_fn()
         moved = math.hypot(planned[0][0] - self.target[0], planned[0][1] - self.target[1])
         if moved < self.p['replan_distance']:
             return
@@ -213,7 +214,7 @@ class Waiter(object):
             self.replan()
 
     def _enter_serving(self):
-        robot = self._robot() or (self.goal[0], self.goal[1], 0.0)
+        robot = self.pose_fn() or (self.goal[0], self.goal[1], 0.0)
         self.history.append((robot[0], robot[1]))
         if self.serving_people:
             self.served.append((round(self.now, 3), robot[0], robot[1]))

@@ -112,11 +112,13 @@ def main():
         rospy.loginfo('waiter: resuming from %s (state %s)', state_file, resume.get('state'))
 
     speech = SpeechClient()
-    w = Waiter(nav, dock, Tray(), FindPeople(), speech, FaceClient(), planner, loc.pose,
+    people = FindPeople()
+    w = Waiter(nav, dock, Tray(), people, speech, FaceClient(), planner, loc.pose,
                look=look, screen=screen, params=params, resume=resume,
                log=lambda e: pub_event.publish(String(json.dumps(e))))
     last_state = [None]
     last_save = [rospy.Time.now().to_sec()]
+    t_start = last_save[0]
 
     def save():
         write_json(state_file, w.snapshot())
@@ -132,6 +134,13 @@ def main():
             last_state[0] = w.state
             pub_state.publish(String(w.state))
             save()
+        if people._stamp is None and rospy.Time.now().to_sec() - t_start > 30.0:
+            rospy.logwarn_once('waiter: nothing on %s for 30 s (the perception): wandering '
+                               'until people are seen', rospy.resolve_name('people'))
+        if not w.tray.known() and rospy.Time.now().to_sec() - t_start > 30.0:
+            rospy.logwarn_once('waiter: nothing on %s / %s for 30 s (the tray monitor): waiting'
+                               ' at the start', rospy.resolve_name('tray/level'),
+                               rospy.resolve_name('tray/event'))
         if rospy.Time.now().to_sec() - last_save[0] > 10.0:      # the timeline now and then
             last_save[0] = rospy.Time.now().to_sec()
             save()
