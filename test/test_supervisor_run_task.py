@@ -61,7 +61,7 @@ class RunTaskTest(unittest.TestCase):
         self.assertGreaterEqual(len(wavs), 4 + 4 + 2)        # offers, help yourself, no food...
 
     def test_missing_navigator(self):
-        r = self.task('--mock', '--wait-stack', '4', '--param', '/mock_stack/serve_move_base=false')
+        r = self.task('--mock', '--wait-stack', '15', '--param', '/mock_stack/serve_move_base=false')
         self.assertEqual(r.returncode, 2)
         res = last_json(r.stdout)
         self.assertFalse(res['success'])
