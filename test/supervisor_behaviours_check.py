@@ -11,6 +11,7 @@ from std_msgs.msg import Float32, Float64, String
 from sigma_robot.supervisor.localize import Localize
 from sigma_robot.supervisor.look import Look
 from sigma_robot.supervisor.navigate import Navigate
+from sigma_robot.supervisor.people import FindPeople
 from sigma_robot.supervisor.tray import Tray
 from sigma_robot.testing import ros_wait
 
@@ -85,6 +86,16 @@ class BehavioursCheck(unittest.TestCase):
         self.assertTrue(tray.has_food())
         pe.publish(String('no_food'))
         self.assertTrue(ros_wait(lambda: not tray.has_food(), 3))
+
+
+    def test_7_find_people_from_truth(self):
+        people = FindPeople(topic='people_truth')
+        self.assertTrue(ros_wait(lambda: people.clusters(), 5))
+        c = sorted(people.clusters())
+        self.assertEqual([round(w) for _, _, w in c], [3, 2, 1])
+        self.assertAlmostEqual(c[0][0], 5.0 / 3 + 5.8 / 3 + 5.2 / 3, places=4)
+        self.assertAlmostEqual(c[1][1], 9.2, places=4)
+        self.assertEqual(c[2][:2], (11.0, 3.0))
 
 
 if __name__ == '__main__':
