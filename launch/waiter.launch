@@ -35,5 +35,6 @@
   </node>
   <node if="$(arg sim)" pkg="sigma_robot" type="sim_people_node" name="sim_people">
     <param name="seed" value="$(arg seed)"/>
+    <param name="world" value="$(arg world)"/>
   </node>
 </launch>

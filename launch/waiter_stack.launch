@@ -9,7 +9,7 @@
   <arg name="world" default="reception" doc="simulator world (its true grid is the map)"/>
   <arg name="localization" default="ground_truth" doc="mcl | ground_truth (navigation.launch)"/>
   <arg name="map_dir" default="" doc="sigma-MCL map directory, for localization:=mcl"/>
-  <arg name="people" default="truth" doc="truth: people_from_truth groups /sim/people into `people` | perception: perception_launch does"/>
+  <arg name="people" default="world" doc="world: the world file's standing people grouped into `people` | truth: the same from /sim/people | perception: perception_launch does"/>
   <arg name="perception_launch" default="" doc="launch file starting the perception (people clusters)"/>
   <include file="$(find sigma_robot)/launch/navigation.launch">
     <arg name="world" value="$(arg world)"/>
@@ -17,5 +17,8 @@
     <arg name="map_dir" value="$(arg map_dir)"/>
   </include>
   <node if="$(eval people == 'truth')" pkg="sigma_robot" type="people_from_truth" name="people_from_truth"/>
+  <node if="$(eval people == 'world')" pkg="sigma_robot" type="people_from_truth" name="people_from_truth">
+    <param name="world" value="$(arg world)"/>
+  </node>
   <include if="$(eval perception_launch != '')" file="$(arg perception_launch)"/>
 </launch>

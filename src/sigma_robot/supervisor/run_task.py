@@ -27,7 +27,6 @@ REQUIRED = [  # (kind, name, what provides it)
     ('topic', '/people', 'the perception (person clusters)'),
     ('topic', '/tray/level', 'the tray monitor (or sim_people ~simulate_tray)'),
     ('topic', '/ground_truth/odom', 'the simulator'),
-    ('topic', '/sim/people', 'the simulator (true people)'),
     ('topic', '/sim/contacts', 'the simulator (contact counter)'),
 ]
 OPTIONAL = [  # without them the waiter docks without global localization
@@ -242,11 +241,10 @@ def monitor(args, out, world, hb_yaw, global_localization=True):
     import rospy
     from nav_msgs.msg import Odometry
     from std_msgs.msg import String, UInt32
-    from sigma_robot.msg import PersonClusters
     from sigma_robot.supervisor.geometry import pose_error, yaw_of
     rospy.init_node('run_task', disable_signals=True)
     hb = (world['home_base'][0], world['home_base'][1], hb_yaw)
-    st = {'pose': None, 'contacts': 0, 'people': None, 'state': None, 'events': [], 'path': [],
+    st = {'pose': None, 'contacts': 0, 'state': None, 'events': [], 'path': [],
           'offers': []}
 
     def on_odom(m):
@@ -260,8 +258,6 @@ def monitor(args, out, world, hb_yaw, global_localization=True):
             st['offers'].append(st['pose'][:2])
     rospy.Subscriber('/ground_truth/odom', Odometry, on_odom, queue_size=1)
     rospy.Subscriber('/sim/contacts', UInt32, lambda m: st.update(contacts=m.data))
-    rospy.Subscriber('/sim/people', PersonClusters, lambda m: st.update(
-        people=st['people'] or [(q.x, q.y) for q in m.positions]))
     rospy.Subscriber('waiter/state', String, lambda m: st.update(state=m.data))
     rospy.Subscriber('waiter/event', String, on_event, queue_size=100)
     t0 = rospy.Time.now().to_sec()
@@ -274,7 +270,8 @@ def monitor(args, out, world, hb_yaw, global_localization=True):
             break
         time.sleep(0.5)
     sim_time = rospy.Time.now().to_sec() - t0
-    groups = groups_of(st['people'] or [])
+    # the groups to serve: the world file's standing people (walkers are no groups)
+    groups = groups_of([p['at'] for p in world.get('people', []) if 'at' in p])
     got = served(groups, st['offers'])
     err_m, err_deg = pose_error(st['pose'], hb) if st['pose'] else (float('nan'),) * 2
     docks = [e for e in st['events'] if e['kind'] == 'dock']
