@@ -21,7 +21,7 @@ class SimPeopleTest(unittest.TestCase):
         sp = SimPeople()
         self.assertEqual(sp.facing_person((0, 0, 0), [(3, 0), (1.2, 0.3)]), 1)
         self.assertIsNone(sp.facing_person((0, 0, math.pi), [(1.2, 0.3)]))   # behind it
-        self.assertIsNone(sp.facing_person((0, 0, 0), [(2.0, 0)]))           # too far
+        self.assertIsNone(sp.facing_person((0, 0, 0), [(2.5, 0)]))           # too far
 
     def test_answers_only_when_faced(self):
         sp = SimPeople(seed=1, p_missing=0.0, p_yes=1.0, p_take=1.0)

@@ -86,11 +86,11 @@ class TransitionTest(unittest.TestCase):
         r.tick(2)
         self.assertEqual(r.w.state, 'to_serve_location')
         gx, gy, gyaw = r.nav.goals[0]
-        # serving pose 1.3 m from the target, facing it; the target is group A (nearer)
+        # serving pose 1.5 m from the target, facing it; the target is group A (nearer)
         tx, ty = r.w.target
         self.assertLess(math.hypot(tx - GROUP_A[0], ty - GROUP_A[1]), 0.3)
         self.assertAlmostEqual(math.hypot(gx - tx, gy - ty), r.w.p['serve_distance'], places=6)
-        self.assertEqual(r.w.p['serve_distance'], 1.3)
+        self.assertEqual(r.w.p['serve_distance'], 1.5)
         self.assertAlmostEqual(gyaw, math.atan2(ty - gy, tx - gx))
 
     def test_at_target_serving_offers_food_then_next_group(self):
@@ -149,6 +149,7 @@ class TransitionTest(unittest.TestCase):
         self.assertEqual(len(r.nav.goals), 2)
         self.assertIn(U['sorry'], r.said())
         self.assertEqual(r.w.failed[0][3], 'aborted')
+        self.assertEqual(r.nav.cleared, 1)                  # the navigator forgets the obstacles
         self.assertGreater(math.hypot(r.w.target[0] - first[0], r.w.target[1] - first[1]), 2.0)
         self.assertTrue(r.until('serving'))                 # never stops silently
 

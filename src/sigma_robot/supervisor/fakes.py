@@ -21,8 +21,12 @@ class FakeNavigate(object):
         self.outcomes = list(outcomes)
         self.steps = steps
         self.pose = tuple(pose)
-        self.goals, self.cancelled = [], 0
+        self.goals, self.cancelled, self.cleared = [], 0, 0
         self.goal, self.result, self._left = None, None, 0
+
+    def clear_costmaps(self):
+        self.cleared += 1
+        return True
 
     @property
     def active(self):

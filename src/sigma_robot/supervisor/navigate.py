@@ -14,12 +14,14 @@ class Navigate(object):
     """move_base client. start(x, y, yaw) sends a goal in `frame`; poll() returns None while the
     goal runs and a NavResult once it ended; cancel() preempts it. go() is the blocking form."""
 
-    def __init__(self, ns='move_base', frame='map', server_timeout=5.0):
+    def __init__(self, ns='move_base', frame='map', server_timeout=5.0,
+                 clear_service='navigator/clear_costmaps'):
         import actionlib
         from move_base_msgs.msg import MoveBaseAction
         self.ns = ns
         self.frame = frame
         self.server_timeout = server_timeout
+        self.clear_service = clear_service
         self._client = actionlib.SimpleActionClient(ns, MoveBaseAction)
         self._t0 = None
         self._deadline = None
@@ -89,6 +91,19 @@ class Navigate(object):
             import rospy
             self.result = NavResult(False, 'preempted', 'cancelled by the supervisor',
                                     (rospy.Time.now() - self._t0).to_sec())
+
+    def clear_costmaps(self):
+        """Asks the navigator to forget its local obstacles (std_srvs/Empty `clear_service`, as
+        move_base's clear_costmaps); True when the service answered."""
+        import rospy
+        from std_srvs.srv import Empty
+        try:
+            rospy.wait_for_service(self.clear_service, timeout=1.0)
+            rospy.ServiceProxy(self.clear_service, Empty)()
+            return True
+        except (rospy.ROSException, rospy.ServiceException):
+            rospy.logwarn_throttle(60, 'navigate: no %s service' % rospy.resolve_name(self.clear_service))
+            return False
 
     def go(self, x, y, yaw, timeout=120.0):
         """Blocking: sends the goal and waits for its NavResult."""

@@ -18,7 +18,7 @@ MESSAGES = ['The meeting moved to three.', 'Lunch is ready.', 'Please call me ba
 
 
 class SimPeople(object):
-    def __init__(self, seed=0, talk_distance=1.6, facing_deg=35.0, p_yes=0.75, p_missing=0.15,
+    def __init__(self, seed=0, talk_distance=2.0, facing_deg=35.0, p_yes=0.75, p_missing=0.15,
                  p_wrong=0.1, p_take=0.9, take_amount=0.1, reaction=(1.0, 3.0),
                  steal_rate=0.01):
         self.rng = random.Random(seed)

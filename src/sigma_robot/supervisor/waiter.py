@@ -26,7 +26,7 @@ DEFAULTS = dict(
     nav_timeout=120.0,      # [s] per goal
     refill_timeout=10.0,    # [s] at the base without food after a trip -> No-more-food
     max_trips=0,            # trips after which Start -> Done (0 = keep serving)
-    serve_distance=1.3,     # [m] stand-off from the group's centre (conversation distance)
+    serve_distance=1.5,     # [m] stand-off from the group's centre (conversation distance)
     steal_cooldown=10.0,    # [s] between two "Stop stealing food!"
 )
 
@@ -194,6 +194,9 @@ class Waiter(object):
         self.event('nav_failed', reason=r.reason, text=r.text, goal=list(self.goal))
         if r.reason == 'aborted':
             self.say('sorry', 'sad')
+            # people who blocked the way have usually moved on: let the navigator forget them
+            if hasattr(self.nav, 'clear_costmaps'):
+                self.nav.clear_costmaps()
         self.replan()
 
     def _check_target_moved(self):
