@@ -23,6 +23,30 @@ Eigen::VectorXd SparseBelief::toDense(int n) const {
   return b;
 }
 
+void successors(const Model& m, const Eigen::VectorXd& b, int a, std::vector<Successor>* out) {
+  out->clear();
+  const Eigen::VectorXd y = m.Tt[a] * b;
+  std::vector<int> slot(m.num_observations, -1);
+  for (int sp = 0; sp < m.num_states; ++sp) {
+    if (y[sp] <= 0) continue;
+    for (SpMat::InnerIterator it(m.O[a], sp); it; ++it) {
+      const double w = y[sp] * it.value();
+      if (w <= 0) continue;
+      const int z = static_cast<int>(it.col());
+      if (slot[z] < 0) {
+        slot[z] = static_cast<int>(out->size());
+        out->push_back({z, 0.0, {}});
+      }
+      Successor& s = (*out)[slot[z]];
+      s.p += w;
+      s.b.idx.push_back(sp);  // states visited in increasing order: stays sorted
+      s.b.val.push_back(w);
+    }
+  }
+  for (Successor& s : *out)
+    for (double& v : s.b.val) v /= s.p;
+}
+
 static uint64_t beliefHash(const SparseBelief& b) {
   uint64_t h = 1469598103934665603ull;
   auto mix = [&](uint64_t x) { h = (h ^ x) * 1099511628211ull; };

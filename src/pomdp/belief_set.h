@@ -26,6 +26,14 @@ struct SparseBelief {
   }
 };
 
+// The successors b^{a,z} of b under action a, for every z with p(z|b,a) > 0 (normalised).
+struct Successor {
+  int z;
+  double p;  // p(z | b, a)
+  SparseBelief b;
+};
+void successors(const Model& m, const Eigen::VectorXd& b, int a, std::vector<Successor>* out);
+
 struct BeliefSamplingOptions {
   int num_beliefs = 1000;       // points to collect (including b0)
   int trajectory_length = 100;  // steps before restarting from b0

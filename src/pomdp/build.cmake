@@ -1,9 +1,12 @@
-# pomdp: Cassandra .pomdp reader, belief tracking, Perseus (SU/HM/SM), QMDP, MDP value and
-# policy iteration, alpha-vector policies; the `pomdp` and `tag_gen` tools; the Python module
+# pomdp: Cassandra .pomdp reader, belief tracking, Perseus (SU/HM/SM) with belief collection
+# rounds, HSVI, fast informed / sawtooth upper bounds, QMDP, MDP value and policy iteration,
+# sparse-reward test models (corridor, seeded mazes), alpha-vector policies; the `pomdp` and `tag_gen` tools; the Python module
 # sigma_robot._pomdp (re-exported by sigma_robot.pomdp); a libFuzzer target for the reader.
 set(SIGMA_POMDP_SOURCES
   src/pomdp/model.cc src/pomdp/pomdp_reader.cc src/pomdp/value_function.cc
-  src/pomdp/belief_set.cc src/pomdp/mdp_solvers.cc src/pomdp/perseus.cc src/pomdp/simulator.cc)
+  src/pomdp/belief_set.cc src/pomdp/mdp_solvers.cc src/pomdp/perseus.cc src/pomdp/simulator.cc
+  src/pomdp/point_backup.cc src/pomdp/upper_bound.cc src/pomdp/hsvi.cc
+  src/pomdp/belief_collection.cc src/pomdp/perseus_rounds.cc src/pomdp/sparse_models.cc)
 add_library(sigma_pomdp ${SIGMA_POMDP_SOURCES})
 set_target_properties(sigma_pomdp PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(sigma_pomdp sigma_common)
@@ -20,6 +23,7 @@ target_link_libraries(sigma_tag_gen sigma_common)
 sigma_gtest(pomdp_reader_test src/pomdp/pomdp_reader_test.cc LIBS sigma_pomdp)
 sigma_gtest(pomdp_solvers_test src/pomdp/mdp_solvers_test.cc src/pomdp/perseus_test.cc
   LIBS sigma_pomdp)
+sigma_gtest(pomdp_sparse_reward_test src/pomdp/sparse_reward_test.cc LIBS sigma_pomdp)
 
 # Python binding: devel/lib/python3/dist-packages/sigma_robot/_pomdp*.so
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development)  # pybind11 new-style tools

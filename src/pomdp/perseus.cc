@@ -1,5 +1,7 @@
 #include "pomdp/perseus.h"
 
+#include "pomdp/point_backup.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -24,84 +26,6 @@ const char* selectionName(Selection s) {
 }
 
 namespace {
-
-using RowMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-
-// The point-based backup of one belief against the alpha-set stored row-wise in At (S x |V|):
-// b.g^i_{a,z} = (b^T T_a diag(O_a(:,z))) alpha_i is evaluated for all i at once from the
-// sparse projected belief, so the cost follows the belief's support, not |S|.
-class PointBackup {
- public:
-  explicit PointBackup(const Model& m)
-      : m_(m), y_(Eigen::VectorXd::Zero(m.num_states)), mark_(m.num_states, 0) {}
-
-  AlphaVector operator()(const SparseBelief& b, const RowMat& At,
-                         const std::vector<AlphaVector>& V) {
-    const int nZ = m_.num_observations, nV = static_cast<int>(V.size());
-    scores_.resize(nZ, nV);
-    pz_.resize(nZ);
-    int bestA = 0;
-    double bestVal = -HUGE_VAL;
-    std::vector<int> bestChoice(nZ, 0);
-    choice_.assign(nZ, 0);
-    for (int a = 0; a < m_.num_actions; ++a) {
-      touched_.clear();
-      for (size_t k = 0; k < b.idx.size(); ++k)
-        for (SpMat::InnerIterator it(m_.T[a], b.idx[k]); it; ++it) {
-          int sp = static_cast<int>(it.col());
-          if (!mark_[sp]) { mark_[sp] = 1; touched_.push_back(sp); }
-          y_[sp] += b.val[k] * it.value();
-        }
-      scores_.setZero();
-      pz_.setZero();
-      for (int sp : touched_) {
-        for (SpMat::InnerIterator it(m_.O[a], sp); it; ++it) {
-          double w = y_[sp] * it.value();
-          scores_.row(it.col()).noalias() += w * At.row(sp);
-          pz_[it.col()] += w;
-        }
-        y_[sp] = 0;
-        mark_[sp] = 0;
-      }
-      double val = b.dot(m_.R.col(a));
-      int likeliest = 0;
-      pz_.maxCoeff(&likeliest);
-      int fallback = 0;
-      scores_.row(likeliest).maxCoeff(&fallback);
-      for (int z = 0; z < nZ; ++z) {
-        if (pz_[z] > 0) {
-          int i;
-          val += m_.discount * scores_.row(z).maxCoeff(&i);
-          choice_[z] = i;
-        } else {
-          choice_[z] = fallback;  // unreachable from b: any vector keeps a lower bound
-        }
-      }
-      if (val > bestVal) {
-        bestVal = val;
-        bestA = a;
-        bestChoice = choice_;
-      }
-    }
-    // g_a(s) = R(s,a) + g sum_s' T(s,a,s') sum_z O(a,s',z) alpha_{i*(z)}(s').
-    Eigen::VectorXd w = Eigen::VectorXd::Zero(m_.num_states);
-    for (int sp = 0; sp < m_.num_states; ++sp)
-      for (SpMat::InnerIterator it(m_.O[bestA], sp); it; ++it)
-        w[sp] += it.value() * V[bestChoice[it.col()]].values[sp];
-    AlphaVector out;
-    out.action = bestA;
-    out.values = m_.R.col(bestA) + m_.discount * (m_.T[bestA] * w);
-    return out;
-  }
-
- private:
-  const Model& m_;
-  Eigen::VectorXd y_;
-  std::vector<char> mark_;
-  std::vector<int> touched_, choice_;
-  RowMat scores_;
-  Eigen::VectorXd pz_;
-};
 
 // Fenwick tree over non-negative weights: point update, sample proportional to weight.
 class Fenwick {
@@ -141,7 +65,8 @@ PerseusResult Perseus::operator()(const Model& m) const {
   return (*this)(m, sampleBeliefs(m, opts_.beliefs));
 }
 
-PerseusResult Perseus::operator()(const Model& m, const std::vector<SparseBelief>& B) const {
+PerseusResult Perseus::operator()(const Model& m, const std::vector<SparseBelief>& B,
+                                  const ValueFunction* init) const {
   if (m.discount >= 1.0) throw std::invalid_argument("Perseus: discount must be < 1");
   if (B.empty()) throw std::invalid_argument("Perseus: empty belief set");
   const auto t0 = std::chrono::steady_clock::now();
@@ -152,9 +77,18 @@ PerseusResult Perseus::operator()(const Model& m, const std::vector<SparseBelief
   // V_0: the smallest reward forever, min_{s,a} R(s,a) / (1 - g): a lower bound on any policy.
   const double r0 = m.R.minCoeff();
   std::vector<AlphaVector> V{{0, Eigen::VectorXd::Constant(nS, r0 / (1 - m.discount))}};
-  std::vector<double> vn(nB), h(nB, 0.0), vnext(nB);
+  if (init && !init->empty()) {
+    if (init->numStates() != nS)
+      throw std::invalid_argument("Perseus: initial value function has the wrong size");
+    V = init->alphas();
+  }
+  std::vector<double> vn(nB, -HUGE_VAL), h(nB, 0.0), vnext(nB);
   std::vector<int> bestn(nB, 0), bestnext(nB);
-  for (int i = 0; i < nB; ++i) vn[i] = B[i].dot(V[0].values);
+  for (int i = 0; i < nB; ++i)
+    for (size_t k = 0; k < V.size(); ++k) {
+      double v = B[i].dot(V[k].values);
+      if (v > vn[i]) { vn[i] = v; bestn[i] = static_cast<int>(k); }
+    }
   PointBackup backup(m);
   RowMat At;
   std::vector<char> open(nB);
@@ -167,8 +101,7 @@ PerseusResult Perseus::operator()(const Model& m, const std::vector<SparseBelief
   };
 
   for (int it = 1; it <= opts_.max_iterations && !out_of_time; ++it) {
-    At.resize(nS, static_cast<int>(V.size()));
-    for (size_t i = 0; i < V.size(); ++i) At.col(static_cast<int>(i)) = V[i].values;
+    At = PointBackup::columns(V);
     std::vector<AlphaVector> Vn;
     std::vector<int> addedOld(V.size(), -1);
     std::fill(vnext.begin(), vnext.end(), -HUGE_VAL);

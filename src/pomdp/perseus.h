@@ -70,7 +70,10 @@ class Perseus {
  public:
   explicit Perseus(const PerseusOptions& opts) : opts_(opts) {}
   PerseusResult operator()(const Model& m) const;
-  PerseusResult operator()(const Model& m, const std::vector<SparseBelief>& beliefs) const;
+  // init: start from these vectors instead of V_0 (they must be lower bounds, e.g. an earlier
+  // Perseus or HSVI result; used when the belief set grows between collection rounds).
+  PerseusResult operator()(const Model& m, const std::vector<SparseBelief>& beliefs,
+                           const ValueFunction* init = nullptr) const;
 
  private:
   PerseusOptions opts_;

@@ -16,14 +16,17 @@ EvaluationResult evaluatePolicy(const Model& m, const ValueFunction& policy, int
                                 std::to_string(m.num_states));
   std::mt19937_64 rng(seed);
   double sum = 0, sum2 = 0;
+  int positive = 0;
   Eigen::VectorXd b, next;
   for (int r = 0; r < runs; ++r) {
     b = m.b0;
     int s = m.sampleState(b, rng);
     double ret = 0, disc = 1;
+    bool rewarded = false;
     for (int t = 0; t < horizon; ++t) {
       int a = policy.action(b);
       ret += disc * m.R(s, a);
+      rewarded |= m.R(s, a) > 0;
       disc *= m.discount;
       int sn = m.sampleNext(s, a, rng);
       int z = m.sampleObservation(a, sn, rng);
@@ -33,9 +36,11 @@ EvaluationResult evaluatePolicy(const Model& m, const ValueFunction& policy, int
     }
     sum += ret;
     sum2 += ret * ret;
+    positive += rewarded;
   }
   EvaluationResult res;
   res.runs = runs;
+  res.positive_reward_runs = positive;
   res.mean_discounted_reward = sum / runs;
   double var = runs > 1 ? (sum2 - sum * sum / runs) / (runs - 1) : 0.0;
   res.stderr_ = std::sqrt(std::max(0.0, var) / runs);

@@ -1,16 +1,22 @@
 // pomdp: command-line POMDP/MDP toolkit.
-//   pomdp solve MODEL [--algorithm perseus|qmdp] [--selection su|sm|hm] [--beliefs N]
-//         [--time-limit S] [--iterations N] [--epsilon E] [--target V] [--seed N]
-//         [--trajectory-length L] [--explore EPS] [--improvement strict|perseus]
+//   pomdp solve MODEL [--algorithm perseus|hsvi|qmdp] [--time-limit S] [--target-gap G]
 //         [--out POLICY.alpha] [--history]
-//     prints {"value_b0","backups","iterations","alpha_vectors","seconds","beliefs"}
-//     (--history: one extra JSON line per Perseus stage first).
+//       perseus: [--collection expand|random|qmdp] [--selection su|sm|hm] [--beliefs N]
+//         [--max-beliefs N] [--round-iterations K] [--iterations N] [--epsilon E] [--target V]
+//         [--seed N] [--trajectory-length L] [--explore EPS] [--improvement strict|perseus]
+//       hsvi: [--trials N]
+//     prints {"algorithm","value_b0","upper_b0","gap","backups",...,"stalled"}; a warning
+//     line on stderr for every stage in which V(b0) stayed flat while the gap was large
+//     (--history: one extra JSON line per Perseus stage / HSVI report first).
 //   pomdp evaluate MODEL POLICY.alpha [--runs N] [--horizon H] [--seed N]
-//     prints {"mean_discounted_reward","stderr","runs","horizon","value_b0"}
+//     prints {"mean_discounted_reward","stderr","ci95","runs","horizon","value_b0",
+//             "positive_reward_share"}
 //   pomdp mdp MODEL [--algorithm vi|pi] [--epsilon E]   flat-MDP solve, prints U(b0), iterations
 //   pomdp info MODEL                                     prints sizes and reward range
-// Defaults: perseus, su, 1000 beliefs, 60 s, 1000 iterations, seed 1, trajectory length 100,
-// explore 1 (random actions; < 1 = epsilon-greedy on QMDP), runs 1000, horizon 100.
+//   pomdp generate corridor|maze --out FILE.pomdp [--cells N] [--seed N] [--width W]
+//         [--height H] [--openings K]      sparse-reward test models (pomdp/sparse_models.h)
+// Defaults: perseus, expand, su, 1000 beliefs (max 8x), 10 stages per round, 60 s, 1000
+// iterations, seed 1, trajectory length 100, explore 0.3 (random: 1), runs 1000, horizon 100.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -18,10 +24,12 @@
 #include <map>
 #include <string>
 
+#include "pomdp/hsvi.h"
 #include "pomdp/mdp_solvers.h"
-#include "pomdp/perseus.h"
+#include "pomdp/perseus_rounds.h"
 #include "pomdp/pomdp_reader.h"
 #include "pomdp/simulator.h"
+#include "pomdp/sparse_models.h"
 
 using namespace sigma::pomdp;
 
@@ -62,14 +70,54 @@ Args parseArgs(int argc, char** argv, int first) {
 }
 
 int usage() {
-  std::cerr << "usage: pomdp solve MODEL [--algorithm perseus|qmdp] [--selection su|sm|hm]\n"
-               "         [--beliefs N] [--time-limit S] [--iterations N] [--epsilon E]\n"
-               "         [--target V] [--seed N] [--trajectory-length L] [--explore EPS]\n"
-               "         [--improvement strict|perseus] [--out POLICY.alpha] [--history]\n"
+  std::cerr << "usage: pomdp solve MODEL [--algorithm perseus|hsvi|qmdp] [--time-limit S]\n"
+               "         [--target-gap G] [--out POLICY.alpha] [--history]\n"
+               "         perseus: [--collection expand|random|qmdp] [--selection su|sm|hm]\n"
+               "         [--beliefs N] [--max-beliefs N] [--round-iterations K]\n"
+               "         [--iterations N] [--epsilon E] [--target V] [--seed N]\n"
+               "         [--trajectory-length L] [--explore EPS] [--improvement strict|perseus]\n"
+               "         hsvi: [--trials N]\n"
                "       pomdp evaluate MODEL POLICY.alpha [--runs N] [--horizon H] [--seed N]\n"
                "       pomdp mdp MODEL [--algorithm vi|pi] [--epsilon E]\n"
-               "       pomdp info MODEL\n";
+               "       pomdp info MODEL\n"
+               "       pomdp generate corridor|maze --out FILE.pomdp [--cells N] [--seed N]\n"
+               "             [--width W] [--height H] [--openings K]\n";
   return 2;
+}
+
+void printStall(double from_it, double to_it, double v, double u) {
+  std::fprintf(stderr,
+               "pomdp solve: warning: V(b0) = %.6g has not improved for a stage (iterations "
+               "%.0f-%.0f) while the upper bound is %.6g (gap %.6g): the belief set may miss the "
+               "reward; try --collection expand, --algorithm hsvi or more --beliefs\n",
+               v, from_it, to_it, u, u - v);
+}
+
+int solveHsvi(const Args& args, const Model& m, const std::string& out) {
+  HsviOptions o;
+  o.time_limit = args.num("time-limit", 60);
+  o.target_gap = args.num("target-gap", 0.0);
+  o.max_trials = static_cast<long long>(args.num("trials", 1e9));
+  HsviResult r = Hsvi(o)(m);
+  if (!out.empty()) r.value_function.write(out);
+  char buf[512];
+  if (args.flags.count("history"))
+    for (const auto& h : r.history) {
+      std::snprintf(buf, sizeof buf,
+                    "{\"trials\": %lld, \"backups\": %lld, \"seconds\": %.3f, \"value_b0\": %.6f, "
+                    "\"upper_b0\": %.6f, \"alpha_vectors\": %d, \"upper_points\": %d}",
+                    h.trials, h.backups, h.seconds, h.value_b0, h.upper_b0, h.alpha_vectors,
+                    h.upper_points);
+      std::cout << buf << "\n";
+    }
+  std::snprintf(buf, sizeof buf,
+                "{\"algorithm\": \"hsvi\", \"value_b0\": %.6f, \"upper_b0\": %.6f, \"gap\": %.6f, "
+                "\"backups\": %lld, \"trials\": %lld, \"alpha_vectors\": %zu, \"upper_points\": "
+                "%d, \"seconds\": %.3f, \"stalled\": false}",
+                r.value_b0, r.upper_b0, r.upper_b0 - r.value_b0, r.backups, r.trials,
+                r.value_function.size(), r.upper_points, r.seconds);
+  std::cout << buf << std::endl;
+  return 0;
 }
 
 int solve(const Args& args) {
@@ -77,7 +125,7 @@ int solve(const Args& args) {
   Model m = readPomdpFile(args.positional[0]);
   const std::string alg = args.get("algorithm", "perseus");
   const std::string out = args.get("out", "");
-  char buf[512];
+  char buf[768];
   if (alg == "qmdp") {
     auto t0 = std::chrono::steady_clock::now();
     MdpSolution sol = valueIteration(m, args.num("epsilon", 1e-6));
@@ -91,12 +139,14 @@ int solve(const Args& args) {
     std::cout << buf << std::endl;
     return 0;
   }
-  if (alg != "perseus") throw std::invalid_argument("--algorithm: perseus or qmdp, not " + alg);
-  PerseusOptions o;
+  if (alg == "hsvi") return solveHsvi(args, m, out);
+  if (alg != "perseus")
+    throw std::invalid_argument("--algorithm: perseus, hsvi or qmdp, not " + alg);
+  RoundsOptions ro;
+  PerseusOptions& o = ro.perseus;
   o.selection = parseSelection(args.get("selection", "su"));
   o.beliefs.num_beliefs = static_cast<int>(args.num("beliefs", 1000));
   o.beliefs.trajectory_length = static_cast<int>(args.num("trajectory-length", 100));
-  o.beliefs.epsilon = args.num("explore", 1.0);
   o.seed = static_cast<uint64_t>(args.num("seed", 1));
   o.beliefs.seed = o.seed;
   o.time_limit = args.num("time-limit", 60);
@@ -107,27 +157,40 @@ int solve(const Args& args) {
     throw std::invalid_argument("--improvement: strict or perseus, not " + rule);
   o.strict_improvement = rule == "strict";
   o.target_value = args.num("target", std::numeric_limits<double>::quiet_NaN());
-  auto t0 = std::chrono::steady_clock::now();
-  ValueFunction guide;
-  if (o.beliefs.epsilon < 1.0) guide = qmdp(m);
-  auto beliefs = sampleBeliefs(m, o.beliefs, o.beliefs.epsilon < 1.0 ? &guide : nullptr);
-  double sampleSecs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  o.time_limit -= sampleSecs;  // the time limit covers belief sampling too
-  PerseusResult r = Perseus(o)(m, beliefs);
+  ro.collection = parseCollection(args.get("collection", "expand"));
+  // --explore: random-action probability of guided trajectories; with --collection random a
+  // value < 1 keeps its old meaning (epsilon-greedy on the bound's policy: the qmdp set).
+  ro.explore = args.num("explore", ro.collection == Collection::Random ? 1.0 : 0.3);
+  if (ro.collection == Collection::Random && ro.explore < 1.0) ro.collection = Collection::Qmdp;
+  ro.max_beliefs = static_cast<int>(args.num("max-beliefs", 0));
+  ro.round_iterations = static_cast<int>(args.num("round-iterations", 10));
+  ro.target_gap = args.num("target-gap", 0.0);
+  RoundsResult rr = solvePerseusRounds(m, ro);
+  const PerseusResult& r = rr.perseus;
   if (!out.empty()) r.value_function.write(out);
   if (args.flags.count("history"))
     for (const auto& h : r.history) {
       std::snprintf(buf, sizeof buf,
                     "{\"iteration\": %d, \"backups\": %lld, \"seconds\": %.3f, \"value_b0\": "
                     "%.6f, \"alpha_vectors\": %d}",
-                    h.iteration, h.backups, h.seconds + sampleSecs, h.value_b0, h.alpha_vectors);
+                    h.iteration, h.backups, h.seconds, h.value_b0, h.alpha_vectors);
       std::cout << buf << "\n";
     }
+  int lastIt = 0, shown = 0;
+  for (const auto& st : rr.rounds) {
+    if (st.stalled && shown++ < 3) printStall(lastIt + 1, st.iterations, st.value_b0, st.upper_b0);
+    lastIt = st.iterations;
+  }
+  if (shown > 3)
+    std::fprintf(stderr, "pomdp solve: warning: %d stages without improvement in all\n", shown);
   std::snprintf(buf, sizeof buf,
-                "{\"value_b0\": %.6f, \"backups\": %lld, \"iterations\": %d, \"alpha_vectors\": "
-                "%zu, \"seconds\": %.3f, \"beliefs\": %zu, \"selection\": \"%s\"}",
-                r.value_b0, r.backups, r.iterations, r.value_function.size(),
-                r.seconds + sampleSecs, beliefs.size(), selectionName(o.selection));
+                "{\"algorithm\": \"perseus\", \"value_b0\": %.6f, \"upper_b0\": %.6f, \"gap\": "
+                "%.6f, \"backups\": %lld, \"iterations\": %d, \"alpha_vectors\": %zu, "
+                "\"seconds\": %.3f, \"beliefs\": %d, \"selection\": \"%s\", \"collection\": "
+                "\"%s\", \"stalled\": %s, \"stalled_stages\": %d}",
+                r.value_b0, rr.upper_b0, rr.gap, r.backups, r.iterations,
+                r.value_function.size(), rr.seconds, rr.beliefs, selectionName(o.selection),
+                collectionName(ro.collection), rr.stalled ? "true" : "false", rr.stalled_stages);
   std::cout << buf << std::endl;
   return 0;
 }
@@ -140,11 +203,13 @@ int evaluate(const Args& args) {
   int horizon = static_cast<int>(args.num("horizon", 100));
   EvaluationResult r =
       evaluatePolicy(m, vf, runs, horizon, static_cast<uint64_t>(args.num("seed", 1)));
-  char buf[256];
+  char buf[384];
   std::snprintf(buf, sizeof buf,
-                "{\"mean_discounted_reward\": %.6f, \"stderr\": %.6f, \"runs\": %d, \"horizon\": "
-                "%d, \"value_b0\": %.6f}",
-                r.mean_discounted_reward, r.stderr_, runs, horizon, vf.value(m.b0));
+                "{\"mean_discounted_reward\": %.6f, \"stderr\": %.6f, \"ci95\": %.6f, "
+                "\"runs\": %d, \"horizon\": %d, \"value_b0\": %.6f, "
+                "\"positive_reward_share\": %.4f}",
+                r.mean_discounted_reward, r.stderr_, 1.96 * r.stderr_, runs, horizon,
+                vf.value(m.b0), r.positiveRewardShare());
   std::cout << buf << std::endl;
   return 0;
 }
@@ -156,6 +221,29 @@ int mdp(const Args& args) {
   MdpSolution s = alg == "pi" ? policyIteration(m) : valueIteration(m, args.num("epsilon", 1e-6));
   std::printf("{\"value_b0\": %.6f, \"iterations\": %d, \"converged\": %s}\n", m.b0.dot(s.U),
               s.iterations, s.converged ? "true" : "false");
+  return 0;
+}
+
+int generate(const Args& args) {
+  if (args.positional.size() != 1) return usage();
+  const std::string kind = args.positional[0], out = args.get("out", "");
+  if (out.empty()) throw std::invalid_argument("generate: --out FILE.pomdp is required");
+  Model m;
+  if (kind == "corridor") {
+    m = corridorPomdp(static_cast<int>(args.num("cells", 40)), args.num("success", 0.9));
+  } else if (kind == "maze") {
+    MazeOptions o;
+    o.width = static_cast<int>(args.num("width", 14));
+    o.height = static_cast<int>(args.num("height", 14));
+    o.extra_openings = static_cast<int>(args.num("openings", 20));
+    o.seed = static_cast<uint64_t>(args.num("seed", 1));
+    m = mazePomdp(o);
+  } else {
+    throw std::invalid_argument("generate: corridor or maze, not '" + kind + "'");
+  }
+  writePomdpFile(m, out);
+  std::printf("{\"states\": %d, \"actions\": %d, \"observations\": %d, \"out\": \"%s\"}\n",
+              m.num_states, m.num_actions, m.num_observations, out.c_str());
   return 0;
 }
 
@@ -180,6 +268,7 @@ int main(int argc, char** argv) {
     if (cmd == "evaluate") return evaluate(args);
     if (cmd == "mdp") return mdp(args);
     if (cmd == "info") return info(args);
+    if (cmd == "generate") return generate(args);
     return usage();
   } catch (const std::exception& e) {
     std::cerr << "pomdp " << cmd << ": " << e.what() << std::endl;
