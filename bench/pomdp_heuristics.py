@@ -57,7 +57,8 @@ def main():
                 continue
             for seed in ([] if args.from_jsonl else range(1, args.seeds + 1)):
                 pol = os.path.join(tmp, '%s_%s_%d.alpha' % (name, sel, seed))
-                r = run_json(['solve', model, '--selection', sel, '--beliefs', beliefs,
+                r = run_json(['solve', model, '--collection', 'random', '--selection', sel,
+                              '--beliefs', beliefs,
                               '--target', target, '--time-limit', cap, '--seed', seed,
                               '--improvement', args.improvement, '--out', pol],
                              timeout=cap + 600)

@@ -26,7 +26,8 @@ def main():
     ap.add_argument('--time-limit', type=float, default=60)
     args = ap.parse_args()
     for name, model, beliefs, targets in PROBLEMS:
-        out = subprocess.run([find_executable('pomdp'), 'solve', model, '--selection',
+        out = subprocess.run([find_executable('pomdp'), 'solve', model, '--collection', 'random',
+                              '--selection',
                               args.selection, '--beliefs', str(beliefs), '--seed',
                               str(args.seed), '--time-limit', str(args.time_limit),
                               '--history'], stdout=subprocess.PIPE, universal_newlines=True,

@@ -55,6 +55,19 @@ class TestPomdpBinding(unittest.TestCase):
         mean, err = pomdp.evaluate(m, loaded, runs=5000, horizon=150, seed=2)
         self.assertAlmostEqual(mean, stats['value_b0'], delta=4 * err + 0.05)
 
+    def test_bounds_hsvi_and_reward_share(self):
+        m = self.model
+        policy, stats = pomdp.solve_hsvi(m, time_limit=1e9, target_gap=1e-3, max_trials=400)
+        self.assertAlmostEqual(stats['value_b0'], 19.371, delta=0.01)
+        self.assertGreaterEqual(stats['upper_b0'], stats['value_b0'] - 1e-9)
+        self.assertLessEqual(stats['gap'], 1e-3 + 1e-9)
+        # Tiger's policy opens the safe door (+10) in most runs within 100 steps.
+        self.assertGreater(pomdp.positive_reward_share(m, policy, runs=500, seed=1), 0.95)
+        _, ps = pomdp.solve_perseus(m, beliefs=100, time_limit=1e9, max_iterations=300,
+                                    collection='random', seed=2)
+        self.assertGreaterEqual(ps['upper_b0'], ps['value_b0'] - 1e-9)
+        self.assertIn('stalled', ps)
+
     def test_parse_error_names_line_and_token(self):
         with self.assertRaises(pomdp.ParseError) as ctx:
             pomdp.Model.parse('discount: 0.9\nstates: 2\nactions: 1\nobservations: 1\n'

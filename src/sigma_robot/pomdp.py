@@ -14,10 +14,11 @@ Re-exports the compiled module ``sigma_robot._pomdp`` (built by catkin from
 See docs/pomdp.md.
 """
 try:
-    from sigma_robot._pomdp import (Model, Policy, ParseError, solve_perseus, solve_qmdp,
-                                    evaluate)
+    from sigma_robot._pomdp import (Model, Policy, ParseError, solve_perseus, solve_hsvi,
+                                    solve_qmdp, evaluate, positive_reward_share)
 except ImportError as e:  # pragma: no cover - explains the usual cause
     raise ImportError('sigma_robot._pomdp is not built or not on PYTHONPATH (build the '
                       'sigma_pomdp_py target and source devel/setup.bash): %s' % e)
 
-__all__ = ['Model', 'Policy', 'ParseError', 'solve_perseus', 'solve_qmdp', 'evaluate']
+__all__ = ['Model', 'Policy', 'ParseError', 'solve_perseus', 'solve_hsvi', 'solve_qmdp',
+           'evaluate', 'positive_reward_share']

@@ -5,7 +5,8 @@
 #include <pybind11/stl.h>
 
 #include "pomdp/mdp_solvers.h"
-#include "pomdp/perseus.h"
+#include "pomdp/hsvi.h"
+#include "pomdp/perseus_rounds.h"
 #include "pomdp/pomdp_reader.h"
 #include "pomdp/simulator.h"
 
@@ -100,8 +101,10 @@ PYBIND11_MODULE(_pomdp, mod) {
 
   mod.def("solve_perseus",
           [](const Model& m, int beliefs, double time_limit, const std::string& selection,
-             uint64_t seed, int max_iterations, bool strict) {
-            PerseusOptions o;
+             uint64_t seed, int max_iterations, bool strict, const std::string& collection,
+             double target_gap) {
+            RoundsOptions ro;
+            PerseusOptions& o = ro.perseus;
             o.selection = parseSelection(selection);
             o.beliefs.num_beliefs = beliefs;
             o.beliefs.seed = seed;
@@ -109,22 +112,53 @@ PYBIND11_MODULE(_pomdp, mod) {
             o.time_limit = time_limit;
             o.max_iterations = max_iterations;
             o.strict_improvement = strict;
-            PerseusResult r;
+            ro.collection = parseCollection(collection);
+            ro.target_gap = target_gap;
+            RoundsResult r;
             {
               py::gil_scoped_release release;
-              r = Perseus(o)(m);
+              r = solvePerseusRounds(m, ro);
             }
             py::dict stats;
-            stats["value_b0"] = r.value_b0;
-            stats["backups"] = r.backups;
-            stats["iterations"] = r.iterations;
+            stats["value_b0"] = r.perseus.value_b0;
+            stats["upper_b0"] = r.upper_b0;
+            stats["gap"] = r.gap;
+            stats["stalled"] = r.stalled;
+            stats["stalled_stages"] = r.stalled_stages;
+            stats["beliefs"] = r.beliefs;
+            stats["backups"] = r.perseus.backups;
+            stats["iterations"] = r.perseus.iterations;
             stats["seconds"] = r.seconds;
-            return py::make_tuple(r.value_function, stats);
+            return py::make_tuple(r.perseus.value_function, stats);
           },
           py::arg("model"), py::arg("beliefs") = 1000, py::arg("time_limit") = 60.0,
           py::arg("selection") = "su", py::arg("seed") = 1, py::arg("max_iterations") = 1000,
-          py::arg("strict") = true,
-          "Perseus (strict=False: the original B~ rule); returns (Policy, stats dict)");
+          py::arg("strict") = true, py::arg("collection") = "expand", py::arg("target_gap") = 0.0,
+          "Perseus (strict=False: the original B~ rule; collection: expand | random | qmdp); "
+          "returns (Policy, stats dict with value_b0, upper_b0, gap, stalled, ...)");
+  mod.def("solve_hsvi",
+          [](const Model& m, double time_limit, double target_gap, long long max_trials) {
+            HsviOptions o;
+            o.time_limit = time_limit;
+            o.target_gap = target_gap;
+            o.max_trials = max_trials;
+            HsviResult r;
+            {
+              py::gil_scoped_release release;
+              r = Hsvi(o)(m);
+            }
+            py::dict stats;
+            stats["value_b0"] = r.value_b0;
+            stats["upper_b0"] = r.upper_b0;
+            stats["gap"] = r.upper_b0 - r.value_b0;
+            stats["trials"] = r.trials;
+            stats["backups"] = r.backups;
+            stats["seconds"] = r.seconds;
+            return py::make_tuple(r.value_function, stats);
+          },
+          py::arg("model"), py::arg("time_limit") = 60.0, py::arg("target_gap") = 0.0,
+          py::arg("max_trials") = 1000000000LL,
+          "HSVI (heuristic search value iteration); returns (Policy, stats dict)");
   mod.def("solve_qmdp", [](const Model& m) { return qmdp(m); }, py::arg("model"));
   mod.def("evaluate",
           [](const Model& m, const ValueFunction& v, int runs, int horizon, uint64_t seed) {
@@ -133,4 +167,10 @@ PYBIND11_MODULE(_pomdp, mod) {
           },
           py::arg("model"), py::arg("policy"), py::arg("runs") = 1000, py::arg("horizon") = 100,
           py::arg("seed") = 1, "simulated (mean discounted reward, standard error)");
+  mod.def("positive_reward_share",
+          [](const Model& m, const ValueFunction& v, int runs, int horizon, uint64_t seed) {
+            return evaluatePolicy(m, v, runs, horizon, seed).positiveRewardShare();
+          },
+          py::arg("model"), py::arg("policy"), py::arg("runs") = 1000, py::arg("horizon") = 100,
+          py::arg("seed") = 1, "share of simulated runs that ever obtained a positive reward");
 }

@@ -59,7 +59,7 @@ Args parseArgs(int argc, char** argv, int first) {
     std::string s = argv[i];
     if (s.rfind("--", 0) == 0) {
       std::string key = s.substr(2);
-      if (key == "history") { a.flags[key] = "1"; continue; }
+      if (key == "history" || key == "absorb-unspecified") { a.flags[key] = "1"; continue; }
       if (i + 1 >= argc) throw std::invalid_argument(s + ": missing value");
       a.flags[key] = argv[++i];
     } else {
@@ -67,6 +67,13 @@ Args parseArgs(int argc, char** argv, int first) {
     }
   }
   return a;
+}
+
+// --absorb-unspecified: rows no statement mentions become self-loops (mini-hall2.pomdp).
+Model readModel(const Args& args) {
+  ReaderOptions ro;
+  ro.absorb_unspecified_rows = args.flags.count("absorb-unspecified") > 0;
+  return readPomdpFile(args.positional[0], ro);
 }
 
 int usage() {
@@ -80,6 +87,7 @@ int usage() {
                "       pomdp evaluate MODEL POLICY.alpha [--runs N] [--horizon H] [--seed N]\n"
                "       pomdp mdp MODEL [--algorithm vi|pi] [--epsilon E]\n"
                "       pomdp info MODEL\n"
+               "       (any MODEL: --absorb-unspecified for files with unspecified T rows)\n"
                "       pomdp generate corridor|maze --out FILE.pomdp [--cells N] [--seed N]\n"
                "             [--width W] [--height H] [--openings K]\n";
   return 2;
@@ -122,7 +130,7 @@ int solveHsvi(const Args& args, const Model& m, const std::string& out) {
 
 int solve(const Args& args) {
   if (args.positional.size() != 1) return usage();
-  Model m = readPomdpFile(args.positional[0]);
+  Model m = readModel(args);
   const std::string alg = args.get("algorithm", "perseus");
   const std::string out = args.get("out", "");
   char buf[768];
@@ -197,7 +205,7 @@ int solve(const Args& args) {
 
 int evaluate(const Args& args) {
   if (args.positional.size() != 2) return usage();
-  Model m = readPomdpFile(args.positional[0]);
+  Model m = readModel(args);
   ValueFunction vf = ValueFunction::read(args.positional[1], m.num_states, m.num_actions);
   int runs = static_cast<int>(args.num("runs", 1000));
   int horizon = static_cast<int>(args.num("horizon", 100));
@@ -216,7 +224,7 @@ int evaluate(const Args& args) {
 
 int mdp(const Args& args) {
   if (args.positional.size() != 1) return usage();
-  Model m = readPomdpFile(args.positional[0]);
+  Model m = readModel(args);
   std::string alg = args.get("algorithm", "vi");
   MdpSolution s = alg == "pi" ? policyIteration(m) : valueIteration(m, args.num("epsilon", 1e-6));
   std::printf("{\"value_b0\": %.6f, \"iterations\": %d, \"converged\": %s}\n", m.b0.dot(s.U),
@@ -249,7 +257,7 @@ int generate(const Args& args) {
 
 int info(const Args& args) {
   if (args.positional.size() != 1) return usage();
-  Model m = readPomdpFile(args.positional[0]);
+  Model m = readModel(args);
   std::printf("{\"states\": %d, \"actions\": %d, \"observations\": %d, \"discount\": %g, "
               "\"min_reward\": %g, \"max_reward\": %g}\n",
               m.num_states, m.num_actions, m.num_observations, m.discount, m.minReward(),
