@@ -37,7 +37,7 @@ double since(std::chrono::steady_clock::time_point t0) {
 // The lower bound: alpha-vectors plus their S x capacity row-major copy for fast dot products.
 class LowerBound {
  public:
-  LowerBound(const Model& m, std::vector<AlphaVector> init) : m_(m) {
+  LowerBound(const Model& m, std::vector<AlphaVector> init) : m_(m), At_(m.num_states, 0) {
     for (auto& a : init) add(std::move(a));
   }
   double value(const SparseBelief& b) const {

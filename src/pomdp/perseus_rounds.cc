@@ -6,6 +6,7 @@
 
 #include "pomdp/belief_collection.h"
 #include "pomdp/hsvi.h"
+#include "pomdp/point_backup.h"
 #include "pomdp/upper_bound.h"
 
 namespace sigma {
@@ -32,6 +33,39 @@ ValueFunction fibPolicy(const FibResult& fib) {
   std::vector<AlphaVector> v;
   for (int a = 0; a < fib.Q.cols(); ++a) v.push_back({a, fib.Q.col(a)});
   return ValueFunction(std::move(v));
+}
+
+// Backs up B[first..] last point first (trajectories are stored in visiting order, so a
+// reward found at a trajectory's end reaches its start in one sweep, as along an HSVI trial);
+// adds every vector that raises V at its point. Returns the number of backups.
+template <class Stop>
+long long reverseSweep(const Model& m, const std::vector<SparseBelief>& B, size_t first,
+                       ValueFunction* V, Stop stop) {
+  std::vector<AlphaVector> vs = V->alphas();
+  if (vs.empty() || first >= B.size()) return 0;
+  RowMat At(m.num_states, 2 * vs.size() + 16);
+  for (size_t i = 0; i < vs.size(); ++i) At.col(static_cast<int>(i)) = vs[i].values;
+  PointBackup backup(m);
+  long long n = 0;
+  for (size_t k = B.size(); k-- > first;) {
+    if (stop()) break;
+    const SparseBelief& b = B[k];
+    Eigen::RowVectorXd acc = Eigen::RowVectorXd::Zero(static_cast<int>(vs.size()));
+    for (size_t j = 0; j < b.idx.size(); ++j)
+      acc.noalias() += b.val[j] * At.row(b.idx[j]).head(static_cast<int>(vs.size()));
+    AlphaVector alpha = backup(b, At, vs);
+    ++n;
+    if (b.dot(alpha.values) <= acc.maxCoeff() + 1e-12 * (1 + std::abs(acc.maxCoeff()))) continue;
+    if (static_cast<int>(vs.size()) == At.cols()) {
+      RowMat grown(m.num_states, 2 * At.cols());
+      grown.leftCols(At.cols()) = At;
+      At.swap(grown);
+    }
+    At.col(static_cast<int>(vs.size())) = alpha.values;
+    vs.push_back(std::move(alpha));
+  }
+  *V = ValueFunction(std::move(vs));
+  return n;
 }
 
 bool flat(double before, double after) { return after - before <= 1e-9 * (1 + std::abs(after)); }
@@ -92,7 +126,11 @@ RoundsResult solvePerseusRounds(const Model& m, const RoundsOptions& opts) {
   } else {
     const int maxBeliefs =
         opts.max_beliefs > 0 ? opts.max_beliefs : 4 * std::max(1, po.beliefs.num_beliefs);
-    ValueFunction V;
+    // Start from the blind-policy vectors (lower bounds above min R / (1 - g)) and sweep the
+    // initial set backwards once, so bound-guided trajectories that met the reward carry it.
+    ValueFunction V(blindPolicyVectors(m));
+    if (opts.reverse_sweep)
+      res.perseus.backups += reverseSweep(m, B, 0, &V, [&] { return since(t0) >= solveTime; });
     double before = -HUGE_VAL;
     int round = 0;
     while (res.perseus.iterations < opts.perseus.max_iterations) {
@@ -133,11 +171,17 @@ RoundsResult solvePerseusRounds(const Model& m, const RoundsOptions& opts) {
         g.num_beliefs = want / 2 + 1;
         g.epsilon = stalled ? std::min(1.0, 2 * opts.explore) : opts.explore;
         g.seed = po.beliefs.seed + 104729ULL * round;
+        const size_t firstNew = B.size();
         added += appendNew(&B, sampleBeliefs(m, g, &V), maxBeliefs);
         if (since(t0) < solveTime)
           added += appendNew(&B, expandFarthest(m, B, want - want / 2, g.seed + 1,
                                                 1e-6, solveTime - since(t0)),
                              maxBeliefs);
+        if (opts.reverse_sweep) {
+          res.perseus.backups += reverseSweep(m, B, firstNew, &V, [&] {
+            return since(t0) >= solveTime;
+          });
+        }
       }
       if (converged && added == 0) break;  // Perseus converged on a set that cannot grow
     }
@@ -151,6 +195,7 @@ RoundsResult solvePerseusRounds(const Model& m, const RoundsOptions& opts) {
   if (left > 0 && !res.perseus.value_function.empty()) {
     HsviOptions ho;
     ho.time_limit = left;
+    ho.max_trials = opts.upper_trials;
     ho.initial_lower = res.perseus.value_function.alphas();
     ho.lower_backups = false;
     HsviResult hr = Hsvi(ho)(m);

@@ -5,7 +5,8 @@
 //   expand  (default) rounds: start from half random, half bound-guided trajectories; run
 //           Perseus for round_iterations stages (warm-started from the last round's vectors);
 //           then grow the set with trajectories epsilon-greedy on the *current* policy and
-//           PBVI-style farthest successors, until max_beliefs.
+//           PBVI-style farthest successors, until max_beliefs; the new points are backed up
+//           once, last collected first (reverse_sweep), before the next round.
 // upper_b0: the fast informed bound at b0, tightened at the end by upper-bound-only HSVI trials
 // (sawtooth) in upper_share of the time; gap = upper_b0 - value_b0 >= 0.
 // Stall check: a "stage" here is a round (random/qmdp: a block of round_iterations Perseus
@@ -34,6 +35,8 @@ struct RoundsOptions {
   double target_gap = 0;      // stop once upper_b0 - value_b0 <= target_gap (if > 0)
   double stall_gap = 0.05;    // relative gap above which a flat stage counts as a stall
   double upper_share = 0.1;   // share of the time limit for tightening the upper bound
+  int upper_trials = 50;      // and at most this many upper-bound trials
+  bool reverse_sweep = true;  // expand: back up the new points last-collected first
 };
 
 struct Round {

@@ -64,18 +64,23 @@ FibResult fastInformedBound(const Model& m, double epsilon, int max_iterations,
 }
 
 SawtoothBound::SawtoothBound(const Model& m, const FibResult& fib)
-    : m_(m), fibQ_(fib.Q), corner_(fib.Q.rowwise().maxCoeff()) {}
+    : m_(m), fibQ_(fib.Q), corner_(fib.Q.rowwise().maxCoeff()), bucket_(m.num_states) {}
 
 double SawtoothBound::sawtooth(const Eigen::VectorXd& b, int skip) const {
+  // phi_i(b) > 0 needs supp(b_i) within supp(b); points are bucketed by the first state of
+  // their support, so only the buckets of b's support are visited.
   const double base = b.dot(corner_);
   double best = 0;
-  for (int i = 0; i < static_cast<int>(points_.size()); ++i) {
-    if (i == skip) continue;
-    const Point& p = points_[i];
-    double phi = HUGE_VAL;
-    for (size_t k = 0; k < p.b.idx.size() && phi > 0; ++k)
-      phi = std::min(phi, b[p.b.idx[k]] / p.b.val[k]);
-    if (phi > 0 && phi * p.gain < best) best = phi * p.gain;
+  for (int s = 0; s < b.size(); ++s) {
+    if (b[s] <= 0) continue;
+    for (int i : bucket_[s]) {
+      if (i == skip) continue;
+      const Point& p = points_[i];
+      double phi = HUGE_VAL;
+      for (size_t k = 0; k < p.b.idx.size() && phi > 0; ++k)
+        phi = std::min(phi, b[p.b.idx[k]] / p.b.val[k]);
+      if (phi > 0 && phi * p.gain < best) best = phi * p.gain;
+    }
   }
   return base + best;
 }
@@ -111,6 +116,7 @@ void SawtoothBound::add(const SparseBelief& b, double v) {
   }
   const Eigen::VectorXd d = b.toDense(m_.num_states);
   if (v >= value(d) - 1e-12) return;
+  bucket_[b.idx[0]].push_back(static_cast<int>(points_.size()));
   points_.push_back({b, v, v - b.dot(corner_)});
 }
 
@@ -131,6 +137,9 @@ void SawtoothBound::prune() {
     else points_[i].gain = 0;  // no longer used by later sawtooth() calls in this loop
   }
   points_.swap(kept);
+  for (auto& bk : bucket_) bk.clear();
+  for (size_t i = 0; i < points_.size(); ++i)
+    bucket_[points_[i].b.idx[0]].push_back(static_cast<int>(i));
 }
 
 }  // namespace pomdp

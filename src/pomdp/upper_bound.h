@@ -57,6 +57,7 @@ class SawtoothBound {
   Eigen::MatrixXd fibQ_;
   Eigen::VectorXd corner_;
   std::vector<Point> points_;
+  std::vector<std::vector<int>> bucket_;  // per state: points whose support starts there
 };
 
 }  // namespace pomdp

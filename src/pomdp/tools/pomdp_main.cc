@@ -93,12 +93,14 @@ int usage() {
   return 2;
 }
 
-void printStall(double from_it, double to_it, double v, double u) {
+void printStall(double from_it, double to_it, double v, double u, Collection c) {
   std::fprintf(stderr,
                "pomdp solve: warning: V(b0) = %.6g has not improved for a stage (iterations "
                "%.0f-%.0f) while the upper bound is %.6g (gap %.6g): the belief set may miss the "
-               "reward; try --collection expand, --algorithm hsvi or more --beliefs\n",
-               v, from_it, to_it, u, u - v);
+               "reward; try %s\n",
+               v, from_it, to_it, u, u - v,
+               c == Collection::Expand ? "more --time-limit/--iterations or --algorithm hsvi"
+                                       : "--collection expand or --algorithm hsvi");
 }
 
 int solveHsvi(const Args& args, const Model& m, const std::string& out) {
@@ -186,7 +188,8 @@ int solve(const Args& args) {
     }
   int lastIt = 0, shown = 0;
   for (const auto& st : rr.rounds) {
-    if (st.stalled && shown++ < 3) printStall(lastIt + 1, st.iterations, st.value_b0, st.upper_b0);
+    if (st.stalled && shown++ < 3)
+      printStall(lastIt + 1, st.iterations, st.value_b0, st.upper_b0, ro.collection);
     lastIt = st.iterations;
   }
   if (shown > 3)
