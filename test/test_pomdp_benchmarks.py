@@ -19,7 +19,7 @@ CASES = [  # file, threshold (0.95 x SARSOP 60 s), beliefs, stage budget (seed 1
     (os.path.join(BENCH, 'hallway.POMDP'), 0.944, 1000, 180),  # 89
     (os.path.join(BENCH, 'hallway2.POMDP'), 0.338, 1000, 100),  # 48
     (os.path.join(BENCH, 'tiger-grid.POMDP'), 2.142, 1000, 270),  # 135
-    (os.path.join(REPO, 'models', 'tag.pomdp'), -6.5, 5000, 400),  # cap
+    (os.path.join(REPO, 'models', 'tag.pomdp'), -6.5, 5000, 400),  # 184
 ]
 
 
