@@ -1,0 +1,405 @@
+#include "pomdp/add.h"
+
+#include <algorithm>
+#include <climits>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+#include <unordered_map>
+
+namespace sigma {
+namespace dd {
+
+namespace {
+constexpr NodeId kEmpty = 0xffffffffu;
+constexpr size_t kCacheBits = 20;
+enum Tag : uint32_t { kApply = 1, kRestrict = 16, kSum = 17, kMax = 18 };
+
+uint64_t mix(uint64_t h, uint64_t v) {
+  h ^= v + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+  return h;
+}
+uint64_t fmix(uint64_t k) {  // MurmurHash3's finaliser: spreads every input bit
+  k ^= k >> 33;
+  k *= 0xff51afd7ed558ccdull;
+  k ^= k >> 33;
+  k *= 0xc4ceb9fe1a85ec53ull;
+  k ^= k >> 33;
+  return k;
+}
+uint64_t bitsOf(double v) {
+  uint64_t b;
+  std::memcpy(&b, &v, sizeof b);
+  return b;
+}
+}  // namespace
+
+Manager::Manager() : table_(1 << 12, kEmpty), cache_(size_t(1) << kCacheBits) {}
+
+int Manager::addVar(const std::string& name, int arity) {
+  if (arity < 1) throw std::invalid_argument("dd::Manager::addVar: variable '" + name +
+                                             "' needs at least one value");
+  arity_.push_back(arity);
+  var_names_.push_back(name);
+  return numVars() - 1;
+}
+
+uint64_t Manager::hashNode(int var, const NodeId* kids, double v) const {
+  if (var < 0) return fmix(mix(0x51ed27ull, bitsOf(v)));
+  uint64_t h = mix(0x1234567ull, static_cast<uint64_t>(var));
+  for (int i = 0; i < arity_[var]; ++i) h = mix(h, kids[i]);
+  return fmix(h);
+}
+
+void Manager::growTable() {
+  std::vector<NodeId> t(table_.size() * 2, kEmpty);
+  const size_t mask = t.size() - 1;
+  for (NodeId id = 0; id < nodes_.size(); ++id) {
+    const Node& n = nodes_[id];
+    size_t h = hashNode(n.var, n.var < 0 ? nullptr : &children_[n.first], n.value) & mask;
+    while (t[h] != kEmpty) h = (h + 1) & mask;
+    t[h] = id;
+  }
+  table_.swap(t);
+}
+
+NodeId Manager::findOrAdd(int var, const NodeId* kids, double v) {
+  const size_t mask = table_.size() - 1;
+  size_t h = hashNode(var, kids, v) & mask;
+  const int ar = var < 0 ? 0 : arity_[var];
+  for (; table_[h] != kEmpty; h = (h + 1) & mask) {
+    const Node& n = nodes_[table_[h]];
+    if (n.var != var) continue;
+    if (var < 0) {
+      if (bitsOf(n.value) == bitsOf(v)) return table_[h];
+    } else if (std::equal(kids, kids + ar, &children_[n.first])) {
+      return table_[h];
+    }
+  }
+  if (nodes_.size() >= kEmpty - 1) throw std::length_error("dd::Manager: too many nodes");
+  NodeId id = static_cast<NodeId>(nodes_.size());
+  Node n{var, static_cast<uint32_t>(children_.size()), var < 0 ? v : 0.0};
+  children_.insert(children_.end(), kids, kids + ar);
+  nodes_.push_back(n);
+  table_[h] = id;
+  peak_nodes_ = std::max(peak_nodes_, nodes_.size());
+  if (++table_used_ * 2 > table_.size()) growTable();
+  return id;
+}
+
+NodeId Manager::constant(double v) {
+  if (v == 0.0) v = 0.0;  // one zero (no -0)
+  if (std::isnan(v)) throw std::domain_error("dd::Manager: NaN leaf");
+  return findOrAdd(-1, nullptr, v);
+}
+
+NodeId Manager::node(int var, const std::vector<NodeId>& kids) {
+  if (var < 0 || var >= numVars() || static_cast<int>(kids.size()) != arity_[var])
+    throw std::invalid_argument("dd::Manager::node: bad variable or child count");
+  bool same = true;
+  for (NodeId k : kids) {
+    if (k >= nodes_.size() || (!isLeaf(k) && nodes_[k].var <= var))
+      throw std::invalid_argument("dd::Manager::node: child not below variable " +
+                                  var_names_[var]);
+    same = same && k == kids[0];
+  }
+  if (same) return kids[0];
+  return findOrAdd(var, kids.data(), 0.0);
+}
+
+NodeId Manager::indicator(int var, int value) {
+  std::vector<NodeId> kids(arity_.at(var), constant(0.0));
+  kids.at(value) = constant(1.0);
+  return node(var, kids);
+}
+
+double Manager::applyLeaf(Op op, double a, double b) {
+  switch (op) {
+    case Op::Add: return a + b;
+    case Op::Sub: return a - b;
+    case Op::Mul: return a * b;
+    case Op::Div: return b == 0.0 ? (a == 0.0 ? 0.0 : throw std::domain_error(
+                                                          "dd: division by zero")) : a / b;
+    case Op::Max: return std::max(a, b);
+    case Op::Min: return std::min(a, b);
+    case Op::GreaterEq: return a >= b ? 1.0 : 0.0;
+  }
+  return 0.0;
+}
+
+bool Manager::cacheLookup(uint32_t tag, NodeId f, NodeId g, NodeId* out) const {
+  const CacheEntry& e = cache_[fmix(mix(mix(tag, f), g)) & (cache_.size() - 1)];
+  if (e.tag == tag && e.f == f && e.g == g) {
+    *out = e.result;
+    return true;
+  }
+  return false;
+}
+
+void Manager::cacheStore(uint32_t tag, NodeId f, NodeId g, NodeId r) {
+  CacheEntry& e = cache_[fmix(mix(mix(tag, f), g)) & (cache_.size() - 1)];
+  e.tag = tag;
+  e.f = f;
+  e.g = g;
+  e.result = r;
+}
+
+NodeId Manager::apply(Op op, NodeId f, NodeId g) {
+  bool lf = isLeaf(f), lg = isLeaf(g);
+  if (lf && lg) return constant(applyLeaf(op, value(f), value(g)));
+  switch (op) {
+    case Op::Add:
+      if (lf && value(f) == 0.0) return g;
+      if (lg && value(g) == 0.0) return f;
+      break;
+    case Op::Sub:
+      if (lg && value(g) == 0.0) return f;
+      break;
+    case Op::Mul:
+      if ((lf && value(f) == 0.0) || (lg && value(g) == 0.0)) return constant(0.0);
+      if (lf && value(f) == 1.0) return g;
+      if (lg && value(g) == 1.0) return f;
+      break;
+    case Op::Div:
+      if (lg && value(g) == 1.0) return f;
+      break;
+    case Op::Max:
+    case Op::Min:
+      if (f == g) return f;
+      break;
+    case Op::GreaterEq:
+      if (f == g) return constant(1.0);
+      break;
+  }
+  if ((op == Op::Add || op == Op::Mul || op == Op::Max || op == Op::Min) && f > g) {
+    std::swap(f, g);
+    std::swap(lf, lg);
+  }
+  const uint32_t tag = kApply + static_cast<uint32_t>(op);
+  NodeId r;
+  if (cacheLookup(tag, f, g, &r)) return r;
+  const int vf = lf ? INT_MAX : var(f), vg = lg ? INT_MAX : var(g);
+  const int top = std::min(vf, vg);
+  std::vector<NodeId> kids(arity_[top]);
+  for (int i = 0; i < arity_[top]; ++i)
+    kids[i] = apply(op, vf == top ? child(f, i) : f, vg == top ? child(g, i) : g);
+  r = node(top, kids);
+  cacheStore(tag, f, g, r);
+  return r;
+}
+
+NodeId Manager::restrict(NodeId f, int v, int val) {
+  if (isLeaf(f) || var(f) > v) return f;
+  if (var(f) == v) return child(f, val);
+  const uint32_t tag = kRestrict | (static_cast<uint32_t>(v) << 8);
+  NodeId r;
+  if (cacheLookup(tag, f, static_cast<NodeId>(val), &r)) return r;
+  const int top = var(f);
+  std::vector<NodeId> kids(arity_[top]);
+  for (int i = 0; i < arity_[top]; ++i) kids[i] = restrict(child(f, i), v, val);
+  r = node(top, kids);
+  cacheStore(tag, f, static_cast<NodeId>(val), r);
+  return r;
+}
+
+NodeId Manager::abstract(NodeId f, int v, bool sum) {
+  if (isLeaf(f) || var(f) > v) return sum ? scale(f, arity_[v]) : f;
+  const uint32_t tag = (sum ? kSum : kMax) | (static_cast<uint32_t>(v) << 8);
+  NodeId r;
+  if (cacheLookup(tag, f, 0, &r)) return r;
+  const int top = var(f);
+  if (top == v) {
+    r = child(f, 0);
+    for (int i = 1; i < arity_[top]; ++i)
+      r = apply(sum ? Op::Add : Op::Max, r, child(f, i));
+  } else {
+    std::vector<NodeId> kids(arity_[top]);
+    for (int i = 0; i < arity_[top]; ++i) kids[i] = abstract(child(f, i), v, sum);
+    r = node(top, kids);
+  }
+  cacheStore(tag, f, 0, r);
+  return r;
+}
+
+NodeId Manager::sumOut(NodeId f, int v) { return abstract(f, v, true); }
+NodeId Manager::maxOut(NodeId f, int v) { return abstract(f, v, false); }
+
+NodeId Manager::rename(NodeId f, const std::vector<int>& var_map) {
+  std::unordered_map<NodeId, NodeId> memo;
+  std::function<NodeId(NodeId)> rec = [&](NodeId x) -> NodeId {
+    if (isLeaf(x)) return x;
+    auto it = memo.find(x);
+    if (it != memo.end()) return it->second;
+    const int v = var(x);
+    const int to = v < static_cast<int>(var_map.size()) && var_map[v] >= 0 ? var_map[v] : v;
+    if (arity_[to] != arity_[v])
+      throw std::invalid_argument("dd::Manager::rename: arity of " + var_names_[v] +
+                                  " and " + var_names_[to] + " differ");
+    NodeId r = constant(0.0);
+    for (int i = 0; i < arity_[v]; ++i) r = add(r, mul(indicator(to, i), rec(child(x, i))));
+    memo[x] = r;
+    return r;
+  };
+  return rec(f);
+}
+
+NodeId Manager::mapLeaves(NodeId f, const std::function<double(double)>& fn) {
+  std::unordered_map<NodeId, NodeId> memo;
+  std::function<NodeId(NodeId)> rec = [&](NodeId x) -> NodeId {
+    auto it = memo.find(x);
+    if (it != memo.end()) return it->second;
+    NodeId r;
+    if (isLeaf(x)) {
+      r = constant(fn(value(x)));
+    } else {
+      std::vector<NodeId> kids(arity_[var(x)]);
+      for (int i = 0; i < arity_[var(x)]; ++i) kids[i] = rec(child(x, i));
+      r = node(var(x), kids);
+    }
+    memo[x] = r;
+    return r;
+  };
+  return rec(f);
+}
+
+NodeId Manager::approximate(NodeId f, double tolerance) {
+  if (tolerance <= 0) return f;
+  std::vector<double> leaves;
+  std::vector<char> seen(nodes_.size(), 0);
+  std::vector<NodeId> stack{f};
+  while (!stack.empty()) {
+    NodeId x = stack.back();
+    stack.pop_back();
+    if (seen[x]) continue;
+    seen[x] = 1;
+    if (isLeaf(x)) {
+      leaves.push_back(value(x));
+    } else {
+      for (int i = 0; i < arity_[var(x)]; ++i) stack.push_back(child(x, i));
+    }
+  }
+  std::sort(leaves.begin(), leaves.end());
+  std::vector<double> mid(leaves.size());
+  for (size_t i = 0; i < leaves.size();) {
+    size_t j = i;
+    while (j + 1 < leaves.size() && leaves[j + 1] - leaves[i] <= tolerance) ++j;
+    for (size_t k = i; k <= j; ++k) mid[k] = 0.5 * (leaves[i] + leaves[j]);
+    i = j + 1;
+  }
+  return mapLeaves(f, [&](double v) {
+    return mid[std::lower_bound(leaves.begin(), leaves.end(), v) - leaves.begin()];
+  });
+}
+
+double Manager::evaluate(NodeId f, const std::vector<int>& assignment) const {
+  while (!isLeaf(f)) {
+    const int v = var(f);
+    if (v >= static_cast<int>(assignment.size()) || assignment[v] < 0 ||
+        assignment[v] >= arity_[v])
+      throw std::out_of_range("dd::Manager::evaluate: no valid value for " + var_names_[v]);
+    f = child(f, assignment[v]);
+  }
+  return value(f);
+}
+
+namespace {
+template <class Visit>
+void forEachNode(const std::vector<NodeId>& roots, size_t n, Visit visit,
+                 const std::function<void(NodeId, std::vector<NodeId>*)>& push_kids) {
+  std::vector<char> seen(n, 0);
+  std::vector<NodeId> stack(roots.begin(), roots.end());
+  while (!stack.empty()) {
+    NodeId x = stack.back();
+    stack.pop_back();
+    if (seen[x]) continue;
+    seen[x] = 1;
+    visit(x);
+    push_kids(x, &stack);
+  }
+}
+}  // namespace
+
+#define SIGMA_DD_WALK(roots, body)                                                  \
+  forEachNode(roots, nodes_.size(), [&](NodeId x) { (void)x; body; },                        \
+              [&](NodeId x, std::vector<NodeId>* st) {                              \
+                if (!isLeaf(x))                                                     \
+                  for (int i = 0; i < arity_[var(x)]; ++i) st->push_back(child(x, i)); \
+              })
+
+double Manager::maxLeaf(NodeId f) const {
+  double m = -HUGE_VAL;
+  SIGMA_DD_WALK(std::vector<NodeId>{f}, if (isLeaf(x)) m = std::max(m, value(x)));
+  return m;
+}
+
+double Manager::minLeaf(NodeId f) const {
+  double m = HUGE_VAL;
+  SIGMA_DD_WALK(std::vector<NodeId>{f}, if (isLeaf(x)) m = std::min(m, value(x)));
+  return m;
+}
+
+std::vector<int> Manager::support(NodeId f) const {
+  std::vector<char> uses(arity_.size(), 0);
+  SIGMA_DD_WALK(std::vector<NodeId>{f}, if (!isLeaf(x)) uses[var(x)] = 1);
+  std::vector<int> out;
+  for (size_t v = 0; v < uses.size(); ++v)
+    if (uses[v]) out.push_back(static_cast<int>(v));
+  return out;
+}
+
+bool Manager::dependsOn(NodeId f, int v) const {
+  bool found = false;
+  SIGMA_DD_WALK(std::vector<NodeId>{f}, if (!isLeaf(x) && var(x) == v) found = true);
+  return found;
+}
+
+size_t Manager::size(const std::vector<NodeId>& roots) const {
+  size_t count = 0;
+  SIGMA_DD_WALK(roots, ++count);
+  return count;
+}
+
+size_t Manager::size(NodeId f) const { return size(std::vector<NodeId>{f}); }
+
+#undef SIGMA_DD_WALK
+
+void Manager::collect(const std::vector<NodeId*>& roots) {
+  std::vector<char> live(nodes_.size(), 0);
+  std::vector<NodeId> stack;
+  for (NodeId* r : roots) stack.push_back(*r);
+  while (!stack.empty()) {
+    NodeId x = stack.back();
+    stack.pop_back();
+    if (live[x]) continue;
+    live[x] = 1;
+    if (!isLeaf(x))
+      for (int i = 0; i < arity_[var(x)]; ++i) stack.push_back(child(x, i));
+  }
+  // Children always have smaller ids than their parents, so one pass in id order renumbers.
+  std::vector<NodeId> remap(nodes_.size(), kEmpty);
+  std::vector<Node> nodes;
+  std::vector<NodeId> kids;
+  for (NodeId id = 0; id < nodes_.size(); ++id) {
+    if (!live[id]) continue;
+    Node n = nodes_[id];
+    if (n.var >= 0) {
+      uint32_t first = static_cast<uint32_t>(kids.size());
+      for (int i = 0; i < arity_[n.var]; ++i) kids.push_back(remap[children_[n.first + i]]);
+      n.first = first;
+    }
+    remap[id] = static_cast<NodeId>(nodes.size());
+    nodes.push_back(n);
+  }
+  nodes_.swap(nodes);
+  children_.swap(kids);
+  size_t cap = 1 << 12;
+  while (cap < nodes_.size() * 2 + 2) cap *= 2;
+  table_.assign(cap / 2, kEmpty);  // growTable() doubles it
+  table_used_ = nodes_.size();
+  growTable();
+  std::fill(cache_.begin(), cache_.end(), CacheEntry());
+  for (NodeId* r : roots) *r = remap[*r];
+}
+
+}  // namespace dd
+}  // namespace sigma

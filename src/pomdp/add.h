@@ -1,0 +1,113 @@
+// A compact algebraic decision diagram (ADD) package with multi-valued variables (Debian has
+// no CUDD): hash-consed nodes (unique table), a lossy operation cache, apply (+ - x / max min
+// >=), restrict, sum-out / max-out, renaming, evaluation, APRICODD-style leaf merging, and a
+// compacting garbage collector.
+//
+// Variables are created in the order they are added: variable 0 is tested first (the root
+// side). A node tests one variable and has one child per value (its arity); a leaf holds a
+// double. Nodes are reduced (no node has all children equal) and unique, so equal functions
+// have equal ids. Ids stay valid until collect(), which renumbers the nodes it keeps.
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace sigma {
+namespace dd {
+
+using NodeId = uint32_t;
+
+enum class Op : uint8_t { Add, Sub, Mul, Div, Max, Min, GreaterEq };
+
+class Manager {
+ public:
+  Manager();
+
+  // Appends a variable below all existing ones; returns its index (= its level).
+  int addVar(const std::string& name, int arity);
+  int numVars() const { return static_cast<int>(arity_.size()); }
+  int arity(int var) const { return arity_[var]; }
+  const std::string& varName(int var) const { return var_names_[var]; }
+
+  NodeId constant(double v);
+  // The reduced, unique node testing `var` with these children (each child's variable must be
+  // below `var`); returns children[0] when all children are equal.
+  NodeId node(int var, const std::vector<NodeId>& children);
+  // 1 where var == value, 0 elsewhere.
+  NodeId indicator(int var, int value);
+
+  bool isLeaf(NodeId f) const { return nodes_[f].var < 0; }
+  double value(NodeId f) const { return nodes_[f].value; }
+  int var(NodeId f) const { return nodes_[f].var; }
+  NodeId child(NodeId f, int i) const { return children_[nodes_[f].first + i]; }
+
+  NodeId apply(Op op, NodeId f, NodeId g);
+  NodeId add(NodeId f, NodeId g) { return apply(Op::Add, f, g); }
+  NodeId mul(NodeId f, NodeId g) { return apply(Op::Mul, f, g); }
+  NodeId max(NodeId f, NodeId g) { return apply(Op::Max, f, g); }
+  NodeId min(NodeId f, NodeId g) { return apply(Op::Min, f, g); }
+  NodeId scale(NodeId f, double c) { return mul(f, constant(c)); }
+
+  // f with var fixed to value.
+  NodeId restrict(NodeId f, int var, int value);
+  // sum_v f|var=v and max_v f|var=v.
+  NodeId sumOut(NodeId f, int var);
+  NodeId maxOut(NodeId f, int var);
+  // f with each variable v replaced by var_map[v] (any permutation-like map; -1 = keep).
+  NodeId rename(NodeId f, const std::vector<int>& var_map);
+  // Applies fn to every leaf (uncached between calls).
+  NodeId mapLeaves(NodeId f, const std::function<double(double)>& fn);
+  // APRICODD-style approximation: the sorted leaf values of f are split into groups whose range
+  // is <= tolerance, and each leaf is replaced by its group's midpoint; the result differs
+  // from f by at most tolerance / 2 everywhere.
+  NodeId approximate(NodeId f, double tolerance);
+
+  // f at a full assignment (indexed by variable; only the variables f tests are read).
+  double evaluate(NodeId f, const std::vector<int>& assignment) const;
+  // Largest and smallest leaf of f.
+  double maxLeaf(NodeId f) const;
+  double minLeaf(NodeId f) const;
+  // True if f tests var.
+  bool dependsOn(NodeId f, int var) const;
+  // Variables f tests (sorted).
+  std::vector<int> support(NodeId f) const;
+
+  size_t size(NodeId f) const;                        // nodes + leaves reachable from f
+  size_t size(const std::vector<NodeId>& roots) const;  // shared count
+  size_t numNodes() const { return nodes_.size(); }
+  size_t peakNodes() const { return peak_nodes_; }
+
+  // Keeps only what is reachable from *roots, renumbering them in place; clears the cache.
+  void collect(const std::vector<NodeId*>& roots);
+
+ private:
+  struct Node {
+    int32_t var;     // -1 for a leaf
+    uint32_t first;  // index of the first child in children_
+    double value;    // leaf value
+  };
+  struct CacheEntry {
+    NodeId f = 0, g = 0, result = 0;
+    uint32_t tag = 0;  // op | (extra << 8), 0 = empty
+  };
+  uint64_t hashNode(int var, const NodeId* kids, double v) const;
+  NodeId findOrAdd(int var, const NodeId* kids, double v);
+  void growTable();
+  bool cacheLookup(uint32_t tag, NodeId f, NodeId g, NodeId* out) const;
+  void cacheStore(uint32_t tag, NodeId f, NodeId g, NodeId r);
+  NodeId abstract(NodeId f, int var, bool sum);
+  static double applyLeaf(Op op, double a, double b);
+
+  std::vector<int> arity_;
+  std::vector<std::string> var_names_;
+  std::vector<Node> nodes_;
+  std::vector<NodeId> children_;
+  std::vector<NodeId> table_;  // open addressing, kEmpty = free
+  size_t table_used_ = 0;
+  std::vector<CacheEntry> cache_;
+  size_t peak_nodes_ = 0;
+};
+
+}  // namespace dd
+}  // namespace sigma

@@ -1,0 +1,68 @@
+// SPUDD value iteration over ADDs (Hoey et al. 1999) and a flat value iteration oracle.
+//
+//   V_0 = 0,  Q_a = R - C_a + g sum_{x'} prod_i P_a(x_i' | x, x') V_n(x'),  V_{n+1} = max_a Q_a
+// The sum over x' is variable elimination: the next-state variables are summed out bottom-up,
+// each after multiplying in every CPT that mentions it (so synchronic arcs are handled).
+// Finite horizon H (the file's `horizon`, or the option): exactly H backups. Infinite horizon:
+// stop when the largest change d < epsilon (1 - g) / g (epsilon = the file's tolerance), then
+// |V - V*| < epsilon. The policy ADD (leaves = action index, ties to the first action) is the
+// greedy policy of the last backup. Optional APRICODD approximation merges the leaves of each
+// V_n within `approx_tolerance`.
+#pragma once
+#include <Eigen/Dense>
+#include <vector>
+
+#include "pomdp/add.h"
+#include "pomdp/model.h"
+#include "pomdp/spudd_reader.h"
+
+namespace sigma {
+namespace pomdp {
+
+struct ValueIterationOptions {
+  int horizon = -1;               // < 0: the file's (0 there = infinite horizon)
+  double epsilon = -1;            // < 0: the file's tolerance (1e-3 if it has none)
+  int max_iterations = 100000;
+  double time_limit = 0;          // seconds; 0 = none (stops after the current iteration)
+  double approx_tolerance = 0;    // APRICODD leaf merging of V_n (0 = exact)
+  size_t gc_nodes = 4000000;      // collect garbage when the manager holds more nodes
+};
+
+struct SpuddSolution {
+  dd::NodeId value = 0;   // V over current-state variables
+  dd::NodeId policy = 0;  // action index over current-state variables
+  int iterations = 0;
+  bool converged = false;  // infinite horizon: stopping rule met; finite: all H backups done
+  double bellman_error = 0;  // largest change in the last iteration
+  double seconds = 0;
+  size_t value_nodes = 0, policy_nodes = 0, peak_nodes = 0;
+  double value_init = 0;  // sum_s init(s) V(s)
+};
+
+// Resolved horizon (0 = infinite) and epsilon for a model and options.
+int effectiveHorizon(const FactoredModel& m, const ValueIterationOptions& o);
+double effectiveEpsilon(const FactoredModel& m, const ValueIterationOptions& o);
+
+// Solves in place (may garbage-collect m.mgr; m's node ids are updated).
+SpuddSolution spuddValueIteration(FactoredModel* m, const ValueIterationOptions& opts);
+
+// One backup: returns Q_a for every action given V (over current-state variables).
+std::vector<dd::NodeId> spuddBackup(FactoredModel* m, dd::NodeId V);
+
+struct FlatSolution {
+  Eigen::VectorXd U;
+  std::vector<int> policy;
+  int iterations = 0;
+  bool converged = false;
+  double bellman_error = 0;
+  double seconds = 0;
+};
+// The same iteration on a flat model (T, R, discount): finite horizon when horizon > 0.
+FlatSolution flatValueIteration(const Model& m, int horizon, double epsilon,
+                                int max_iterations = 100000, double time_limit = 0);
+
+// sum_s init(s) f(s) for an ADD f over current-state variables.
+double expectOverInit(FactoredModel* m, dd::NodeId f);
+
+}  // namespace pomdp
+}  // namespace sigma

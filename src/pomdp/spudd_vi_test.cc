@@ -1,0 +1,122 @@
+// SPUDD value iteration against the flat oracle on every staged file small enough to
+// enumerate, and against the reference values in models/spudd/SOURCES.md.
+#include "pomdp/spudd_vi.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "pomdp/factored_flatten.h"
+#include "pomdp/factored_policy.h"
+
+namespace sigma {
+namespace pomdp {
+namespace {
+
+const std::string kDir = std::string(SIGMA_SOURCE_DIR) + "/models/spudd/";
+
+struct Both {
+  FactoredModel fm;
+  SpuddSolution spudd;
+  Model flat;
+  FlatSolution oracle;
+};
+
+Both solveBoth(const std::string& file) {
+  Both b{readSpuddFile(kDir + file), {}, {}, {}};
+  ValueIterationOptions o;
+  b.spudd = spuddValueIteration(&b.fm, o);
+  b.flat = flatten(b.fm);
+  b.oracle = flatValueIteration(b.flat, effectiveHorizon(b.fm, o), effectiveEpsilon(b.fm, o));
+  return b;
+}
+
+// V and the policy's Q agree with the flat solution at every state.
+void expectAgree(Both& b) {
+  dd::Manager& mg = *b.fm.mgr;
+  EXPECT_EQ(b.spudd.iterations, b.oracle.iterations);
+  EXPECT_TRUE(b.spudd.converged);
+  for (int s = 0; s < b.flat.num_states; ++s) {
+    std::vector<int> a = stateAssignment(b.fm, s);
+    ASSERT_NEAR(mg.evaluate(b.spudd.value, a), b.oracle.U(s), 1e-6) << b.flat.state_names[s];
+  }
+  EXPECT_NEAR(b.spudd.value_init, b.flat.b0.dot(b.oracle.U), 1e-6);
+  // Policies: the ADD's action attains the maximum of the last flat backup (of V_{n-1}).
+  Eigen::VectorXd prev = Eigen::VectorXd::Zero(b.flat.num_states);
+  if (b.spudd.iterations > 1)
+    prev = flatValueIteration(b.flat, b.spudd.iterations - 1, 1.0).U;
+  for (int s = 0; s < b.flat.num_states; ++s) {
+    const int act = static_cast<int>(mg.evaluate(b.spudd.policy, stateAssignment(b.fm, s)));
+    double q = b.flat.R(s, act) + b.flat.discount * b.flat.T[act].row(s).dot(prev);
+    ASSERT_NEAR(q, b.oracle.U(s), 1e-6) << "state " << b.flat.state_names[s];
+  }
+}
+
+TEST(SpuddVi, BiRing6MatchesFlatAndReference) {
+  Both b = solveBoth("bi_ring_6.net");
+  expectAgree(b);
+  // SOURCES.md: V* all-up 50.125543, all-down 23.001937; |V - V*| < tolerance 0.01.
+  dd::Manager& mg = *b.fm.mgr;
+  std::vector<int> up(mg.numVars(), 0), down(mg.numVars(), 1);
+  EXPECT_NEAR(mg.evaluate(b.spudd.value, up), 50.125543, 0.01);
+  EXPECT_NEAR(mg.evaluate(b.spudd.value, down), 23.001937, 0.01);
+}
+
+TEST(SpuddVi, FiniteHorizonCostOnCurrentState) {
+  Both b = solveBoth("game_of_life_inst_mdp__1.spudd");
+  expectAgree(b);
+  EXPECT_EQ(b.spudd.iterations, 40);
+  EXPECT_NEAR(b.spudd.value_init, 209.434904, 1e-6);  // SPUDD 3.6.2 (SOURCES.md)
+  EXPECT_NEAR(b.fm.mgr->minLeaf(b.spudd.value), 69.896796, 1e-6);
+  EXPECT_NEAR(b.fm.mgr->maxLeaf(b.spudd.value), 217.500198, 1e-6);
+}
+
+TEST(SpuddVi, PomdpFilesAsMdps) {
+  for (const char* f : {"tiger.95.SPUDD", "coffee.90.SPUDD", "RockSample_7_8.SPUDD"}) {
+    SCOPED_TRACE(f);
+    Both b = solveBoth(f);
+    expectAgree(b);
+  }
+  // Fully observable tiger: always open the safe door, 10 / (1 - 0.95) = 200.
+  Both t = solveBoth("tiger.95.SPUDD");
+  EXPECT_NEAR(t.spudd.value_init, 200.0, 0.001 + 1e-9);
+}
+
+TEST(SpuddVi, ApproximationStaysWithinItsBound) {
+  FactoredModel exact = readSpuddFile(kDir + "bi_ring_6.net");
+  FactoredModel approx = readSpuddFile(kDir + "bi_ring_6.net");
+  ValueIterationOptions o;
+  SpuddSolution se = spuddValueIteration(&exact, o);
+  o.approx_tolerance = 0.05;
+  SpuddSolution sa = spuddValueIteration(&approx, o);
+  EXPECT_LT(sa.value_nodes, se.value_nodes);
+  // Each V_n is moved by <= tol/2, so |V~ - V| <= (tol/2) / (1 - g) plus the stopping slack.
+  for (long long s = 0; s < 64; ++s) {
+    double ve = exact.mgr->evaluate(se.value, stateAssignment(exact, s));
+    double va = approx.mgr->evaluate(sa.value, stateAssignment(approx, s));
+    EXPECT_LE(std::fabs(ve - va), 0.025 / (1 - 0.9) + 0.02);
+  }
+}
+
+TEST(SpuddVi, PolicyFileRoundTrip) {
+  FactoredModel m = readSpuddFile(kDir + "coffee.90.SPUDD");
+  SpuddSolution s = spuddValueIteration(&m, ValueIterationOptions());
+  const std::string path = ::testing::TempDir() + "coffee.policy";
+  writeFactoredPolicy(path, m, s.value, s.policy, s.value_init);
+  FactoredPolicyFile p = readFactoredPolicy(path);
+  ASSERT_EQ(p.vars.size(), m.vars.size());
+  ASSERT_EQ(p.actions.size(), m.actions.size());
+  EXPECT_EQ(p.actions[0], m.actions[0].name);
+  EXPECT_DOUBLE_EQ(p.value_init, s.value_init);
+  for (long long st = 0; st < 432; ++st) {
+    std::vector<int> vals = stateValues(m, st);
+    std::vector<int> a = stateAssignment(m, st);
+    ASSERT_EQ(p.action(vals), static_cast<int>(m.mgr->evaluate(s.policy, a)));
+    ASSERT_DOUBLE_EQ(p.value(vals), m.mgr->evaluate(s.value, a));
+  }
+  EXPECT_THROW(readFactoredPolicy(path + ".missing"), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace pomdp
+}  // namespace sigma

@@ -1,0 +1,212 @@
+// mdp: factored (SPUDD-format) MDP / POMDP tool.
+//   mdp solve FILE [--method spudd|flat] [--horizon H] [--time-limit S] [--epsilon E]
+//       [--approx T] [--out FILE.policy]
+//     Value iteration (SPUDD over ADDs, or flat on the enumerated model); prints one JSON line
+//     {"method","value_init","iterations","converged","bellman_error","seconds","peak_rss_mb",
+//      "add_nodes","value_nodes","policy_nodes","peak_nodes","states","horizon"}.
+//     A POMDP file is solved as its fully observable MDP.
+//   mdp flatten FILE --out FILE.pomdp [--discount G]
+//     Writes the enumerated POMDP in Cassandra's format (for `pomdp solve`); prints sizes.
+//   mdp info FILE      prints variables, actions, states, observations, dialect.
+// Defaults: spudd, the file's horizon / tolerance, no time limit, exact leaves.
+#include <sys/resource.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "pomdp/factored_flatten.h"
+#include "pomdp/factored_policy.h"
+#include "pomdp/spudd_reader.h"
+#include "pomdp/spudd_vi.h"
+
+using namespace sigma::pomdp;
+namespace dd = sigma::dd;
+
+namespace {
+
+struct Args {
+  std::vector<std::string> positional;
+  std::map<std::string, std::string> flags;
+  std::string get(const std::string& k, const std::string& def) const {
+    auto it = flags.find(k);
+    return it == flags.end() ? def : it->second;
+  }
+  double num(const std::string& k, double def) const {
+    auto it = flags.find(k);
+    if (it == flags.end()) return def;
+    char* end = nullptr;
+    double v = std::strtod(it->second.c_str(), &end);
+    if (*end || it->second.empty())
+      throw std::invalid_argument("--" + k + ": expected a number, got '" + it->second + "'");
+    return v;
+  }
+};
+
+Args parseArgs(int argc, char** argv, int first) {
+  Args a;
+  for (int i = first; i < argc; ++i) {
+    std::string s = argv[i];
+    if (s.rfind("--", 0) == 0) {
+      if (i + 1 >= argc) throw std::invalid_argument(s + ": missing value");
+      a.flags[s.substr(2)] = argv[++i];
+    } else {
+      a.positional.push_back(s);
+    }
+  }
+  return a;
+}
+
+int usage() {
+  std::cerr << "usage: mdp solve FILE [--method spudd|flat] [--horizon H] [--time-limit S]\n"
+               "           [--epsilon E] [--approx T] [--out FILE.policy]\n"
+               "       mdp flatten FILE --out FILE.pomdp [--discount G]\n"
+               "       mdp info FILE\n";
+  return 2;
+}
+
+double peakRssMb() {
+  struct rusage ru;
+  getrusage(RUSAGE_SELF, &ru);
+  return ru.ru_maxrss / 1024.0;
+}
+
+FactoredModel load(const std::string& path) {
+  FactoredModel m = readSpuddFile(path);
+  for (const auto& w : m.warnings) std::cerr << "warning: " << w << "\n";
+  return m;
+}
+
+int solve(const Args& args) {
+  if (args.positional.size() != 1) return usage();
+  FactoredModel m = load(args.positional[0]);
+  ValueIterationOptions o;
+  o.horizon = static_cast<int>(args.num("horizon", -1));
+  o.epsilon = args.num("epsilon", -1);
+  o.time_limit = args.num("time-limit", 0);
+  o.approx_tolerance = args.num("approx", 0);
+  const std::string method = args.get("method", "spudd");
+  const std::string out = args.get("out", "");
+  dd::NodeId value, policy;
+  int iterations;
+  bool converged;
+  double bellman, seconds, value_init;
+  size_t peak_nodes = 0;
+  if (method == "spudd") {
+    SpuddSolution s = spuddValueIteration(&m, o);
+    value = s.value;
+    policy = s.policy;
+    iterations = s.iterations;
+    converged = s.converged;
+    bellman = s.bellman_error;
+    seconds = s.seconds;
+    value_init = s.value_init;
+    peak_nodes = s.peak_nodes;
+  } else if (method == "flat") {
+    Model flat = flatten(m);
+    FlatSolution s = flatValueIteration(flat, effectiveHorizon(m, o), effectiveEpsilon(m, o),
+                                        100000, o.time_limit);
+    std::vector<double> pol(s.policy.begin(), s.policy.end());
+    std::vector<double> val(s.U.data(), s.U.data() + s.U.size());
+    value = addFromTable(m, val);
+    policy = addFromTable(m, pol);
+    iterations = s.iterations;
+    converged = s.converged;
+    bellman = s.bellman_error;
+    seconds = s.seconds;
+    value_init = flat.b0.dot(s.U);
+  } else {
+    throw std::invalid_argument("--method: spudd or flat, not " + method);
+  }
+  if (!out.empty()) writeFactoredPolicy(out, m, value, policy, value_init);
+  const size_t vn = m.mgr->size(value), pn = m.mgr->size(policy);
+  std::printf("{\"method\": \"%s\", \"value_init\": %.9g, \"iterations\": %d, \"converged\": "
+              "%s, \"bellman_error\": %.3g, \"seconds\": %.3f, \"peak_rss_mb\": %.1f, "
+              "\"add_nodes\": %zu, \"value_nodes\": %zu, \"policy_nodes\": %zu, "
+              "\"peak_nodes\": %zu, \"states\": %.0f, \"horizon\": %d}\n",
+              method.c_str(), value_init, iterations, converged ? "true" : "false", bellman,
+              seconds, peakRssMb(), m.mgr->size(std::vector<dd::NodeId>{value, policy}), vn, pn,
+              peak_nodes, m.numStates(), effectiveHorizon(m, o));
+  return 0;
+}
+
+// Cassandra .pomdp export of the flattened model (sparse entries only).
+int flattenCmd(const Args& args) {
+  if (args.positional.size() != 1 || args.get("out", "").empty()) return usage();
+  FactoredModel fm = load(args.positional[0]);
+  FlattenOptions fo;
+  fo.discount_override = args.num("discount", 0);
+  Model m = flatten(fm, fo);
+  const std::string path = args.get("out", ""), tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp);
+    if (!out) throw std::runtime_error(tmp + ": cannot write");
+    out.precision(17);
+    out << "# flattened from " << fm.source << " by `mdp flatten`\n";
+    out << "# state = mixed radix over";
+    for (const auto& v : fm.vars) out << " " << v.name << "(" << v.values.size() << ")";
+    out << "\n# factored observations:";
+    for (const auto& o : fm.obs) {
+      out << " " << o.name << "(";
+      for (size_t k = 0; k < o.values.size(); ++k) out << (k ? " " : "") << o.values[k];
+      out << ")";
+    }
+    out << "\ndiscount: " << m.discount << "\nvalues: reward\nstates: " << m.num_states
+        << "\nactions:";
+    for (const auto& a : m.action_names) out << " " << a;
+    out << "\nobservations: " << m.num_observations << "\nstart:";
+    for (int s = 0; s < m.num_states; ++s) out << " " << m.b0(s);
+    out << "\n";
+    for (int a = 0; a < m.num_actions; ++a) {
+      for (int s = 0; s < m.num_states; ++s)
+        for (SpMat::InnerIterator it(m.T[a], s); it; ++it)
+          out << "T: " << a << " : " << s << " : " << it.col() << " " << it.value() << "\n";
+      for (int s = 0; s < m.num_states; ++s)
+        for (SpMat::InnerIterator it(m.O[a], s); it; ++it)
+          out << "O: " << a << " : " << s << " : " << it.col() << " " << it.value() << "\n";
+      for (int s = 0; s < m.num_states; ++s)
+        if (m.R(s, a) != 0) out << "R: " << a << " : " << s << " : * : * " << m.R(s, a) << "\n";
+    }
+    if (!out) throw std::runtime_error(tmp + ": write failed");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0)
+    throw std::runtime_error(path + ": cannot rename " + tmp);
+  std::printf("{\"states\": %d, \"actions\": %d, \"observations\": %d, \"discount\": %g}\n",
+              m.num_states, m.num_actions, m.num_observations, m.discount);
+  return 0;
+}
+
+int info(const Args& args) {
+  if (args.positional.size() != 1) return usage();
+  FactoredModel m = load(args.positional[0]);
+  double nz = 1;
+  for (const auto& o : m.obs) nz *= o.values.size();
+  std::printf("{\"dialect\": \"%s\", \"variables\": %zu, \"states\": %.0f, \"actions\": %zu, "
+              "\"observation_variables\": %zu, \"observations\": %.0f, \"discount\": %g, "
+              "\"horizon\": %d, \"tolerance\": %g, \"add_nodes\": %zu}\n",
+              m.binary_dialect ? "binary" : "multi-valued", m.vars.size(), m.numStates(),
+              m.actions.size(), m.obs.size(), nz, m.discount, m.horizon, m.tolerance,
+              m.mgr->numNodes());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) return usage();
+  std::string cmd = argv[1];
+  try {
+    Args args = parseArgs(argc, argv, 2);
+    if (cmd == "solve") return solve(args);
+    if (cmd == "flatten") return flattenCmd(args);
+    if (cmd == "info") return info(args);
+    return usage();
+  } catch (const std::exception& e) {
+    std::cerr << "mdp " << cmd << ": " << e.what() << std::endl;
+    return 1;
+  }
+}
