@@ -34,7 +34,8 @@ uint64_t bitsOf(double v) {
 }
 }  // namespace
 
-Manager::Manager() : table_(1 << 12, kEmpty), cache_(size_t(1) << kCacheBits) {}
+Manager::Manager()
+    : table_(1 << 12, {kEmpty, 0}), cache_(size_t(1) << kCacheBits) {}
 
 int Manager::addVar(const std::string& name, int arity) {
   if (arity < 1) throw std::invalid_argument("dd::Manager::addVar: variable '" + name +
@@ -52,28 +53,32 @@ uint64_t Manager::hashNode(int var, const NodeId* kids, double v) const {
 }
 
 void Manager::growTable() {
-  std::vector<NodeId> t(table_.size() * 2, kEmpty);
+  std::vector<std::pair<NodeId, uint32_t>> t(table_.size() * 2, {kEmpty, 0});
   const size_t mask = t.size() - 1;
   for (NodeId id = 0; id < nodes_.size(); ++id) {
     const Node& n = nodes_[id];
-    size_t h = hashNode(n.var, n.var < 0 ? nullptr : &children_[n.first], n.value) & mask;
-    while (t[h] != kEmpty) h = (h + 1) & mask;
-    t[h] = id;
+    const uint64_t full = hashNode(n.var, n.var < 0 ? nullptr : &children_[n.first], n.value);
+    size_t h = full & mask;
+    while (t[h].first != kEmpty) h = (h + 1) & mask;
+    t[h] = {id, static_cast<uint32_t>(full >> 32)};
   }
   table_.swap(t);
 }
 
 NodeId Manager::findOrAdd(int var, const NodeId* kids, double v) {
   const size_t mask = table_.size() - 1;
-  size_t h = hashNode(var, kids, v) & mask;
+  const uint64_t full = hashNode(var, kids, v);
+  const uint32_t tag = static_cast<uint32_t>(full >> 32);
+  size_t h = full & mask;
   const int ar = var < 0 ? 0 : arity_[var];
-  for (; table_[h] != kEmpty; h = (h + 1) & mask) {
-    const Node& n = nodes_[table_[h]];
+  for (; table_[h].first != kEmpty; h = (h + 1) & mask) {
+    if (table_[h].second != tag) continue;
+    const Node& n = nodes_[table_[h].first];
     if (n.var != var) continue;
     if (var < 0) {
-      if (bitsOf(n.value) == bitsOf(v)) return table_[h];
+      if (bitsOf(n.value) == bitsOf(v)) return table_[h].first;
     } else if (std::equal(kids, kids + ar, &children_[n.first])) {
-      return table_[h];
+      return table_[h].first;
     }
   }
   if (nodes_.size() >= kEmpty - 1) throw std::length_error("dd::Manager: too many nodes");
@@ -81,7 +86,7 @@ NodeId Manager::findOrAdd(int var, const NodeId* kids, double v) {
   Node n{var, static_cast<uint32_t>(children_.size()), var < 0 ? v : 0.0};
   children_.insert(children_.end(), kids, kids + ar);
   nodes_.push_back(n);
-  table_[h] = id;
+  table_[h] = {id, tag};
   peak_nodes_ = std::max(peak_nodes_, nodes_.size());
   if (++table_used_ * 2 > table_.size()) growTable();
   return id;
@@ -394,7 +399,7 @@ void Manager::collect(const std::vector<NodeId*>& roots) {
   children_.swap(kids);
   size_t cap = 1 << 12;
   while (cap < nodes_.size() * 2 + 2) cap *= 2;
-  table_.assign(cap / 2, kEmpty);  // growTable() doubles it
+  table_.assign(cap / 2, {kEmpty, 0});  // growTable() doubles it
   table_used_ = nodes_.size();
   growTable();
   std::fill(cache_.begin(), cache_.end(), CacheEntry());

@@ -103,7 +103,9 @@ class Manager {
   std::vector<std::string> var_names_;
   std::vector<Node> nodes_;
   std::vector<NodeId> children_;
-  std::vector<NodeId> table_;  // open addressing, kEmpty = free
+  // Open addressing; each slot holds a node id and the high 32 bits of its hash (so most
+  // mismatching probes never touch nodes_); id kEmpty = free.
+  std::vector<std::pair<NodeId, uint32_t>> table_;
   size_t table_used_ = 0;
   std::vector<CacheEntry> cache_;
   size_t peak_nodes_ = 0;

@@ -79,21 +79,14 @@ SpuddSolution spuddValueIteration(FactoredModel* m, const ValueIterationOptions&
   SpuddSolution sol;
   sol.value = mg.constant(0.0);
   sol.policy = mg.constant(0.0);
+  std::vector<dd::NodeId> Q;
   for (int it = 1; it <= max_it; ++it) {
-    std::vector<dd::NodeId> Q = spuddBackup(m, sol.value);
+    Q = spuddBackup(m, sol.value);
     dd::NodeId V = Q[0];
     for (size_t a = 1; a < Q.size(); ++a) V = mg.max(V, Q[a]);
-    dd::NodeId pol = mg.constant(0.0);
-    for (int a = static_cast<int>(Q.size()) - 1; a >= 0; --a) {
-      // pol = a where Q_a >= V (the first maximising action wins), else the later choice.
-      dd::NodeId is_max = mg.apply(dd::Op::GreaterEq, Q[a], V);
-      dd::NodeId diff = mg.apply(dd::Op::Sub, mg.constant(a), pol);
-      pol = mg.add(pol, mg.mul(is_max, diff));
-    }
     if (opts.approx_tolerance > 0) V = mg.approximate(V, opts.approx_tolerance);
     sol.bellman_error = maxAbs(mg, mg.apply(dd::Op::Sub, V, sol.value));
     sol.value = V;
-    sol.policy = pol;
     sol.iterations = it;
     if (horizon > 0) {
       sol.converged = it == horizon;
@@ -101,13 +94,24 @@ SpuddSolution spuddValueIteration(FactoredModel* m, const ValueIterationOptions&
       sol.converged = true;
       break;
     }
+    if (opts.time_limit > 0 && now() - t0 > opts.time_limit) break;
     if (mg.numNodes() > opts.gc_nodes) {
       std::vector<dd::NodeId*> roots = m->roots();
       roots.push_back(&sol.value);
-      roots.push_back(&sol.policy);
       mg.collect(roots);
     }
-    if (opts.time_limit > 0 && now() - t0 > opts.time_limit) break;
+  }
+  // The greedy policy of the last backup: the first action whose Q attains max_a Q_a.
+  if (!Q.empty()) {
+    dd::NodeId Vmax = Q[0];
+    for (size_t a = 1; a < Q.size(); ++a) Vmax = mg.max(Vmax, Q[a]);
+    dd::NodeId pol = mg.constant(0.0);
+    for (int a = static_cast<int>(Q.size()) - 1; a >= 0; --a) {
+      dd::NodeId is_max = mg.apply(dd::Op::GreaterEq, Q[a], Vmax);
+      dd::NodeId diff = mg.apply(dd::Op::Sub, mg.constant(a), pol);
+      pol = mg.add(pol, mg.mul(is_max, diff));
+    }
+    sol.policy = pol;
   }
   sol.seconds = now() - t0;
   sol.value_nodes = mg.size(sol.value);
