@@ -98,6 +98,7 @@ SpuddSolution spuddValueIteration(FactoredModel* m, const ValueIterationOptions&
     if (mg.numNodes() > opts.gc_nodes) {
       std::vector<dd::NodeId*> roots = m->roots();
       roots.push_back(&sol.value);
+      for (auto& q : Q) roots.push_back(&q);  // the final policy is built from the last Q
       mg.collect(roots);
     }
   }

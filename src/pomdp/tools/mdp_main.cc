@@ -124,7 +124,7 @@ int solve(const Args& args) {
   }
   if (!out.empty()) writeFactoredPolicy(out, m, value, policy, value_init);
   const size_t vn = m.mgr->size(value), pn = m.mgr->size(policy);
-  std::printf("{\"method\": \"%s\", \"value_init\": %.9g, \"iterations\": %d, \"converged\": "
+  std::printf("{\"method\": \"%s\", \"value_init\": %.12g, \"iterations\": %d, \"converged\": "
               "%s, \"bellman_error\": %.3g, \"seconds\": %.3f, \"peak_rss_mb\": %.1f, "
               "\"add_nodes\": %zu, \"value_nodes\": %zu, \"policy_nodes\": %zu, "
               "\"peak_nodes\": %zu, \"states\": %.0f, \"horizon\": %d}\n",
@@ -147,15 +147,19 @@ int flattenCmd(const Args& args) {
     if (!out) throw std::runtime_error(tmp + ": cannot write");
     out.precision(17);
     out << "# flattened from " << fm.source << " by `mdp flatten`\n";
-    out << "# state = mixed radix over";
-    for (const auto& v : fm.vars) out << " " << v.name << "(" << v.values.size() << ")";
-    out << "\n# factored observations:";
-    for (const auto& o : fm.obs) {
-      out << " " << o.name << "(";
-      for (size_t k = 0; k < o.values.size(); ++k) out << (k ? " " : "") << o.values[k];
-      out << ")";
+    // Machine-readable header (sigma_robot.factored.FactoredBelief reads it): one line per
+    // variable, states and observations are mixed radix, first variable most significant.
+    for (const auto& v : fm.vars) {
+      out << "# sigma_factored state: " << v.name;
+      for (const auto& s : v.values) out << " " << s;
+      out << "\n";
     }
-    out << "\ndiscount: " << m.discount << "\nvalues: reward\nstates: " << m.num_states
+    for (const auto& o : fm.obs) {
+      out << "# sigma_factored observation: " << o.name;
+      for (const auto& s : o.values) out << " " << s;
+      out << "\n";
+    }
+    out << "discount: " << m.discount << "\nvalues: reward\nstates: " << m.num_states
         << "\nactions:";
     for (const auto& a : m.action_names) out << " " << a;
     out << "\nobservations: " << m.num_observations << "\nstart:";
