@@ -12,7 +12,7 @@ namespace dd {
 
 namespace {
 constexpr NodeId kEmpty = 0xffffffffu;
-constexpr size_t kCacheBits = 20;
+constexpr size_t kCacheSize = size_t(1) << 22;  // 64 MB; lossy
 enum Tag : uint32_t { kApply = 1, kRestrict = 16, kSum = 17, kMax = 18 };
 
 uint64_t mix(uint64_t h, uint64_t v) {
@@ -35,7 +35,7 @@ uint64_t bitsOf(double v) {
 }  // namespace
 
 Manager::Manager()
-    : table_(1 << 12, {kEmpty, 0}), cache_(size_t(1) << kCacheBits) {}
+    : table_(1 << 12, {kEmpty, 0}), cache_(kCacheSize) {}
 
 int Manager::addVar(const std::string& name, int arity) {
   if (arity < 1) throw std::invalid_argument("dd::Manager::addVar: variable '" + name +

@@ -2,7 +2,8 @@
 //   mdp solve FILE [--method spudd|flat] [--horizon H] [--time-limit S] [--epsilon E]
 //       [--approx T] [--out FILE.policy]
 //     Value iteration (SPUDD over ADDs, or flat on the enumerated model); prints one JSON line
-//     {"method","value_init","iterations","converged","bellman_error","seconds","peak_rss_mb",
+//     {"method","value_init","iterations","converged","bellman_error","seconds","cpu_seconds",
+//      "peak_rss_mb",
 //      "add_nodes","value_nodes","policy_nodes","peak_nodes","states","horizon"}.
 //     A POMDP file is solved as its fully observable MDP.
 //   mdp flatten FILE --out FILE.pomdp [--discount G]
@@ -69,6 +70,12 @@ int usage() {
   return 2;
 }
 
+double cpuSeconds() {
+  struct rusage ru;
+  getrusage(RUSAGE_SELF, &ru);
+  return ru.ru_utime.tv_sec + ru.ru_stime.tv_sec + 1e-6 * (ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+}
+
 double peakRssMb() {
   struct rusage ru;
   getrusage(RUSAGE_SELF, &ru);
@@ -125,11 +132,12 @@ int solve(const Args& args) {
   if (!out.empty()) writeFactoredPolicy(out, m, value, policy, value_init);
   const size_t vn = m.mgr->size(value), pn = m.mgr->size(policy);
   std::printf("{\"method\": \"%s\", \"value_init\": %.12g, \"iterations\": %d, \"converged\": "
-              "%s, \"bellman_error\": %.3g, \"seconds\": %.3f, \"peak_rss_mb\": %.1f, "
+              "%s, \"bellman_error\": %.3g, \"seconds\": %.3f, \"cpu_seconds\": %.3f, "
+              "\"peak_rss_mb\": %.1f, "
               "\"add_nodes\": %zu, \"value_nodes\": %zu, \"policy_nodes\": %zu, "
               "\"peak_nodes\": %zu, \"states\": %.0f, \"horizon\": %d}\n",
               method.c_str(), value_init, iterations, converged ? "true" : "false", bellman,
-              seconds, peakRssMb(), m.mgr->size(std::vector<dd::NodeId>{value, policy}), vn, pn,
+              seconds, cpuSeconds(), peakRssMb(), m.mgr->size(std::vector<dd::NodeId>{value, policy}), vn, pn,
               peak_nodes, m.numStates(), effectiveHorizon(m, o));
   return 0;
 }
