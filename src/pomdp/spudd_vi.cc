@@ -33,7 +33,7 @@ double expectOverInit(FactoredModel* m, dd::NodeId f) {
   return mg.value(p);
 }
 
-std::vector<dd::NodeId> spuddBackup(FactoredModel* m, dd::NodeId V) {
+std::vector<dd::NodeId> spuddBackup(FactoredModel* m, dd::NodeId V, double deadline) {
   dd::Manager& mg = *m->mgr;
   const dd::NodeId Vp = mg.rename(V, m->primeMap());
   std::vector<int> next_vars;
@@ -59,6 +59,7 @@ std::vector<dd::NodeId> spuddBackup(FactoredModel* m, dd::NodeId V) {
         used[f] = 1;
       }
       acc = mg.sumOut(acc, x);
+      if (deadline > 0 && now() > deadline) return {};
     }
     dd::NodeId q = mg.apply(dd::Op::Sub, m->reward, act.cost);
     Q.push_back(mg.add(q, mg.scale(acc, m->discount)));
@@ -80,8 +81,11 @@ SpuddSolution spuddValueIteration(FactoredModel* m, const ValueIterationOptions&
   sol.value = mg.constant(0.0);
   sol.policy = mg.constant(0.0);
   std::vector<dd::NodeId> Q;
+  const double deadline = opts.time_limit > 0 ? t0 + opts.time_limit : 0;
   for (int it = 1; it <= max_it; ++it) {
-    Q = spuddBackup(m, sol.value);
+    std::vector<dd::NodeId> next = spuddBackup(m, sol.value, deadline);
+    if (next.empty()) break;  // out of time: keep V_{it-1} and its policy
+    Q.swap(next);
     dd::NodeId V = Q[0];
     for (size_t a = 1; a < Q.size(); ++a) V = mg.max(V, Q[a]);
     if (opts.approx_tolerance > 0) V = mg.approximate(V, opts.approx_tolerance);
@@ -94,7 +98,7 @@ SpuddSolution spuddValueIteration(FactoredModel* m, const ValueIterationOptions&
       sol.converged = true;
       break;
     }
-    if (opts.time_limit > 0 && now() - t0 > opts.time_limit) break;
+    if (deadline > 0 && now() > deadline) break;
     if (mg.numNodes() > opts.gc_nodes) {
       std::vector<dd::NodeId*> roots = m->roots();
       roots.push_back(&sol.value);

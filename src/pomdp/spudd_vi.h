@@ -23,7 +23,7 @@ struct ValueIterationOptions {
   int horizon = -1;               // < 0: the file's (0 there = infinite horizon)
   double epsilon = -1;            // < 0: the file's tolerance (1e-3 if it has none)
   int max_iterations = 100000;
-  double time_limit = 0;          // seconds; 0 = none (stops after the current iteration)
+  double time_limit = 0;          // seconds; 0 = none (an unfinished backup is dropped)
   double approx_tolerance = 0;    // APRICODD leaf merging of V_n (0 = exact)
   size_t gc_nodes = 4000000;      // collect garbage when the manager holds more nodes
 };
@@ -46,8 +46,9 @@ double effectiveEpsilon(const FactoredModel& m, const ValueIterationOptions& o);
 // Solves in place (may garbage-collect m.mgr; m's node ids are updated).
 SpuddSolution spuddValueIteration(FactoredModel* m, const ValueIterationOptions& opts);
 
-// One backup: returns Q_a for every action given V (over current-state variables).
-std::vector<dd::NodeId> spuddBackup(FactoredModel* m, dd::NodeId V);
+// One backup: returns Q_a for every action given V (over current-state variables); returns
+// an empty vector if the steady-clock time (seconds) passes `deadline` (> 0) mid-backup.
+std::vector<dd::NodeId> spuddBackup(FactoredModel* m, dd::NodeId V, double deadline = 0);
 
 struct FlatSolution {
   Eigen::VectorXd U;

@@ -98,6 +98,17 @@ TEST(SpuddVi, ApproximationStaysWithinItsBound) {
   }
 }
 
+TEST(SpuddVi, TimeLimitStopsInsideABackup) {
+  FactoredModel m = readSpuddFile(kDir + "traffic_dual3.spudd");  // 2^20 states
+  ValueIterationOptions o;
+  o.time_limit = 0.5;
+  SpuddSolution s = spuddValueIteration(&m, o);
+  EXPECT_FALSE(s.converged);
+  EXPECT_LT(s.iterations, 5);
+  EXPECT_LT(s.seconds, 30.0);  // a full third backup alone takes longer than this budget
+  EXPECT_GE(s.value_init, 0.0);
+}
+
 TEST(SpuddVi, PolicyFileRoundTrip) {
   FactoredModel m = readSpuddFile(kDir + "coffee.90.SPUDD");
   SpuddSolution s = spuddValueIteration(&m, ValueIterationOptions());
