@@ -230,7 +230,31 @@ NodeId Manager::sumOut(NodeId f, int v) { return abstract(f, v, true); }
 NodeId Manager::maxOut(NodeId f, int v) { return abstract(f, v, false); }
 
 NodeId Manager::rename(NodeId f, const std::vector<int>& var_map) {
+  // Fast path: if the map keeps the order of f's variables, the diagram is rebuilt node by
+  // node; otherwise each node is re-expanded through indicators (any order).
+  auto target = [&](int v) {
+    return v < static_cast<int>(var_map.size()) && var_map[v] >= 0 ? var_map[v] : v;
+  };
+  bool monotone = true;
+  int prev = -1;
+  for (int v : support(f)) {
+    if (target(v) <= prev || arity_[target(v)] != arity_[v]) monotone = false;
+    prev = target(v);
+  }
   std::unordered_map<NodeId, NodeId> memo;
+  if (monotone) {
+    std::function<NodeId(NodeId)> direct = [&](NodeId x) -> NodeId {
+      if (isLeaf(x)) return x;
+      auto it = memo.find(x);
+      if (it != memo.end()) return it->second;
+      std::vector<NodeId> kids(arity_[var(x)]);
+      for (int i = 0; i < arity_[var(x)]; ++i) kids[i] = direct(child(x, i));
+      NodeId r = node(target(var(x)), kids);
+      memo[x] = r;
+      return r;
+    };
+    return direct(f);
+  }
   std::function<NodeId(NodeId)> rec = [&](NodeId x) -> NodeId {
     if (isLeaf(x)) return x;
     auto it = memo.find(x);
