@@ -1,0 +1,116 @@
+// Navigator benchmark, one JSON object per line:
+//   costmap inflation, A* and BFS corner to corner on a 2000 x 2000 grid (5 cm cells, 100 m:
+//   a 10 x 10 lattice of rooms with doors and random boxes, and `_open`: the boxes without the
+//   walls; target < 100 ms for A*), OMPL RRT*
+//   and PRM* time to the first solution on the same map (median of `runs`).
+//   rosrun sigma_robot nav_bench [runs=5] [seed=1]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "common/timing.h"
+#include "nav/costmap.h"
+#include "nav/ompl_planner.h"
+#include "nav/planner.h"
+
+using namespace sigma;
+using namespace sigma::nav;
+
+static GridMap latticeOfRooms(int n, uint64_t seed, bool walls = true) {
+  GridMap m(n, n, 0.05);
+  const int room = n / 10;
+  std::mt19937_64 rng(seed);
+  for (int k = 0; k <= 10 && walls; ++k)
+    for (int i = 0; i < n; ++i)
+      for (int t = 0; t < 3; ++t) {
+        const int c = std::min(n - 1, k * room + t);
+        m.at(c, i) = 100;
+        m.at(i, c) = 100;
+      }
+  // A 1.2 m door in the middle of every inner wall segment.
+  for (int k = 1; k < 10 && walls; ++k)
+    for (int r = 0; r < 10; ++r)
+      for (int i = r * room + room / 2 - 12; i < r * room + room / 2 + 12; ++i)
+        for (int t = 0; t < 3; ++t) {
+          m.at(k * room + t, i) = 0;
+          m.at(i, k * room + t) = 0;
+        }
+  // Boxes 0.5-1.5 m, away from the doors.
+  std::uniform_int_distribution<int> pos(0, n - 1), size(10, 30);
+  for (int b = 0; b < 300; ++b) {
+    const int x = pos(rng), y = pos(rng), s = size(rng);
+    if (std::abs((x % room) - room / 2) < 40 || std::abs((y % room) - room / 2) < 40) continue;
+    for (int yy = y; yy < std::min(n, y + s); ++yy)
+      for (int xx = x; xx < std::min(n, x + s); ++xx) m.at(xx, yy) = 100;
+  }
+  return m;
+}
+
+static double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+int main(int argc, char** argv) {
+  const int runs = argc > 1 ? std::atoi(argv[1]) : 5;
+  const uint64_t seed = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 1;
+  const int n = 2000;
+  const GridMap map = latticeOfRooms(n, seed);
+  CostmapParams cp;
+  std::vector<double> t_inf;
+  Costmap cm;
+  for (int r = 0; r < runs; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    cm = Costmap(map, cp);
+    t_inf.push_back(msSince(t0));
+  }
+  std::printf("{\"bench\": \"nav_costmap_inflation\", \"cells\": %d, \"resolution\": 0.05, "
+              "\"ms\": %.1f}\n", n * n, median(t_inf));
+  const Eigen::Vector2d start(2.5, 2.5), goal(97.5, 97.5);
+  const Costmap open_floor(latticeOfRooms(n, seed, false), cp);
+  for (const char* name : {"astar", "bfs", "astar_open", "bfs_open"}) {
+    const std::string nm(name);
+    const Costmap& cmap = nm.find("open") == std::string::npos ? cm : open_floor;
+    auto pl = makePlanner(nm.substr(0, nm.find('_')));
+    std::vector<double> t;
+    PlanResult res;
+    for (int r = 0; r < runs; ++r) {
+      const auto t0 = std::chrono::steady_clock::now();
+      res = pl->plan(cmap, start, goal);
+      t.push_back(msSince(t0));
+    }
+    std::printf("{\"bench\": \"nav_plan_%s\", \"cells\": %d, \"ok\": %s, \"length_m\": %.2f, "
+                "\"expanded\": %ld, \"ms\": %.1f, \"target_ms\": 100}\n",
+                name, n * n, res.ok ? "true" : "false", res.length, res.expanded, median(t));
+    std::fflush(stdout);
+  }
+  // OMPL: a shorter problem too (across 3 rooms), time to the first solution.
+  for (const char* algo : {"rrtstar", "prmstar"}) {
+    for (const Eigen::Vector2d& g : {Eigen::Vector2d(27.5, 27.5), goal}) {
+      PlannerParams pp;
+      pp.ompl_planner = algo;
+      pp.ompl_time = 10.0;
+      pp.ompl_first_solution = true;
+      pp.ompl_seed = seed;
+      OmplPlanner ompl(pp);
+      std::vector<double> t;
+      int ok = 0;
+      double len = 0;
+      for (int r = 0; r < runs; ++r) {
+        auto res = ompl.plan(cm, start, g);
+        t.push_back(ompl.lastFirstSolutionSeconds() * 1e3);
+        ok += res.ok;
+        len = res.length;
+      }
+      std::printf("{\"bench\": \"nav_ompl_first_solution\", \"planner\": \"%s\", "
+                  "\"distance_m\": %.1f, \"solved\": %d, \"runs\": %d, \"length_m\": %.2f, "
+                  "\"ms\": %.1f}\n", algo, (g - start).norm(), ok, runs, len, median(t));
+      std::fflush(stdout);
+    }
+  }
+  return 0;
+}

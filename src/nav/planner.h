@@ -1,0 +1,98 @@
+// Global planners on the costmap (ROS-free), selected by name (`~planner`):
+//   bfs    the thesis' planner (§B.1): breadth-first search, 4-connected, over the cells the
+//          robot centre may occupy (the costmap's inscribed radius = robot radius + clearance,
+//          a fixed clearance); fewest cells.
+//   astar  8-connected A* (default): step cost = length * (1 + cost_weight * cost / 252), an
+//          octile-distance heuristic (admissible), no corner cutting past untraversable cells.
+//   ompl   OMPL's RRT* or PRM* in SE(2) (src/nav/ompl_planner.h), the costmap as validity
+//          checker, a time budget, path simplification.
+// A start inside the inscribed radius (the robot brushed a wall) is moved to the nearest
+// traversable cell within `start_snap`; a goal there is moved within `goal_snap` (a dock next
+// to a wall); a goal on a lethal / unknown cell or off the map is refused with a reason.
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "nav/costmap.h"
+
+namespace sigma {
+namespace nav {
+
+struct Cell {
+  int x = 0, y = 0;
+  bool operator==(const Cell& o) const { return x == o.x && y == o.y; }
+};
+
+struct PlannerParams {
+  double cost_weight = 3.0;   // astar: weight of the inflation cost
+  double start_snap = 0.5;    // [m]
+  double goal_snap = 0.3;     // [m]
+  // ompl
+  std::string ompl_planner = "rrtstar";  // rrtstar | prmstar
+  double ompl_time = 1.0;                // [s] budget
+  bool ompl_first_solution = false;      // stop at the first solution (bench)
+  unsigned long ompl_seed = 1;
+};
+
+struct PlanResult {
+  bool ok = false;
+  std::string error;                  // why not (no path, goal in an obstacle, ...)
+  std::vector<Cell> cells;            // grid planners: start .. goal
+  std::vector<Eigen::Vector2d> path;  // world points, start .. goal (the exact goal last)
+  double cost = 0;                    // planner's own metric (cells / weighted length)
+  double length = 0;                  // [m] along `path`
+  long expanded = 0;                  // search nodes expanded / states sampled
+};
+
+class Planner {
+ public:
+  virtual ~Planner() = default;
+  virtual std::string name() const = 0;
+  PlanResult plan(const Costmap& cm, const Eigen::Vector2d& start, const Eigen::Vector2d& goal);
+
+ protected:
+  // Cell search between traversable cells; fills ok/cells/cost/expanded/error.
+  virtual PlanResult search(const Costmap& cm, Cell start, Cell goal,
+                            const Eigen::Vector2d& start_xy, const Eigen::Vector2d& goal_xy) = 0;
+  PlannerParams p_;
+
+ public:
+  explicit Planner(const PlannerParams& p) : p_(p) {}
+};
+
+// "bfs" | "astar" | "ompl"; throws std::invalid_argument naming the known planners otherwise.
+std::unique_ptr<Planner> makePlanner(const std::string& name, const PlannerParams& p = {});
+
+class BfsPlanner : public Planner {
+ public:
+  using Planner::Planner;
+  std::string name() const override { return "bfs"; }
+
+ protected:
+  PlanResult search(const Costmap& cm, Cell s, Cell g, const Eigen::Vector2d&,
+                    const Eigen::Vector2d&) override;
+};
+
+class AStarPlanner : public Planner {
+ public:
+  using Planner::Planner;
+  std::string name() const override { return "astar"; }
+  // The step cost the search minimises (exposed for the brute-force test).
+  static double stepCost(const Costmap& cm, Cell to, bool diagonal, double cost_weight);
+  // Whether the 8-connected move a -> b is allowed (both traversable, no corner cutting).
+  static bool moveAllowed(const Costmap& cm, Cell a, Cell b);
+
+ protected:
+  PlanResult search(const Costmap& cm, Cell s, Cell g, const Eigen::Vector2d&,
+                    const Eigen::Vector2d&) override;
+};
+
+// Nearest traversable cell to c within `radius` cells (c itself if traversable); false if none.
+bool nearestTraversable(const Costmap& cm, Cell c, int radius, Cell* out);
+double pathLength(const std::vector<Eigen::Vector2d>& path);
+
+}  // namespace nav
+}  // namespace sigma

@@ -1,0 +1,231 @@
+#include "nav/planner.h"
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "nav/ompl_planner.h"
+
+namespace sigma {
+namespace nav {
+namespace {
+
+CostmapParams pointRobot() {
+  CostmapParams p;
+  p.robot_radius = 0.0;
+  p.clearance = 0.0;
+  p.inflation_radius = 0.35;
+  p.cost_scaling_factor = 2.0;
+  return p;
+}
+
+GridMap randomGrid(int w, int h, double density, std::mt19937& rng) {
+  GridMap m(w, h, 0.1);
+  std::bernoulli_distribution occ(density);
+  for (auto& c : m.cells) c = occ(rng) ? 100 : 0;
+  m.at(0, 0) = 0;
+  m.at(w - 1, h - 1) = 0;
+  return m;
+}
+
+// Exhaustive branch-and-bound over all simple paths (tiny grids only).
+double bruteForce(const Costmap& cm, Cell s, Cell g, bool eight, double weight) {
+  const int w = cm.width(), h = cm.height();
+  std::vector<uint8_t> on(size_t(w) * h, 0);
+  double best = std::numeric_limits<double>::infinity();
+  std::function<void(Cell, double)> dfs = [&](Cell c, double cost) {
+    if (cost >= best - 1e-9) return;
+    if (c == g) {
+      best = cost;
+      return;
+    }
+    on[c.y * w + c.x] = 1;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        if (!dx && !dy) continue;
+        const bool diag = dx && dy;
+        if (diag && !eight) continue;
+        const Cell n{c.x + dx, c.y + dy};
+        if (!cm.traversable(n.x, n.y) || on[n.y * w + n.x]) continue;
+        if (eight && !AStarPlanner::moveAllowed(cm, c, n)) continue;
+        dfs(n, cost + (eight ? AStarPlanner::stepCost(cm, n, diag, weight) : 1.0));
+      }
+    on[c.y * w + c.x] = 0;
+  };
+  dfs(s, 0);
+  return best;
+}
+
+// Bellman-Ford relaxation to convergence (exact, independent of the search order).
+double bellmanFord(const Costmap& cm, Cell s, Cell g, double weight) {
+  const int w = cm.width(), h = cm.height();
+  std::vector<double> d(size_t(w) * h, std::numeric_limits<double>::infinity());
+  d[s.y * w + s.x] = 0;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        if (!std::isfinite(d[y * w + x])) continue;
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            const Cell a{x, y}, b{x + dx, y + dy};
+            if ((!dx && !dy) || !AStarPlanner::moveAllowed(cm, a, b)) continue;
+            const double nd = d[y * w + x] + AStarPlanner::stepCost(cm, b, dx && dy, weight);
+            if (nd < d[b.y * w + b.x] - 1e-12) {
+              d[b.y * w + b.x] = nd;
+              changed = true;
+            }
+          }
+      }
+  }
+  return d[g.y * w + g.x];
+}
+
+void expectConnectedValid(const Costmap& cm, const PlanResult& r, bool eight) {
+  for (size_t i = 0; i < r.cells.size(); ++i) {
+    EXPECT_TRUE(cm.traversable(r.cells[i].x, r.cells[i].y));
+    if (i == 0) continue;
+    const int dx = std::abs(r.cells[i].x - r.cells[i - 1].x), dy = std::abs(r.cells[i].y - r.cells[i - 1].y);
+    EXPECT_LE(std::max(dx, dy), 1);
+    if (!eight) {
+      EXPECT_EQ(dx + dy, 1);
+    }
+  }
+}
+
+TEST(Planner, AStarAndBfsOptimalAgainstExhaustiveSearch) {
+  std::mt19937 rng(7);
+  int solved = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    Costmap cm(randomGrid(4, 4, 0.3, rng), pointRobot());
+    const Eigen::Vector2d s = cm.centre(0, 0), g = cm.centre(3, 3);
+    const double bf8 = bruteForce(cm, {0, 0}, {3, 3}, true, 3.0);
+    const double bf4 = bruteForce(cm, {0, 0}, {3, 3}, false, 0.0);
+    auto astar = makePlanner("astar")->plan(cm, s, g);
+    auto bfs = makePlanner("bfs")->plan(cm, s, g);
+    ASSERT_EQ(astar.ok, std::isfinite(bf8)) << trial << " " << astar.error;
+    ASSERT_EQ(bfs.ok, std::isfinite(bf4)) << trial << " " << bfs.error;
+    if (astar.ok) {
+      ++solved;
+      EXPECT_NEAR(astar.cost, bf8, 1e-4) << trial;
+      expectConnectedValid(cm, astar, true);
+    }
+    if (bfs.ok) {
+      EXPECT_DOUBLE_EQ(bfs.cost, bf4) << trial;
+      expectConnectedValid(cm, bfs, false);
+    }
+  }
+  EXPECT_GT(solved, 10);
+}
+
+TEST(Planner, AStarOptimalAgainstBellmanFordOnInflatedGrids) {
+  std::mt19937 rng(11);
+  CostmapParams p = pointRobot();
+  p.robot_radius = 0.1;  // inscribed one cell
+  p.inflation_radius = 0.6;
+  for (int trial = 0; trial < 20; ++trial) {
+    Costmap cm(randomGrid(24, 24, 0.06, rng), p);
+    Cell s, g;
+    if (!nearestTraversable(cm, {1, 1}, 3, &s) || !nearestTraversable(cm, {22, 22}, 3, &g)) continue;
+    const double bf = bellmanFord(cm, s, g, 3.0);
+    auto r = makePlanner("astar")->plan(cm, cm.centre(s.x, s.y), cm.centre(g.x, g.y));
+    ASSERT_EQ(r.ok, std::isfinite(bf)) << trial;
+    if (r.ok) {
+      EXPECT_NEAR(r.cost, bf, 1e-3 * bf) << trial;
+    }
+  }
+}
+
+GridMap roomsWithDoor() {
+  // 6 x 4 m, 0.1 m cells, a wall at x = 3 m with a 0.8 m door at y 2.6..3.4 m.
+  GridMap m(60, 40, 0.1);
+  for (int y = 0; y < 40; ++y)
+    if (y < 26 || y >= 34) m.at(30, y) = 100;
+  return m;
+}
+
+TEST(Planner, ReasonsForRefusedGoals) {
+  CostmapParams p;
+  p.robot_radius = 0.2;
+  p.clearance = 0.05;
+  GridMap m = roomsWithDoor();
+  for (int y = 0; y < 40; ++y) m.at(30, y) = 100;  // door closed
+  Costmap cm(m, p);
+  for (const std::string name : {"astar", "bfs"}) {
+    auto pl = makePlanner(name);
+    EXPECT_NE(pl->plan(cm, {1, 1}, {5, 1}).error.find("no path"), std::string::npos) << name;
+    EXPECT_NE(pl->plan(cm, {1, 1}, {9, 1}).error.find("goal is off the map"), std::string::npos);
+    EXPECT_NE(pl->plan(cm, {1, 1}, {3.05, 1}).error.find("goal in an obstacle"), std::string::npos);
+    EXPECT_NE(pl->plan(cm, {-1, 1}, {1, 2}).error.find("start is off the map"), std::string::npos);
+    EXPECT_TRUE(pl->plan(cm, {1, 1}, {2, 3}).ok);
+  }
+  EXPECT_THROW(makePlanner("dijkstra"), std::invalid_argument);
+}
+
+TEST(Planner, StartNextToAWallIsSnappedOut) {
+  CostmapParams p;
+  p.robot_radius = 0.2;
+  p.clearance = 0.05;
+  Costmap cm(roomsWithDoor(), p);
+  auto r = makePlanner("astar")->plan(cm, {2.85, 1.0}, {1.0, 1.0});
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_NEAR(r.path.front().x(), 2.85, 1e-9);
+  EXPECT_NEAR(r.path.back().x(), 1.0, 1e-9);
+}
+
+// Samples the polyline every 1 cm: every point must be traversable.
+void expectPathClear(const Costmap& cm, const std::vector<Eigen::Vector2d>& path) {
+  ASSERT_GE(path.size(), 2u);
+  for (size_t i = 1; i + 2 < path.size(); ++i) {  // the exact endpoints may lie in the snap zone
+    const Eigen::Vector2d a = path[i], b = path[i + 1];
+    const int n = std::max(1, static_cast<int>((b - a).norm() / 0.01));
+    for (int k = 0; k <= n; ++k) {
+      const Eigen::Vector2d q = a + (b - a) * (double(k) / n);
+      int x, y;
+      ASSERT_TRUE(cm.cellOf(q, &x, &y));
+      ASSERT_TRUE(cm.traversable(x, y)) << "segment " << i << " at " << q.transpose();
+    }
+  }
+}
+
+TEST(Planner, OmplPathsAreValidOnTheCostmap) {
+  CostmapParams p;
+  p.robot_radius = 0.2;
+  p.clearance = 0.05;
+  Costmap cm(roomsWithDoor(), p);
+  for (const std::string algo : {"rrtstar", "prmstar"}) {
+    PlannerParams pp;
+    pp.ompl_planner = algo;
+    pp.ompl_time = 0.5;
+    OmplPlanner ompl(pp);
+    auto r = ompl.plan(cm, {1.0, 1.0}, {5.0, 1.0});
+    ASSERT_TRUE(r.ok) << algo << ": " << r.error;
+    expectPathClear(cm, r.path);
+    EXPECT_EQ(r.path.front(), Eigen::Vector2d(1.0, 1.0));
+    EXPECT_EQ(r.path.back(), Eigen::Vector2d(5.0, 1.0));
+    // Through the door: the centre crosses x = 3 m at y >= 2.85 m, so >= 2 sqrt(4 + 1.85^2).
+    EXPECT_GT(r.length, 5.44) << algo;
+    auto astar = makePlanner("astar")->plan(cm, {1.0, 1.0}, {5.0, 1.0});
+    EXPECT_LT(r.length, 1.25 * astar.length) << algo << " simplified path close to optimal";
+  }
+}
+
+TEST(Planner, AStarPathIsShorterThanBfsStaircase) {
+  CostmapParams p;
+  p.robot_radius = 0.2;
+  p.clearance = 0.05;
+  Costmap cm(roomsWithDoor(), p);
+  auto a = makePlanner("astar")->plan(cm, {0.8, 0.8}, {5.0, 3.5});
+  auto b = makePlanner("bfs")->plan(cm, {0.8, 0.8}, {5.0, 3.5});
+  ASSERT_TRUE(a.ok && b.ok);
+  expectPathClear(cm, a.path);
+  EXPECT_LT(a.length, b.length);
+  EXPECT_GT(a.length, (Eigen::Vector2d(5.0, 3.5) - Eigen::Vector2d(0.8, 0.8)).norm());
+}
+
+}  // namespace
+}  // namespace nav
+}  // namespace sigma
