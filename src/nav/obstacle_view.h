@@ -1,0 +1,57 @@
+// From a rectified stereo pair to what the navigator sees: the dense disparity (OpenCV
+// StereoSGBM, as the σSLAM grid uses), the floor mask (FloorModel), the floor projections of
+// obstacle and floor pixels for the costmap's local layer, and the occupancy of the three
+// windows (left, centre, right) the path-following POMDP observes (thesis Fig B.3).
+#pragma once
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "common/stereo_camera.h"
+
+namespace cv {
+class Mat;
+}
+
+namespace sigma {
+namespace nav {
+
+struct DisparityParams {
+  int num_disparities = 64;  // multiple of 16 [px]
+  int block_size = 7;
+};
+// CV_32F disparity [px] of a rectified 8-bit pair (<= 0 where SGBM has none).
+void computeDisparity(const cv::Mat& left, const cv::Mat& right, const DisparityParams& p,
+                      cv::Mat* disparity);
+
+// Median filter of the floor mask (ksize odd, <= 1: none): fills single-pixel holes that
+// disparity noise leaves in the floor and removes isolated floor pixels on obstacles.
+void cleanMask(cv::Mat* mask, int ksize);
+
+struct ProjectionParams {
+  int pixel_step = 2;            // every n-th row / column
+  double max_range = 4.0;        // [m] ignore pixels farther than this (along the floor)
+  double min_height = 0.05;      // [m] obstacle pixels between min and max height above floor
+  double max_height = 1.6;
+  int left_margin = 64;          // SGBM's left border without a full search range [px]
+};
+// Projects pixels into the map frame (z up, floor at z = 0): floor-mask pixels to
+// `free_points`, non-floor pixels with a disparity and a height in range to `obstacles`.
+// `T_map_cam` = the left optical frame in the map.
+void projectView(const cv::Mat& disparity, const cv::Mat& floor_mask, const StereoCamera& cam,
+                 const Eigen::Isometry3d& T_map_cam, const ProjectionParams& p,
+                 std::vector<Eigen::Vector2d>* obstacles, std::vector<Eigen::Vector2d>* free_points);
+
+struct WindowParams {
+  double top = 0.5;      // windows span rows [top, bottom) as fractions of the height
+  double bottom = 1.0;
+  double side = 1.0 / 3;  // left window: columns [0, side); right: [1 - side, 1); centre between
+  int left_margin = 64;   // columns without disparity on the left, excluded from the left window
+};
+struct WindowOccupancy {
+  double left = 0, centre = 0, right = 0;  // share of non-floor pixels, 0..1
+};
+WindowOccupancy windowOccupancy(const cv::Mat& floor_mask, const WindowParams& p);
+
+}  // namespace nav
+}  // namespace sigma
