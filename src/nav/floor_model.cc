@@ -63,7 +63,7 @@ void FloorModel::floorMask(const cv::Mat& disparity, double tilt, cv::Mat* mask)
 
 void FloorModel::write(const std::string& path) const {
   YAML::Emitter y;
-  y.SetDoublePrecision(8);
+  y.SetDoublePrecision(10);
   y << YAML::BeginMap;
   y << YAML::Key << "floor_model" << YAML::Value << 1;
   y << YAML::Key << "camera" << YAML::Value << camera;

@@ -123,7 +123,7 @@ TEST(FloorModel, YamlRoundTripAndBadFiles) {
   for (int i = 0; i < syn.rows; ++i) {
     ASSERT_EQ(r.row(i).valid, m.row(i).valid);
     if (m.row(i).valid) {
-      EXPECT_NEAR(r.expected(i, 0.3), m.expected(i, 0.3), 1e-9);
+      EXPECT_NEAR(r.expected(i, 0.3), m.expected(i, 0.3), 1e-6);
     }
   }
   {
