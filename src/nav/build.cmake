@@ -3,21 +3,23 @@
 # tools (src/nav/tools) and the benchmark (bench/nav_bench.cc).
 find_package(ompl REQUIRED)
 add_library(sigma_nav src/nav/costmap.cc src/nav/planner.cc src/nav/ompl_planner.cc
-  src/nav/floor_model.cc src/nav/obstacle_view.cc)
+  src/nav/floor_model.cc src/nav/obstacle_view.cc src/nav/path_follow_pomdp.cc)
 target_include_directories(sigma_nav PRIVATE ${OMPL_INCLUDE_DIRS})
-target_link_libraries(sigma_nav sigma_common ${OMPL_LIBRARIES} ${OpenCV_LIBS} yaml-cpp)
+target_link_libraries(sigma_nav sigma_pomdp sigma_common ${OMPL_LIBRARIES} ${OpenCV_LIBS} yaml-cpp)
 set_target_properties(sigma_nav PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 sigma_gtest(nav_test src/nav/costmap_test.cc src/nav/planner_test.cc src/nav/floor_model_test.cc
-  LIBS sigma_nav)
+  src/nav/path_follow_pomdp_test.cc LIBS sigma_nav)
 
 add_executable(nav_train_floor src/nav/tools/train_floor_main.cc)
 target_link_libraries(nav_train_floor sigma_nav sigma_sim)
+add_executable(nav_path_follow src/nav/tools/path_follow_main.cc)
+target_link_libraries(nav_path_follow sigma_nav)
 
 add_executable(nav_bench bench/nav_bench.cc)
 target_link_libraries(nav_bench sigma_nav)
 
-install(TARGETS sigma_nav nav_bench nav_train_floor
+install(TARGETS sigma_nav nav_bench nav_train_floor nav_path_follow
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
