@@ -3,13 +3,14 @@
 # tools (src/nav/tools) and the benchmark (bench/nav_bench.cc).
 find_package(ompl REQUIRED)
 add_library(sigma_nav src/nav/costmap.cc src/nav/planner.cc src/nav/ompl_planner.cc
-  src/nav/floor_model.cc src/nav/obstacle_view.cc src/nav/path_follow_pomdp.cc)
+  src/nav/floor_model.cc src/nav/obstacle_view.cc src/nav/path_follow_pomdp.cc
+  src/nav/navigator.cc)
 target_include_directories(sigma_nav PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(sigma_nav sigma_pomdp sigma_common ${OMPL_LIBRARIES} ${OpenCV_LIBS} yaml-cpp)
 set_target_properties(sigma_nav PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 sigma_gtest(nav_test src/nav/costmap_test.cc src/nav/planner_test.cc src/nav/floor_model_test.cc
-  src/nav/path_follow_pomdp_test.cc LIBS sigma_nav)
+  src/nav/path_follow_pomdp_test.cc src/nav/navigator_test.cc LIBS sigma_nav)
 
 add_executable(nav_train_floor src/nav/tools/train_floor_main.cc)
 target_link_libraries(nav_train_floor sigma_nav sigma_sim)

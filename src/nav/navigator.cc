@@ -1,0 +1,289 @@
+#include "nav/navigator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace sigma {
+namespace nav {
+
+namespace {
+double wrap(double a) { return std::remainder(a, 2 * M_PI); }
+std::string fmt1(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.1f", x);
+  return b;
+}
+}  // namespace
+
+Navigator::Navigator(const NavigatorParams& p, const PlannerParams& pp,
+                     std::shared_ptr<PathFollowPomdp> pomdp)
+    : pomdp_(std::move(pomdp)) {
+  setParams(p, pp);
+}
+
+void Navigator::setParams(const NavigatorParams& p, const PlannerParams& pp) {
+  if (p.follower != "pomdp" && p.follower != "pure_pursuit")
+    throw std::invalid_argument("unknown follower '" + p.follower + "' (known: pomdp, pure_pursuit)");
+  if (p.follower == "pomdp" && !pomdp_)
+    throw std::invalid_argument("follower pomdp needs the path-following POMDP and its policy");
+  planner_ = makePlanner(p.planner, pp);
+  p_ = p;
+  pp_ = pp;
+}
+
+PlanResult Navigator::makePlan(const Eigen::Vector2d& start, const Eigen::Vector2d& goal) const {
+  if (!cm_) {
+    PlanResult r;
+    r.error = "no map yet";
+    return r;
+  }
+  return planner_->plan(*cm_, start, goal);
+}
+
+void Navigator::cancel() {
+  status_ = NavStatus::kIdle;
+  path_.clear();
+}
+
+NavCommand Navigator::abort(const std::string& why) {
+  status_ = NavStatus::kAborted;
+  path_.clear();
+  NavCommand c;
+  c.status = status_;
+  c.text = why;
+  return c;
+}
+
+bool Navigator::replan(const Eigen::Vector2d& from, double now, std::string* why) {
+  last_plan_ = now;
+  PlanResult r = planner_->plan(*cm_, from, goal_.head<2>());
+  if (!r.ok) {
+    *why = r.error;
+    return false;
+  }
+  path_ = std::move(r.path);
+  wp_ = 0;
+  ++replans_;
+  return true;
+}
+
+NavCommand Navigator::setGoal(const Eigen::Vector3d& goal, double now, const Eigen::Vector3d* pose) {
+  cancel();
+  goal_ = goal;
+  replans_ = recoveries_ = 0;
+  in_approach_ = false;
+  recovery_until_ = -1;
+  best_dist_ = 1e9;
+  progress_time_ = last_pose_time_ = now;
+  if (pomdp_) pomdp_->reset();
+  if (!cm_) return abort("no map: nothing received on the map topic yet");
+  if (!pose) return abort("not localized: no pose of base_link in the map frame");
+  std::string why;
+  if (!replan(pose->head<2>(), now, &why)) return abort(why);
+  status_ = NavStatus::kActive;
+  NavCommand c;
+  c.status = status_;
+  c.text = "planned";
+  return c;
+}
+
+bool Navigator::pathBlocked(const Eigen::Vector2d& from) const {
+  double along = 0;
+  for (size_t i = std::max<size_t>(wp_, 1); i < path_.size(); ++i) {
+    along += (path_[i] - path_[i - 1]).norm();
+    if (along > p_.blocked_lookahead) break;
+    if ((path_[i] - from).norm() < 0.4 || i + 1 == path_.size()) continue;  // the robot's own cell, the goal
+    int x, y;
+    if (cm_->cellOf(path_[i], &x, &y) && !cm_->traversable(x, y)) return true;
+  }
+  return false;
+}
+
+Eigen::Vector2d Navigator::nextWaypoint(const Eigen::Vector2d& xy) {
+  // Closest path point in a window ahead of the current one, then the first point beyond
+  // the waypoint radius (the thesis switches waypoints within 1 m).
+  size_t best = wp_;
+  double bd = 1e18;
+  for (size_t i = wp_; i < std::min(path_.size(), wp_ + 60); ++i) {
+    const double d = (path_[i] - xy).squaredNorm();
+    if (d < bd) {
+      bd = d;
+      best = i;
+    }
+  }
+  wp_ = best;
+  size_t target = path_.size() - 1;
+  for (size_t i = best; i < path_.size(); ++i)
+    if ((path_[i] - xy).norm() > p_.waypoint_radius) {
+      target = i;
+      break;
+    }
+  // Do not cut corners: back off to the farthest path point in line of sight (the straight
+  // segment stays out of the inscribed radius), as the robot drives straight at it.
+  while (target > best + 1 && !lineClear(xy, path_[target])) --target;
+  return path_[target];
+}
+
+bool Navigator::lineClear(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
+  const double step = 0.5 * cm_->resolution();
+  const int n = std::max(1, static_cast<int>((b - a).norm() / step));
+  bool leaving = true;  // the robot may start inside the inscribed zone (it brushed a wall)
+  for (int k = 0; k <= n; ++k) {
+    const Eigen::Vector2d q = a + (b - a) * (double(k) / n);
+    int x, y;
+    if (!cm_->cellOf(q, &x, &y)) return false;
+    const bool ok = cm_->traversable(x, y);
+    if (ok) leaving = false;
+    else if (!leaving) return false;
+  }
+  return true;
+}
+
+void Navigator::guard(const Eigen::Vector3d& pose, double bearing, NavCommand* c) const {
+  if (!p_.costmap_guard || c->v <= 0) return;
+  const double yaw = pose.z() + c->w * p_.guard_time;
+  const Eigen::Vector2d ahead =
+      pose.head<2>() + c->v * p_.guard_time * Eigen::Vector2d(std::cos(yaw), std::sin(yaw));
+  int x, y, x0, y0;
+  if (!cm_->cellOf(ahead, &x, &y) || !cm_->cellOf(pose.head<2>(), &x0, &y0)) return;
+  // Moving deeper into the inscribed zone (or into it) is refused; moving out is allowed.
+  if (cm_->traversable(x, y) || cm_->obstacleDistance(x, y) > cm_->obstacleDistance(x0, y0)) return;
+  // Turn toward the side with more room 0.4 m ahead.
+  auto room = [&](double da) {
+    const Eigen::Vector2d q =
+        pose.head<2>() + 0.4 * Eigen::Vector2d(std::cos(pose.z() + da), std::sin(pose.z() + da));
+    int qx, qy;
+    return cm_->cellOf(q, &qx, &qy) ? cm_->obstacleDistance(qx, qy) : 0.0;
+  };
+  const double l = room(0.6), r = room(-0.6);
+  c->v = 0;
+  c->w = (l > r || (l == r && bearing >= 0)) ? p_.max_rot : -p_.max_rot;
+  c->text += " (costmap guard)";
+}
+
+NavCommand Navigator::follow(const Eigen::Vector3d& pose, const WindowOccupancy* view, double now) {
+  NavCommand c;
+  c.status = NavStatus::kActive;
+  const Eigen::Vector2d xy = pose.head<2>();
+  const Eigen::Vector2d wp = nextWaypoint(xy);
+  const double bearing = wrap(std::atan2(wp.y() - xy.y(), wp.x() - xy.x()) - pose.z());
+  const WindowOccupancy clear;
+  const WindowOccupancy& w = view ? *view : clear;
+  if (p_.follower == "pomdp") {
+    const int z = pathObservation(occupancyBin(w.left), occupancyBin(w.right), occupancyBin(w.centre),
+                                  bearingBin(bearing));
+    pomdp_action_ = pomdp_->step(z);
+    c.text = std::string("pomdp ") + pathActionName(pomdp_action_);
+    if (pomdp_action_ == kForward) c.v = p_.max_vel;
+    else c.w = pomdp_action_ == kRotateLeft ? p_.max_rot : -p_.max_rot;
+    guard(pose, bearing, &c);
+    return c;
+  }
+  // Pure pursuit with the same obstacle stop (the centre window).
+  if (w.centre > p_.obstacle_stop) {
+    c.w = w.left < w.right ? p_.max_rot : -p_.max_rot;
+    c.text = "pure_pursuit obstacle stop";
+    return c;
+  }
+  if (std::abs(bearing) > M_PI / 4) {
+    c.w = bearing > 0 ? p_.max_rot : -p_.max_rot;
+    c.text = "pure_pursuit rotate";
+    return c;
+  }
+  const double L = std::max(0.3, (wp - xy).norm());
+  const double curvature = 2 * std::sin(bearing) / L;
+  c.v = p_.max_vel;
+  if (std::abs(curvature * c.v) > p_.max_rot) c.v = p_.max_rot / std::abs(curvature);
+  c.w = curvature * c.v;
+  c.text = "pure_pursuit";
+  guard(pose, bearing, &c);
+  (void)now;
+  return c;
+}
+
+NavCommand Navigator::approach(const Eigen::Vector3d& pose) {
+  NavCommand c;
+  c.status = NavStatus::kActive;
+  const Eigen::Vector2d dxy = goal_.head<2>() - pose.head<2>();
+  const double d = dxy.norm();
+  if (d > p_.xy_goal_tolerance * (reached_xy_ ? 2.0 : 1.0)) {
+    reached_xy_ = false;
+    const double bearing = wrap(std::atan2(dxy.y(), dxy.x()) - pose.z());
+    if (std::abs(bearing) > 0.3) {
+      c.w = std::copysign(p_.max_rot, bearing);
+      c.text = "approach: turn to the goal";
+    } else {
+      c.v = std::min(p_.approach_vel, std::max(0.03, 0.5 * d));
+      c.w = std::clamp(1.5 * bearing, -p_.max_rot, p_.max_rot);
+      c.text = "approach";
+    }
+    return c;
+  }
+  reached_xy_ = true;
+  const double err = wrap(goal_.z() - pose.z());
+  if (std::abs(err) < p_.yaw_goal_tolerance) {
+    status_ = NavStatus::kSucceeded;
+    path_.clear();
+    c.status = status_;
+    c.text = "goal reached";
+    return c;
+  }
+  c.w = std::copysign(std::min(p_.max_rot, std::max(0.05, std::abs(err))), err);
+  c.text = "approach: turn to the goal yaw";
+  return c;
+}
+
+NavCommand Navigator::update(double now, const Eigen::Vector3d* pose, const WindowOccupancy* view) {
+  NavCommand c;
+  c.status = status_;
+  if (status_ != NavStatus::kActive) return c;
+  if (!pose) {
+    if (now - last_pose_time_ > p_.localization_timeout)
+      return abort("not localized: no pose of base_link in the map frame for " +
+                   fmt1(now - last_pose_time_) + " s");
+    c.text = "waiting for localization";
+    return c;
+  }
+  last_pose_time_ = now;
+  const Eigen::Vector2d xy = pose->head<2>();
+  const double d = (goal_.head<2>() - xy).norm();
+  if (d < best_dist_ - 0.1) {
+    best_dist_ = d;
+    progress_time_ = now;
+  }
+  if (now - progress_time_ > p_.blocked_time && !(in_approach_ && reached_xy_)) {
+    if (recoveries_ >= p_.max_recoveries)
+      return abort("blocked for " + fmt1(now - progress_time_ + p_.blocked_time * recoveries_) +
+                   " s (no progress after " + std::to_string(recoveries_) + " recoveries)");
+    ++recoveries_;
+    cm_->clearObstacles();
+    std::string why;
+    replan(xy, now, &why);
+    recovery_until_ = now + p_.recovery_rotate_time;
+    progress_time_ = now;
+    best_dist_ = d;
+  }
+  if (now < recovery_until_) {
+    c.w = p_.max_rot;
+    c.text = "recovery: rotate in place";
+    return c;
+  }
+  if (d < p_.approach_distance) in_approach_ = true;
+  else if (d > 1.5 * p_.approach_distance) in_approach_ = false;
+  if (in_approach_) return approach(*pose);
+  const bool periodic = p_.replan_period > 0 && now - last_plan_ > p_.replan_period;
+  if (periodic || (now - last_plan_ > 1.0 && pathBlocked(xy))) {
+    std::string why;
+    if (!replan(xy, now, &why)) {
+      // Recovery: forget the local obstacles and try once more before giving up.
+      cm_->clearObstacles();
+      ++recoveries_;
+      if (!replan(xy, now, &why)) return abort(why);
+    }
+  }
+  return follow(*pose, view, now);
+}
+
+}  // namespace nav
+}  // namespace sigma

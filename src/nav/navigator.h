@@ -1,0 +1,107 @@
+// The navigator's decision loop (ROS-free; the NavigatorNodelet feeds it and applies its
+// commands): global plan on the costmap (replanned every `replan_period` and at once when the
+// path ahead becomes blocked), path following by the thesis' POMDP or a pure-pursuit baseline
+// (`follower`), the waypoint switch at `waypoint_radius`, a precise final approach to the goal
+// pose (xy / yaw tolerances, like move_base's), and recoveries (clear the local layer and
+// replan, rotate in place) before aborting with a reason: no path, blocked for N s, not
+// localized, goal in an obstacle.
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "nav/costmap.h"
+#include "nav/obstacle_view.h"
+#include "nav/path_follow_pomdp.h"
+#include "nav/planner.h"
+
+namespace sigma {
+namespace nav {
+
+struct NavigatorParams {
+  std::string planner = "astar";     // bfs | astar | ompl
+  std::string follower = "pomdp";    // pomdp | pure_pursuit
+  double max_vel = 0.3;              // [m/s] forward speed (thesis: 30 cm/s)
+  double max_rot = 10 * M_PI / 180;  // [rad/s] rotation speed (thesis: 10 deg/s)
+  double waypoint_radius = 1.0;      // [m] next waypoint: first path point farther than this
+  double approach_distance = 1.0;    // [m] final approach (the POMDP's stop radius) below this
+  double approach_vel = 0.15;        // [m/s] final approach speed
+  double xy_goal_tolerance = 0.1;    // [m]
+  double yaw_goal_tolerance = 5 * M_PI / 180;  // [rad]
+  double replan_period = 15.0;       // [s] (thesis: 15 s); <= 0: never
+  double blocked_time = 20.0;        // [s] without 0.1 m of progress -> recovery
+  int max_recoveries = 2;            // recoveries before aborting
+  double recovery_rotate_time = 6.0; // [s] rotation in place during a recovery
+  double localization_timeout = 2.0; // [s] without a pose -> abort "not localized"
+  double obstacle_stop = 0.5;        // pure pursuit: stop when the centre window is this full
+  double blocked_lookahead = 3.0;    // [m] of path checked for new obstacles
+  // Costmap guard (both followers; our addition against the thesis' forgotten obstacles): a
+  // forward command whose position `guard_time` s ahead lies within the inscribed radius of a
+  // static or remembered obstacle becomes a rotation toward the waypoint. false: the thesis.
+  bool costmap_guard = true;
+  double guard_time = 0.7;           // [s]
+};
+
+enum class NavStatus { kIdle, kActive, kSucceeded, kAborted };
+
+struct NavCommand {
+  double v = 0, w = 0;
+  NavStatus status = NavStatus::kIdle;
+  std::string text;  // abort reason or the current phase
+};
+
+class Navigator {
+ public:
+  // `pomdp` may be null when the follower is pure_pursuit.
+  Navigator(const NavigatorParams& p, const PlannerParams& pp, std::shared_ptr<PathFollowPomdp> pomdp);
+
+  void setParams(const NavigatorParams& p, const PlannerParams& pp);
+  const NavigatorParams& params() const { return p_; }
+  void setCostmap(std::shared_ptr<Costmap> cm) { cm_ = std::move(cm); }
+  Costmap* costmap() { return cm_.get(); }
+
+  // New goal (map frame): plans at once; the status tells if it was refused (with a reason).
+  NavCommand setGoal(const Eigen::Vector3d& goal, double now, const Eigen::Vector3d* pose);
+  void cancel();
+  bool active() const { return status_ == NavStatus::kActive; }
+
+  // One control step. `pose` null = no localization this tick. `view` = the latest floor-mask
+  // window occupancy (null: none yet, treated as clear for the POMDP's o1..o3).
+  NavCommand update(double now, const Eigen::Vector3d* pose, const WindowOccupancy* view);
+
+  const std::vector<Eigen::Vector2d>& path() const { return path_; }
+  int replans() const { return replans_; }
+  int recoveries() const { return recoveries_; }
+  // Plans from `start` to `goal` without changing the active goal (make_plan).
+  PlanResult makePlan(const Eigen::Vector2d& start, const Eigen::Vector2d& goal) const;
+
+ private:
+  NavCommand abort(const std::string& why);
+  bool replan(const Eigen::Vector2d& from, double now, std::string* why);
+  bool pathBlocked(const Eigen::Vector2d& from) const;
+  Eigen::Vector2d nextWaypoint(const Eigen::Vector2d& xy);
+  bool lineClear(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
+  NavCommand follow(const Eigen::Vector3d& pose, const WindowOccupancy* view, double now);
+  NavCommand approach(const Eigen::Vector3d& pose);
+  void guard(const Eigen::Vector3d& pose, double bearing, NavCommand* c) const;
+
+  NavigatorParams p_;
+  PlannerParams pp_;
+  std::unique_ptr<Planner> planner_;
+  std::shared_ptr<PathFollowPomdp> pomdp_;
+  std::shared_ptr<Costmap> cm_;
+
+  NavStatus status_ = NavStatus::kIdle;
+  Eigen::Vector3d goal_ = Eigen::Vector3d::Zero();
+  std::vector<Eigen::Vector2d> path_;
+  size_t wp_ = 0;
+  double last_plan_ = 0, last_pose_time_ = 0, progress_time_ = 0, best_dist_ = 1e9;
+  double recovery_until_ = -1;
+  bool in_approach_ = false, reached_xy_ = false;
+  int replans_ = 0, recoveries_ = 0, pomdp_action_ = kForward;
+};
+
+}  // namespace nav
+}  // namespace sigma
