@@ -29,3 +29,8 @@
     <description>sigma-MCL: 6-DoF Monte-Carlo localization in a 3D SIFT landmark map.</description>
   </class>
 </library>
+<library path="lib/libsigma_nav_ros">
+  <class name="sigma_robot/NavigatorNodelet" type="sigma_robot::NavigatorNodelet" base_class_type="nodelet::Nodelet">
+    <description>Navigator with move_base's interface: costmap, bfs/astar/ompl planners, floor detection, path-following POMDP.</description>
+  </class>
+</library>

@@ -14,6 +14,8 @@
   <arg name="publish_clock" default="false"/>   <!-- publish /clock (set use_sim_time too) -->
   <arg name="realtime_factor" default="1.0"/>   <!-- simulated seconds per wall second -->
   <arg name="manager" default=""/>              <!-- load into this nodelet manager instead of sim_node -->
+  <arg name="nav" default="false" doc="true: include launch/navigation.launch (map loader, localization, navigator)"/>
+  <arg name="nav_localization" default="ground_truth" doc="navigation.launch localization: mcl | ground_truth | none"/>
 
   <group if="$(eval publish_clock)">
     <param name="/use_sim_time" value="true"/>
@@ -45,5 +47,9 @@
   </node>
 
   <include if="$(arg pipeline)" file="$(find sigma_robot)/launch/pipeline.launch"/>
+  <include if="$(arg nav)" file="$(find sigma_robot)/launch/navigation.launch">
+    <arg name="world" value="$(arg world)"/>
+    <arg name="localization" value="$(arg nav_localization)"/>
+  </include>
   <include unless="$(arg headless)" file="$(find sigma_robot)/launch/rviz.launch"/>
 </launch>

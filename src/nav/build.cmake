@@ -24,3 +24,17 @@ install(TARGETS sigma_nav nav_bench nav_train_floor nav_path_follow
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+# ROS side: the NavigatorNodelet (libsigma_nav_ros), navigator_node, map_loader.
+add_library(sigma_nav_ros src/nav/ros/navigator_nodelet.cc)
+target_link_libraries(sigma_nav_ros sigma_nav sigma_common_ros ${catkin_LIBRARIES})
+add_dependencies(sigma_nav_ros ${SIGMA_GEN_DEPS})
+add_executable(navigator_node src/nav/ros/navigator_node_main.cc)
+target_link_libraries(navigator_node ${catkin_LIBRARIES})
+add_dependencies(navigator_node sigma_nav_ros)
+add_executable(map_loader src/nav/ros/map_loader_main.cc)
+target_link_libraries(map_loader sigma_slam ${catkin_LIBRARIES})
+install(TARGETS sigma_nav_ros navigator_node map_loader
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
