@@ -30,12 +30,18 @@ void SimRobot::step(double dt) {
   tilt_ += std::max(-dmax, std::min(dmax, tilt_cmd_ - tilt_));
   base_.step(dt);
   bumped_ = false;
-  if (p_.collisions) {
-    const Eigen::Vector3d& q = base_.truePose();
-    if (world_.collides(q.x(), q.y(), p_.robot_radius)) {
-      base_.revertLastStep();
-      bumped_ = true;
-    }
+  const Eigen::Vector3d q = base_.truePose();
+  const bool touch = world_.collides(q.x(), q.y(), p_.robot_radius) ||
+                     world_.collidesPerson(q.x(), q.y(), p_.robot_radius, t_ + dt);
+  if (touch && !touching_) ++contacts_;
+  // A contact lasts until the disc is 10 cm clear (a robot pushing against a wall is blocked,
+  // steps back by the revert and pushes again: one contact, not one per step).
+  const double m = p_.robot_radius + 0.10;
+  touching_ = touch || (touching_ && (world_.collides(q.x(), q.y(), m) ||
+                                      world_.collidesPerson(q.x(), q.y(), m, t_ + dt)));
+  if (p_.collisions && touch) {
+    base_.revertLastStep();
+    bumped_ = true;
   }
   t_ += dt;
 }

@@ -50,6 +50,9 @@ class SimRobot {
   double time() const { return t_; }
   double tilt() const { return tilt_; }
   bool bumped() const { return bumped_; }  // the last step was blocked by an obstacle
+  // Contacts so far: each time the robot's disc starts touching a wall, box, the floor's edge
+  // or a person (people block the robot too when collisions are on).
+  unsigned contacts() const { return contacts_; }
   const DiffDriveBase& base() const { return base_; }
   const StereoCamera& camera() const { return cam_; }
   const SimRobotParams& params() const { return p_; }
@@ -75,7 +78,8 @@ class SimRobot {
   std::unique_ptr<StereoRenderer> renderer_;
   RenderOptions render_opt_;
   double t_ = 0, tilt_ = 0, tilt_cmd_ = 0;
-  bool bumped_ = false;
+  bool bumped_ = false, touching_ = false;
+  unsigned contacts_ = 0;
 };
 
 }  // namespace sim

@@ -121,3 +121,56 @@ TEST(SimRobot, ClosedRoomsHaveNoCracks) {
 }  // namespace
 }  // namespace sim
 }  // namespace sigma
+
+namespace sigma {
+namespace sim {
+namespace {
+
+// Contacts: one per start of touching (walls, boxes, people), people block the robot, and a
+// scripted walker waits until its start time.
+TEST(SimRobotContacts, CountsWallAndPersonContacts) {
+  World w;
+  w.min_x = 0;
+  w.min_y = 0;
+  w.max_x = 10;
+  w.max_y = 4;
+  Person p;
+  p.path = {{6.0, 3.5}, {6.0, 0.5}};
+  p.speed = 1.0;
+  p.start_time = 5.0;
+  p.once = true;
+  w.people.push_back(p);
+  Eigen::Vector2d xy;
+  double yaw;
+  w.people[0].poseAt(4.0, &xy, &yaw);
+  EXPECT_NEAR(xy.y(), 3.5, 1e-9) << "waits until start_time";
+  w.people[0].poseAt(6.5, &xy, &yaw);
+  EXPECT_NEAR(xy.y(), 2.0, 1e-9);
+  w.people[0].poseAt(100, &xy, &yaw);
+  EXPECT_NEAR(xy.y(), 0.5, 1e-9) << "once: stays at the end";
+  const StereoCamera cam = StereoCamera::fromFov(64, 48, 1.0, 0.12);
+  SimRobot r(w, cam, Eigen::Vector3d(2.5, 2.0, 0.0));
+  // The walker crosses y = 2 at x = 6 at t = 6.5 s, when the robot (0.5 m/s) gets there.
+  r.setCommand(0.5, 0.0);
+  double first = -1;
+  for (int k = 0; k < 100; ++k) {  // t = 10 s
+    r.step(0.1);
+    if (first < 0 && r.contacts()) first = r.time();
+  }
+  EXPECT_EQ(r.contacts(), 1u) << "ran into the walker (or it into the robot)";
+  EXPECT_GT(first, 5.5);
+  EXPECT_LT(first, 7.0);
+  // Drive on to the far wall (x = 10): the second contact; pushing on does not count again.
+  for (int k = 0; k < 200; ++k) r.step(0.1);
+  EXPECT_EQ(r.contacts(), 2u);
+  EXPECT_TRUE(r.bumped());
+  r.setCommand(-0.5, 0.0);
+  for (int k = 0; k < 10; ++k) r.step(0.1);
+  r.setCommand(0.5, 0.0);
+  for (int k = 0; k < 30; ++k) r.step(0.1);
+  EXPECT_EQ(r.contacts(), 3u) << "backing off and touching again is a new contact";
+}
+
+}  // namespace
+}  // namespace sim
+}  // namespace sigma

@@ -238,7 +238,8 @@ void Person::poseAt(double t, Eigen::Vector2d* xy, double* yaw_out) const {
     *yaw_out = yaw;
     return;
   }
-  double s = std::fmod(std::max(0.0, t) * speed, 2 * L);
+  const double walked = std::max(0.0, t - start_time) * speed;
+  double s = once ? std::min(walked, L) : std::fmod(walked, 2 * L);
   const bool back = s > L;
   if (back) s = 2 * L - s;
   for (size_t i = 1; i < path.size(); ++i) {
@@ -269,6 +270,16 @@ void World::peopleQuads(double t, std::vector<Quad>* out) const {
     (*out)[first].texture = p.face_texture;
     (*out)[first].shade = 1.0;
   }
+}
+
+bool World::collidesPerson(double x, double y, double radius, double t) const {
+  for (const Person& p : people) {
+    Eigen::Vector2d xy;
+    double yaw;
+    p.poseAt(t, &xy, &yaw);
+    if ((xy - Eigen::Vector2d(x, y)).norm() < radius + Person::kRadius) return true;
+  }
+  return false;
 }
 
 bool World::collides(double x, double y, double radius, double z_max_robot) const {
@@ -466,6 +477,8 @@ World loadWorld(const std::string& yaml_path) {
       p.yaw = L.num(n, "yaw", 0) * kDeg;
       p.height = L.num(n, "height", 1.7, false, 0.5, 2.5);
       p.speed = L.num(n, "speed", 0.5, false, 0, 5);
+      p.start_time = L.num(n, "start_time", 0, false, 0, 1e6);
+      if (n["once"]) p.once = n["once"].as<bool>();
       if (n["path"]) {
         if (!n["path"].IsSequence() || n["path"].size() < 2)
           fail(yaml_path, n["path"], "person 'path' must be a list of at least 2 [x, y]");

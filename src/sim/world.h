@@ -77,6 +77,11 @@ struct Person {
   double height = 1.7;
   std::vector<Eigen::Vector2d> path;  // optional waypoints; position is ignored if set
   double speed = 0.5;                 // m/s along the path
+  // Scripted walker: waits at path[0] until start_time [s], then walks; `once`: one pass,
+  // then stands at the last point (default: back and forth for ever).
+  double start_time = 0;
+  bool once = false;
+  static constexpr double kRadius = 0.25;  // collision disc of the body [m]
   int body_texture = -1, face_texture = -1;
 
   // Position and facing direction at sim time t (path: ping-pong along the waypoints).
@@ -112,6 +117,8 @@ struct World {
   // True if the disc of `radius` around (x, y) overlaps an obstacle footprint lower than
   // z_max_robot or leaves the floor.
   bool collides(double x, double y, double radius, double z_max_robot = 1.5) const;
+  // True if the disc overlaps a person's body disc (Person::kRadius) at sim time t.
+  bool collidesPerson(double x, double y, double radius, double t) const;
 };
 
 // Loads a world file. Textures are resolved relative to the file's directory. Throws

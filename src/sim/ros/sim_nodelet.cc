@@ -12,6 +12,8 @@
 //   odom                    nav_msgs/Odometry, odom -> base_link (noisy wheel odometry)
 //   ground_truth/odom       nav_msgs/Odometry, world -> base_link (true pose)
 //   head/tilt_state         std_msgs/Float64, current tilt [rad]
+//   ~contacts (/sim/contacts) std_msgs/UInt32 latched, cumulative contacts with walls, boxes
+//                           or people (published when it changes)
 //   /tf                     odom -> base_link, base_link -> camera_link (tilt)
 //   /tf_static              camera_link -> camera_{left,right}_optical_frame
 //   /clock                  rosgraph_msgs/Clock (only if ~publish_clock)
@@ -54,6 +56,7 @@
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
 #include <std_msgs/Float64.h>
+#include <std_msgs/UInt32.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
 
@@ -81,7 +84,8 @@ class SimNodelet : public nodelet::Nodelet {
   std::unique_ptr<image_transport::ImageTransport> it_;
   image_transport::CameraPublisher left_pub_, right_pub_;
   image_transport::Publisher color_pub_;
-  ros::Publisher depth_pub_, odom_pub_, gt_pub_, tilt_pub_, clock_pub_;
+  ros::Publisher depth_pub_, odom_pub_, gt_pub_, tilt_pub_, clock_pub_, contacts_pub_;
+  long published_contacts_ = -1;
   ros::Subscriber cmd_sub_, tilt_sub_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf_;
   std::unique_ptr<tf2_ros::StaticTransformBroadcaster> tf_static_;
@@ -177,6 +181,7 @@ void SimNodelet::onInit() {
   odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 20);
   gt_pub_ = nh.advertise<nav_msgs::Odometry>("ground_truth/odom", 20);
   tilt_pub_ = nh.advertise<std_msgs::Float64>("head/tilt_state", 5);
+  contacts_pub_ = getPrivateNodeHandle().advertise<std_msgs::UInt32>("contacts", 1, true);
   if (publish_clock_) clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
   tf_.reset(new tf2_ros::TransformBroadcaster());
   tf_static_.reset(new tf2_ros::StaticTransformBroadcaster());
@@ -223,6 +228,12 @@ void SimNodelet::publishOdom(const ros::Time& stamp) {
   std_msgs::Float64 t;
   t.data = robot_->tilt();
   tilt_pub_.publish(t);
+  if (static_cast<long>(robot_->contacts()) != published_contacts_) {
+    std_msgs::UInt32 c;
+    c.data = robot_->contacts();
+    published_contacts_ = c.data;
+    contacts_pub_.publish(c);
+  }
 }
 
 void SimNodelet::publishFrame(const ros::Time& stamp) {

@@ -1,6 +1,6 @@
 // sim_record: drives the simulated robot through the waypoints of a path file in simulated
 // time (as fast as the CPU allows) and writes a bag with the stereo images, camera_info, odom,
-// tf and ground truth, plus <out>.gt.tum (left optical frame in the world, one row per stereo
+// tf, ground truth and /sim/contacts (std_msgs/UInt32, cumulative, when it changes), plus <out>.gt.tum (left optical frame in the world, one row per stereo
 // frame). Same arguments and seed -> same messages.
 //
 //   rosrun sigma_robot sim_record --world office --path PATH.csv --out run.bag [--seed N]
@@ -15,6 +15,7 @@
 #include <ros/package.h>
 #include <ros/time.h>
 #include <rosbag/bag.h>
+#include <std_msgs/UInt32.h>
 #include <tf2_msgs/TFMessage.h>
 
 #include "common/tum_io.h"
@@ -176,6 +177,7 @@ int main(int argc, char** argv) {
     }
     std::vector<StampedPose> gt;
     long step = 0, frames = 0;
+    unsigned last_contacts = ~0u;  // the first odometry step writes the count (0)
     bool done = false;
     double settle = 0, distance = 0;
     const ros::WallTime wall0 = ros::WallTime::now();
@@ -193,6 +195,11 @@ int main(int argc, char** argv) {
         tf.transforms.push_back(transformMsg(robot.odomToBase(), stamp, F.odom, F.base));
         tf.transforms.push_back(transformMsg(robot.baseToCameraLink(), stamp, F.base, F.camera));
         bag.write("/tf", stamp, tf);
+        if (robot.contacts() != last_contacts) {
+          std_msgs::UInt32 c;
+          c.data = last_contacts = robot.contacts();
+          bag.write("/sim/contacts", stamp, c);
+        }
       }
       if (step % substeps == 0) {
         cv::Mat l, r, dpt, col;

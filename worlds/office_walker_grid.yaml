@@ -1,0 +1,6 @@
+image: office_walker_grid.pgm
+resolution: 0.15
+origin: [-0.1, -0.1, 0.0]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
