@@ -22,7 +22,7 @@ export CCACHE_NOHASHDIR := 1
 endif
 CATKIN_MAKE := catkin_make -C $(WS) -j$(JOBS) $(CMAKE_ARGS)
 
-.PHONY: deps venv build test demo bench clean rviz-shot
+.PHONY: deps venv build test demo bench clean rviz-shot eval-nav
 
 deps:
 	@bash scripts/install_deps.sh
@@ -50,6 +50,13 @@ demo: build venv
 
 bench: build venv
 	@source $(WS)/devel/setup.bash && bash bench/run_all.sh
+
+# Closed-loop navigation on the simulator: NAV_GOALS seeded goals per follower (POMDP and
+# pure pursuit) + the walker scenario -> out/nav_eval.md (docs/navigation.md).
+NAV_GOALS ?= 20
+eval-nav: build
+	@source $(WS)/devel/setup.bash && nice -n 10 /usr/bin/python3 -m sigma_robot.nav_eval \
+	  --goals $(NAV_GOALS) --walker --out out/nav_eval.md
 
 rviz-shot: build
 	@source $(WS)/devel/setup.bash && bash scripts/rviz_screenshot.sh

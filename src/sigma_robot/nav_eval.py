@@ -1,0 +1,246 @@
+"""Closed-loop navigation evaluation on the simulator (`make eval-nav`, docs/navigation.md).
+
+`run_eval` starts, per follower, its own roslaunch (sim.launch nav:=true: simulator, map loader
+with the world's true grid, localization, navigator) on a free master port, and a client
+process (`python3 -m sigma_robot.nav_eval --client ...`) that sends seeded random goals through
+the move_base action and measures, against the simulator's ground truth:
+  success   action SUCCEEDED and the true position within 0.3 m of the goal
+  contacts  increase of /sim/contacts during the goal
+  clearance minimum distance between the robot's disc (0.25 m) and the true grid's obstacles
+  s/m       time per metre of the initial A* plan
+Goals: free cells of the true grid with >= 0.6 m clearance, alternating between the office's
+room A, room B and the corridor (so every route passes a door), A*-reachable (make_plan),
+drawn by random.Random(seed): both followers get the same goals."""
+import argparse
+import json
+import math
+import os
+import random
+import socket
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+REGIONS = {  # office: name -> (x0, y0, x1, y1)
+    'A': (0.0, 0.0, 16.0, 10.0), 'B': (0.0, 10.0, 16.0, 20.0), 'corridor': (16.0, 0.0, 18.4, 20.0)}
+
+
+def read_grid(yaml_path):
+    """map_server YAML + P5 PGM -> (occupied bool array [row = y from the bottom], res, origin)."""
+    import yaml
+    with open(yaml_path) as f:
+        meta = yaml.safe_load(f)
+    pgm = os.path.join(os.path.dirname(yaml_path), meta['image'])
+    with open(pgm, 'rb') as f:
+        data = f.read()
+    parts, pos = [], 0
+    while len(parts) < 4:  # P5 w h maxval, skipping comments
+        while data[pos:pos + 1].isspace():
+            pos += 1
+        if data[pos:pos + 1] == b'#':
+            pos = data.index(b'\n', pos)
+            continue
+        end = pos
+        while not data[end:end + 1].isspace():
+            end += 1
+        parts.append(data[pos:end])
+        pos = end
+    w, h = int(parts[1]), int(parts[2])
+    img = np.frombuffer(data[pos + 1:pos + 1 + w * h], np.uint8).reshape(h, w)[::-1]
+    return img < 50, img == 205, float(meta['resolution']), meta['origin'][:2]
+
+
+def client(args):
+    import actionlib
+    import rospy
+    from actionlib_msgs.msg import GoalStatus
+    from geometry_msgs.msg import PoseStamped
+    from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
+    from nav_msgs.msg import Odometry
+    from nav_msgs.srv import GetPlan
+    from scipy import ndimage
+    from std_msgs.msg import UInt32
+
+    occ, unknown, res, origin = read_grid(args.grid)
+    dist = ndimage.distance_transform_edt(~occ) * res  # centre of a cell to the nearest obstacle
+    rospy.init_node('nav_eval_client')
+    state = {'gt': None, 'contacts': 0, 'min_clear': 1e9}
+
+    def on_gt(m):
+        p = m.pose.pose
+        state['gt'] = (p.position.x, p.position.y)
+        cx, cy = int((p.position.x - origin[0]) / res), int((p.position.y - origin[1]) / res)
+        if 0 <= cy < dist.shape[0] and 0 <= cx < dist.shape[1]:
+            state['min_clear'] = min(state['min_clear'], dist[cy, cx] - 0.5 * res - args.robot_radius)
+
+    rospy.Subscriber('/ground_truth/odom', Odometry, on_gt, queue_size=5)
+    rospy.Subscriber('/sim/contacts', UInt32, lambda m: state.__setitem__('contacts', m.data), queue_size=5)
+    ac = actionlib.SimpleActionClient('move_base', MoveBaseAction)
+    if not ac.wait_for_server(rospy.Duration(120)):
+        print(json.dumps({'error': 'no move_base action server'}), flush=True)
+        return 1
+    rospy.wait_for_service('/navigator/make_plan', 60)
+    make_plan = rospy.ServiceProxy('/navigator/make_plan', GetPlan)
+    while state['gt'] is None and not rospy.is_shutdown():
+        rospy.sleep(0.1)
+    rospy.sleep(2.0)  # the navigator's map, the localization's first transform
+
+    def pose(x, y, yaw):
+        p = PoseStamped()
+        p.header.frame_id = 'map'
+        p.pose.position.x, p.pose.position.y = x, y
+        p.pose.orientation.z, p.pose.orientation.w = math.sin(yaw / 2), math.cos(yaw / 2)
+        return p
+
+    rng = random.Random(args.seed)
+    free = np.argwhere((dist >= 0.6) & ~unknown)
+    regions = list(REGIONS) if args.world.startswith('office') else [None]
+    goals = [tuple(g) for g in json.loads(args.goals_json)] if args.goals_json else []
+    for k in range(len(goals) if goals else args.goals):
+        start = state['gt']
+        if goals:
+            gx, gy, gyaw = goals[k]
+        else:
+            for _ in range(1000):  # the next region in turn, reachable, >= 3 m away
+                cy, cx = free[rng.randrange(len(free))]
+                gx, gy = origin[0] + (cx + 0.5) * res, origin[1] + (cy + 0.5) * res
+                reg = regions[k % len(regions)]
+                if reg and not (REGIONS[reg][0] <= gx < REGIONS[reg][2] and REGIONS[reg][1] <= gy < REGIONS[reg][3]):
+                    continue
+                if math.hypot(gx - start[0], gy - start[1]) < 3.0:
+                    continue
+                if make_plan(start=PoseStamped(), goal=pose(gx, gy, 0), tolerance=0.0).plan.poses:
+                    break
+            gyaw = rng.uniform(-math.pi, math.pi)
+        plan = make_plan(start=PoseStamped(), goal=pose(gx, gy, gyaw), tolerance=0.0).plan.poses
+        length = sum(math.hypot(b.pose.position.x - a.pose.position.x, b.pose.position.y - a.pose.position.y)
+                     for a, b in zip(plan, plan[1:]))
+        c0, state['min_clear'] = state['contacts'], 1e9
+        t0 = time.time()
+        g = MoveBaseGoal()
+        g.target_pose = pose(gx, gy, gyaw)
+        ac.send_goal(g)
+        finished = ac.wait_for_result(rospy.Duration(args.timeout_base + 4.0 * length / 0.3))
+        if not finished:
+            ac.cancel_goal()
+            ac.wait_for_result(rospy.Duration(5))
+        secs = time.time() - t0
+        s = ac.get_state()
+        x, y = state['gt']
+        err = math.hypot(x - gx, y - gy)
+        row = {'goal': k, 'x': round(gx, 2), 'y': round(gy, 2), 'yaw_deg': round(math.degrees(gyaw), 1),
+               'plan_m': round(length, 2), 'state': GoalStatus.to_string(s) if hasattr(GoalStatus, 'to_string') else s,
+               'text': ac.get_goal_status_text() if finished else 'timeout',
+               'error_m': round(err, 3), 'success': bool(s == GoalStatus.SUCCEEDED and err < 0.3),
+               'contacts': state['contacts'] - c0, 'min_clearance_m': round(state['min_clear'], 3),
+               'seconds': round(secs, 1), 's_per_m': round(secs / max(length, 1e-6), 2)}
+        print(json.dumps(row), flush=True)
+    return 0
+
+
+def free_port():
+    s = socket.socket()
+    s.bind(('localhost', 0))
+    port = s.getsockname()[1]
+    s.close()
+    return port
+
+
+def run_one(world, follower, n_goals, seed, localization, rate, goals_json=None, log=None):
+    """One roslaunch + client for `follower`; returns the per-goal rows."""
+    port = free_port()
+    env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % port)
+    share = subprocess.run(['rospack', 'find', 'sigma_robot'], stdout=subprocess.PIPE,
+                           universal_newlines=True, check=True).stdout.strip()
+    launch = subprocess.Popen(
+        ['roslaunch', '-p', str(port), 'sigma_robot', 'sim.launch', 'world:=' + world, 'nav:=true',
+         'nav_localization:=' + localization, 'rate:=%g' % rate, 'seed:=%d' % seed],
+        env=env, stdout=log or subprocess.DEVNULL, stderr=subprocess.STDOUT)
+    rows = []
+    try:
+        time.sleep(3.0)
+        subprocess.run(['rosrun', 'dynamic_reconfigure', 'dynparam', 'set', '/navigator', 'follower', follower],
+                       env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, timeout=120)
+        cmd = [sys.executable, '-m', 'sigma_robot.nav_eval', '--client', '--world', world,
+               '--grid', os.path.join(share, 'worlds', world + '_grid.yaml'),
+               '--goals', str(n_goals), '--seed', str(seed)]
+        if goals_json:
+            cmd += ['--goals-json', goals_json]
+        proc = subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, universal_newlines=True)
+        for line in proc.stdout:  # streamed: rows appear as goals finish
+            if line.startswith('{'):
+                r = json.loads(line)
+                r['follower'] = follower
+                rows.append(r)
+                print(json.dumps(r), flush=True)
+        proc.wait()
+    finally:
+        launch.terminate()
+        try:
+            launch.wait(20)
+        except subprocess.TimeoutExpired:
+            launch.kill()
+    return rows
+
+
+def summary(rows):
+    n = len(rows)
+    ok = [r for r in rows if r['success']]
+    return {'goals': n, 'success': len(ok), 'contacts': sum(r['contacts'] for r in rows),
+            'min_clearance_m': min((r['min_clearance_m'] for r in rows), default=float('nan')),
+            'median_error_m': float(np.median([r['error_m'] for r in ok])) if ok else float('nan'),
+            's_per_m': float(np.median([r['s_per_m'] for r in ok])) if ok else float('nan')}
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
+    ap.add_argument('--client', action='store_true', help=argparse.SUPPRESS)
+    ap.add_argument('--grid', help=argparse.SUPPRESS)
+    ap.add_argument('--goals-json', help=argparse.SUPPRESS)
+    ap.add_argument('--robot-radius', type=float, default=0.25, help=argparse.SUPPRESS)
+    ap.add_argument('--timeout-base', type=float, default=90.0, help=argparse.SUPPRESS)
+    ap.add_argument('--world', default='office')
+    ap.add_argument('--goals', type=int, default=20)
+    ap.add_argument('--seed', type=int, default=1)
+    ap.add_argument('--followers', default='pomdp,pure_pursuit')
+    ap.add_argument('--localization', default='ground_truth', help='ground_truth | mcl | none')
+    ap.add_argument('--rate', type=float, default=10.0, help='simulator frame rate [Hz]')
+    ap.add_argument('--walker', action='store_true', help='also the office_walker scenario')
+    ap.add_argument('--out', default='out/nav_eval.md')
+    a = ap.parse_args(argv)
+    if a.client:
+        return client(a)
+    os.makedirs(os.path.dirname(a.out) or '.', exist_ok=True)
+    all_rows, table = [], []
+    with open(a.out + '.log', 'w') as log:
+        for f in a.followers.split(','):
+            rows = run_one(a.world, f, a.goals, a.seed, a.localization, a.rate, log=log)
+            all_rows += rows
+            table.append((f, a.world, summary(rows)))
+            if a.walker:
+                rows = run_one('office_walker', f, 1, a.seed, a.localization, a.rate,
+                               goals_json='[[13.0, 5.0, 0.0]]', log=log)
+                for r in rows:
+                    r['scenario'] = 'walker'
+                all_rows += rows
+                table.append((f, 'office_walker', summary(rows)))
+    with open(a.out, 'w') as out:
+        out.write('# Navigation evaluation (%s, seed %d, localization %s)\n\n' % (a.world, a.seed, a.localization))
+        out.write('| follower | world | success | contacts | min clearance [m] | median error [m] | s/m (median) |\n')
+        out.write('|---|---|---|---|---|---|---|\n')
+        for f, w, s in table:
+            out.write('| %s | %s | %d / %d | %d | %.2f | %.3f | %.1f |\n' % (
+                f, w, s['success'], s['goals'], s['contacts'], s['min_clearance_m'], s['median_error_m'], s['s_per_m']))
+        out.write('\nPer goal (JSON lines):\n\n```\n')
+        for r in all_rows:
+            out.write(json.dumps(r) + '\n')
+        out.write('```\n')
+    with open(a.out) as f:
+        print(f.read())
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
