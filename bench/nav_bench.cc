@@ -3,6 +3,9 @@
 //   a 10 x 10 lattice of rooms with doors and random boxes, and `_open`: the boxes without the
 //   walls; target < 100 ms for A*), OMPL RRT*
 //   and PRM* time to the first solution on the same map (median of `runs`).
+//   Per frame at 320 x 240 (a simulator view of the office, tilt 0.5 rad): SGBM disparity,
+//   floor mask + median, POMDP windows + floor projection, one POMDP belief update + action
+//   (target: floor detection + POMDP step < 15 ms; SGBM reported separately).
 //   rosrun sigma_robot nav_bench [runs=5] [seed=1]
 #include <algorithm>
 #include <chrono>
@@ -14,8 +17,15 @@
 
 #include "common/timing.h"
 #include "nav/costmap.h"
+#include "nav/floor_model.h"
+#include "nav/obstacle_view.h"
 #include "nav/ompl_planner.h"
+#include "nav/path_follow_pomdp.h"
 #include "nav/planner.h"
+#include "pomdp/pomdp_reader.h"
+#include "sim/sim_robot.h"
+
+#include <opencv2/core.hpp>
 
 using namespace sigma;
 using namespace sigma::nav;
@@ -58,6 +68,45 @@ static double median(std::vector<double> v) {
 int main(int argc, char** argv) {
   const int runs = argc > 1 ? std::atoi(argv[1]) : 5;
   const uint64_t seed = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 1;
+  {
+    const std::string src = SIGMA_SOURCE_DIR;
+    const sim::World world = sim::loadWorld(src + "/worlds/office.yaml");
+    const StereoCamera cam = StereoCamera::fromFov(320, 240, 66 * M_PI / 180, 0.12);
+    sim::SimRobot robot(world, cam, Eigen::Vector3d(8, 5, 0.3));
+    robot.setTilt(0.5);
+    cv::Mat l, r, disp, mask;
+    robot.render(&l, &r);
+    const FloorModel floor = FloorModel::read(src + "/models/floor_sim.yaml");
+    PathFollowPomdp pf(pomdp::readPomdpFile(src + "/models/path_follow.pomdp"),
+                       pomdp::ValueFunction::read(src + "/models/path_follow.alpha", 32, 3));
+    std::vector<double> t_sgbm, t_floor, t_view, t_pomdp;
+    std::vector<Eigen::Vector2d> obst, fr;
+    WindowOccupancy w;
+    for (int k = 0; k < std::max(5, runs * 4); ++k) {
+      auto t0 = std::chrono::steady_clock::now();
+      computeDisparity(l, r, DisparityParams(), &disp);
+      t_sgbm.push_back(msSince(t0));
+      t0 = std::chrono::steady_clock::now();
+      floor.floorMask(disp, robot.tilt(), &mask);
+      cleanMask(&mask, 5);
+      t_floor.push_back(msSince(t0));
+      t0 = std::chrono::steady_clock::now();
+      w = windowOccupancy(mask, WindowParams());
+      projectView(disp, mask, cam, robot.worldToLeftOptical(), ProjectionParams(), &obst, &fr);
+      t_view.push_back(msSince(t0));
+      t0 = std::chrono::steady_clock::now();
+      pf.step(pathObservation(occupancyBin(w.left), occupancyBin(w.right), occupancyBin(w.centre), k % 4));
+      t_pomdp.push_back(msSince(t0));
+    }
+    const double per_frame = median(t_floor) + median(t_view) + median(t_pomdp);
+    std::printf("{\"bench\": \"nav_frame\", \"image\": \"320x240\", \"sgbm_ms\": %.2f, "
+                "\"floor_mask_ms\": %.2f, \"windows_projection_ms\": %.2f, \"pomdp_step_ms\": %.3f, "
+                "\"floor_pomdp_ms\": %.2f, \"target_ms\": 15, \"obstacle_points\": %zu, "
+                "\"floor_points\": %zu, \"window_occupancy\": [%.2f, %.2f, %.2f]}\n",
+                median(t_sgbm), median(t_floor), median(t_view), median(t_pomdp), per_frame,
+                obst.size(), fr.size(), w.left, w.centre, w.right);
+    std::fflush(stdout);
+  }
   const int n = 2000;
   const GridMap map = latticeOfRooms(n, seed);
   CostmapParams cp;

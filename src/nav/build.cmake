@@ -18,7 +18,8 @@ add_executable(nav_path_follow src/nav/tools/path_follow_main.cc)
 target_link_libraries(nav_path_follow sigma_nav)
 
 add_executable(nav_bench bench/nav_bench.cc)
-target_link_libraries(nav_bench sigma_nav)
+target_link_libraries(nav_bench sigma_nav sigma_sim)
+target_compile_definitions(nav_bench PRIVATE SIGMA_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 install(TARGETS sigma_nav nav_bench nav_train_floor nav_path_follow
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
