@@ -52,11 +52,13 @@ bench: build venv
 	@source $(WS)/devel/setup.bash && bash bench/run_all.sh
 
 # Closed-loop navigation on the simulator: NAV_GOALS seeded goals per follower (POMDP and
-# pure pursuit) + the walker scenario -> out/nav_eval.md (docs/navigation.md).
+# pure pursuit) + the walker scenario + NAV_DOCKS docking approaches in reception
+# -> out/nav_eval.md (docs/navigation.md).
 NAV_GOALS ?= 20
+NAV_DOCKS ?= 10
 eval-nav: build
 	@source $(WS)/devel/setup.bash && nice -n 10 /usr/bin/python3 -m sigma_robot.nav_eval \
-	  --goals $(NAV_GOALS) --walker --out out/nav_eval.md
+	  --goals $(NAV_GOALS) --walker --dock $(NAV_DOCKS) --out out/nav_eval.md
 
 rviz-shot: build
 	@source $(WS)/devel/setup.bash && bash scripts/rviz_screenshot.sh

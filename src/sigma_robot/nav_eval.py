@@ -66,11 +66,13 @@ def client(args):
     occ, unknown, res, origin = read_grid(args.grid)
     dist = ndimage.distance_transform_edt(~occ) * res  # centre of a cell to the nearest obstacle
     rospy.init_node('nav_eval_client')
-    state = {'gt': None, 'contacts': 0, 'min_clear': 1e9}
+    state = {'gt': None, 'contacts': 0, 'min_clear': 1e9, 'yaw': 0.0}
 
     def on_gt(m):
         p = m.pose.pose
         state['gt'] = (p.position.x, p.position.y)
+        q = p.orientation
+        state['yaw'] = math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
         cx, cy = int((p.position.x - origin[0]) / res), int((p.position.y - origin[1]) / res)
         if 0 <= cy < dist.shape[0] and 0 <= cx < dist.shape[1]:
             state['min_clear'] = min(state['min_clear'], dist[cy, cx] - 0.5 * res - args.robot_radius)
@@ -130,7 +132,8 @@ def client(args):
         s = ac.get_state()
         x, y = state['gt']
         err = math.hypot(x - gx, y - gy)
-        row = {'goal': k, 'x': round(gx, 2), 'y': round(gy, 2), 'yaw_deg': round(math.degrees(gyaw), 1),
+        yaw_err = abs(math.remainder(state['yaw'] - gyaw, 2 * math.pi))
+        row = {'yaw_error_deg': round(math.degrees(yaw_err), 2), 'goal': k, 'x': round(gx, 2), 'y': round(gy, 2), 'yaw_deg': round(math.degrees(gyaw), 1),
                'plan_m': round(length, 2), 'state': GoalStatus.to_string(s) if hasattr(GoalStatus, 'to_string') else s,
                'text': ac.get_goal_status_text() if finished else 'timeout',
                'error_m': round(err, 3), 'success': bool(s == GoalStatus.SUCCEEDED and err < 0.3),
@@ -185,6 +188,28 @@ def run_one(world, follower, n_goals, seed, localization, rate, goals_json=None,
     return rows
 
 
+def dock_goals(n, seed):
+    """reception: n (away, home base) goal pairs; away = a free cell 2-3.5 m from the home base
+    (>= 0.6 m clearance), random heading; home = worlds/reception.yaml's home_base."""
+    import yaml
+    from scipy import ndimage
+    share = subprocess.run(['rospack', 'find', 'sigma_robot'], stdout=subprocess.PIPE,
+                           universal_newlines=True, check=True).stdout.strip()
+    with open(os.path.join(share, 'worlds', 'reception.yaml')) as f:
+        hx, hy, hyaw = yaml.safe_load(f)['home_base']
+    occ, unknown, res, origin = read_grid(os.path.join(share, 'worlds', 'reception_grid.yaml'))
+    dist = ndimage.distance_transform_edt(~occ) * res
+    rng = random.Random(seed)
+    free = np.argwhere((dist >= 0.6) & ~unknown)
+    goals = []
+    while len(goals) < 2 * n:
+        cy, cx = free[rng.randrange(len(free))]
+        x, y = origin[0] + (cx + 0.5) * res, origin[1] + (cy + 0.5) * res
+        if 2.0 <= math.hypot(x - hx, y - hy) <= 3.5:
+            goals += [[x, y, rng.uniform(-math.pi, math.pi)], [hx, hy, math.radians(hyaw)]]
+    return goals
+
+
 def summary(rows):
     n = len(rows)
     ok = [r for r in rows if r['success']]
@@ -208,12 +233,13 @@ def main(argv=None):
     ap.add_argument('--localization', default='ground_truth', help='ground_truth | mcl | none')
     ap.add_argument('--rate', type=float, default=10.0, help='simulator frame rate [Hz]')
     ap.add_argument('--walker', action='store_true', help='also the office_walker scenario')
+    ap.add_argument('--dock', type=int, default=0, help='also N docking approaches in reception')
     ap.add_argument('--out', default='out/nav_eval.md')
     a = ap.parse_args(argv)
     if a.client:
         return client(a)
     os.makedirs(os.path.dirname(a.out) or '.', exist_ok=True)
-    all_rows, table = [], []
+    all_rows, table, dock_line = [], [], ''
     with open(a.out + '.log', 'w') as log:
         for f in a.followers.split(','):
             rows = run_one(a.world, f, a.goals, a.seed, a.localization, a.rate, log=log)
@@ -226,6 +252,19 @@ def main(argv=None):
                     r['scenario'] = 'walker'
                 all_rows += rows
                 table.append((f, 'office_walker', summary(rows)))
+        if a.dock:
+            f = a.followers.split(',')[0]
+            rows = run_one('reception', f, 0, a.seed, a.localization, a.rate,
+                           goals_json=json.dumps(dock_goals(a.dock, a.seed)), log=log)
+            docks = [r for r in rows if r['goal'] % 2 == 1]
+            for r in docks:
+                r['scenario'] = 'dock'
+            all_rows += rows
+            within = [r for r in docks if r['error_m'] <= 0.10 and r['yaw_error_deg'] <= 5.0]
+            dock_line = ('Docking (reception home base, %s, ground truth): %d / %d approaches end within '
+                         '10 cm and 5 deg; errors %s m, %s deg.\n\n' % (
+                             f, len(within), len(docks), [r['error_m'] for r in docks],
+                             [r['yaw_error_deg'] for r in docks]))
     with open(a.out, 'w') as out:
         out.write('# Navigation evaluation (%s, seed %d, localization %s)\n\n' % (a.world, a.seed, a.localization))
         out.write('| follower | world | success | contacts | min clearance [m] | median error [m] | s/m (median) |\n')
@@ -233,7 +272,8 @@ def main(argv=None):
         for f, w, s in table:
             out.write('| %s | %s | %d / %d | %d | %.2f | %.3f | %.1f |\n' % (
                 f, w, s['success'], s['goals'], s['contacts'], s['min_clearance_m'], s['median_error_m'], s['s_per_m']))
-        out.write('\nPer goal (JSON lines):\n\n```\n')
+        out.write('\n' + dock_line)
+        out.write('Per goal (JSON lines):\n\n```\n')
         for r in all_rows:
             out.write(json.dumps(r) + '\n')
         out.write('```\n')
