@@ -294,7 +294,7 @@ class NavigatorNodelet : public nodelet::Nodelet {
   void onControl() {
     std::lock_guard<std::mutex> lock(mutex_);
     if (!nav_->active()) return;
-    Eigen::Vector3d q;
+    Eigen::Vector3d q = Eigen::Vector3d::Zero();
     const bool have = robotPose(&q);
     const nav::NavCommand c = nav_->update(ros::Time::now().toSec(), have ? &q : nullptr,
                                            have_view_ ? &view_ : nullptr);
@@ -306,6 +306,9 @@ class NavigatorNodelet : public nodelet::Nodelet {
     t.linear.x = c.v;
     t.angular.z = c.w;
     cmd_pub_.publish(t);
+    NODELET_DEBUG_THROTTLE(1.0, "navigator: (%.2f, %.2f, %.0f deg) %s, windows L %.2f C %.2f R %.2f",
+                           q.x(), q.y(), q.z() * 180 / M_PI, c.text.c_str(), view_.left, view_.centre,
+                           view_.right);
     if (nav_->replans() != published_replans_) publishPlan();
     if (have && as_->isActive()) {
       move_base_msgs::MoveBaseFeedback fb;
