@@ -54,6 +54,7 @@ Costmap::Costmap(const GridMap& map, const CostmapParams& p) : p_(p), map_(map) 
   hits_.assign(n, 0);
   seen_.assign(n, -1e300);
   inflate();
+  static_dist_ = dist_;  // no local obstacles yet
 }
 
 void Costmap::setParams(const CostmapParams& p) {
@@ -109,6 +110,7 @@ void Costmap::updateObstacles(const std::vector<Eigen::Vector2d>& obstacles,
     int x, y;
     if (!map_.cellOf(q, &x, &y)) continue;
     const size_t i = size_t(y) * map_.width + x;
+    if (static_dist_[i] < p_.obstacle_static_margin) continue;
     if (!in_view.empty()) {
       if (in_view[i]) continue;
       in_view[i] = 1;

@@ -52,6 +52,9 @@ struct CostmapParams {
   bool obstacle_memory = true;       // false: only the latest view (the thesis' behaviour)
   double obstacle_decay = 30.0;      // [s] a marked cell is forgotten after this (<=0: never)
   int obstacle_hits = 2;             // views needed to mark a cell (stereo noise)
+  // Obstacle points closer than this to a static obstacle are not marked: the static layer
+  // has them already, and stereo errors at wall and door edges would narrow doors.
+  double obstacle_static_margin = 0.3;  // [m]
 };
 
 class Costmap {
@@ -98,6 +101,7 @@ class Costmap {
   CostmapParams p_;
   GridMap map_;
   std::vector<uint8_t> static_obstacle_, static_unknown_;
+  std::vector<float> static_dist_;  // [m] to the nearest static obstacle
   std::vector<uint8_t> hits_;      // local layer: view count
   std::vector<double> seen_;       // local layer: last time marked
   std::vector<uint8_t> cost_;

@@ -99,6 +99,18 @@ TEST(Costmap, LocalLayerNeedsHitsAndDecays) {
   EXPECT_EQ(cm.obstacleCells(), 0);
 }
 
+TEST(Costmap, LocalObstaclesBesideStaticOnesAreNotMarked) {
+  GridMap m(20, 20, 0.1);
+  m.at(10, 10) = 100;
+  CostmapParams p = handParams();
+  p.obstacle_static_margin = 0.25;
+  Costmap cm(m, p);
+  cm.updateObstacles({{1.25, 1.05}, {1.45, 1.05}}, {}, 0.0);  // 0.2 m and 0.4 m from the wall cell
+  EXPECT_EQ(cm.obstacleCells(), 1);
+  EXPECT_EQ(cm.cost(14, 10), Costmap::kLethal);
+  EXPECT_NE(cm.cost(12, 10), Costmap::kLethal);
+}
+
 TEST(Costmap, WithoutMemoryObstaclesLeaveWithTheView) {
   GridMap m(20, 20, 0.1);
   CostmapParams p = handParams();

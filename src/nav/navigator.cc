@@ -125,6 +125,14 @@ Eigen::Vector2d Navigator::nextWaypoint(const Eigen::Vector2d& xy) {
   return path_[target];
 }
 
+double Navigator::remaining(const Eigen::Vector2d& xy) const {
+  if (path_.empty()) return (goal_.head<2>() - xy).norm();
+  const size_t i = std::min(wp_, path_.size() - 1);
+  double l = (path_[i] - xy).norm();
+  for (size_t k = i + 1; k < path_.size(); ++k) l += (path_[k] - path_[k - 1]).norm();
+  return l;
+}
+
 bool Navigator::lineClear(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
   const double step = 0.5 * cm_->resolution();
   const int n = std::max(1, static_cast<int>((b - a).norm() / step));
@@ -248,8 +256,16 @@ NavCommand Navigator::update(double now, const Eigen::Vector3d* pose, const Wind
   last_pose_time_ = now;
   const Eigen::Vector2d xy = pose->head<2>();
   const double d = (goal_.head<2>() - xy).norm();
-  if (d < best_dist_ - 0.1) {
-    best_dist_ = d;
+  // Progress = path length left (a detour through a door is progress, the straight-line
+  // distance to the goal is not); a replan restarts the measure.
+  if (!path_.empty()) nextWaypoint(xy);
+  const double left = in_approach_ ? d : remaining(xy);
+  if (replans_ != progress_replans_) {
+    progress_replans_ = replans_;
+    best_dist_ = left;
+  }
+  if (left < best_dist_ - 0.1) {
+    best_dist_ = left;
     progress_time_ = now;
   }
   if (now - progress_time_ > p_.blocked_time && !(in_approach_ && reached_xy_)) {
@@ -262,7 +278,8 @@ NavCommand Navigator::update(double now, const Eigen::Vector3d* pose, const Wind
     replan(xy, now, &why);
     recovery_until_ = now + p_.recovery_rotate_time;
     progress_time_ = now;
-    best_dist_ = d;
+    best_dist_ = remaining(xy);
+    progress_replans_ = replans_;
   }
   if (now < recovery_until_) {
     c.w = p_.max_rot;

@@ -31,7 +31,7 @@ struct NavigatorParams {
   double xy_goal_tolerance = 0.1;    // [m]
   double yaw_goal_tolerance = 5 * M_PI / 180;  // [rad]
   double replan_period = 15.0;       // [s] (thesis: 15 s); <= 0: never
-  double blocked_time = 20.0;        // [s] without 0.1 m of progress -> recovery
+  double blocked_time = 30.0;        // [s] without 0.1 m of progress along the path -> recovery
   int max_recoveries = 2;            // recoveries before aborting
   double recovery_rotate_time = 6.0; // [s] rotation in place during a recovery
   double localization_timeout = 2.0; // [s] without a pose -> abort "not localized"
@@ -83,6 +83,7 @@ class Navigator {
   bool pathBlocked(const Eigen::Vector2d& from) const;
   Eigen::Vector2d nextWaypoint(const Eigen::Vector2d& xy);
   bool lineClear(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
+  double remaining(const Eigen::Vector2d& xy) const;  // path length left from the robot
   NavCommand follow(const Eigen::Vector3d& pose, const WindowOccupancy* view, double now);
   NavCommand approach(const Eigen::Vector3d& pose);
   void guard(const Eigen::Vector3d& pose, double bearing, NavCommand* c) const;
@@ -100,7 +101,7 @@ class Navigator {
   double last_plan_ = 0, last_pose_time_ = 0, progress_time_ = 0, best_dist_ = 1e9;
   double recovery_until_ = -1;
   bool in_approach_ = false, reached_xy_ = false;
-  int replans_ = 0, recoveries_ = 0, pomdp_action_ = kForward;
+  int replans_ = 0, recoveries_ = 0, pomdp_action_ = kForward, progress_replans_ = -1;
 };
 
 }  // namespace nav

@@ -163,6 +163,7 @@ class NavigatorNodelet : public nodelet::Nodelet {
     cp_.obstacle_memory = c.obstacle_memory;
     cp_.obstacle_decay = c.obstacle_decay;
     cp_.obstacle_hits = c.obstacle_hits;
+    cp_.obstacle_static_margin = c.obstacle_static_margin;
     mask_median_ = c.mask_median;
     proj_.max_range = c.max_range;
     windows_.top = c.window_top;
