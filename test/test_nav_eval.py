@@ -3,7 +3,7 @@
 the POMDP follower, ground-truth localization, the office's true grid as the map;
   - one seeded random goal (seed 1: room A) reached within 0.3 m without contact;
   - the walker scenario (worlds/office_walker.yaml: a person steps onto the route (8, 5) ->
-    (13, 5) at t = 8 s and stays): the goal is still reached, without contact.
+    (13, 5) from t = 4 s and stays): the goal is still reached, without contact.
 Runtime: about 2 minutes on 2 cores."""
 import os
 import sys

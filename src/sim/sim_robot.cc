@@ -39,10 +39,15 @@ void SimRobot::step(double dt) {
   const double m = p_.robot_radius + 0.10;
   touching_ = touch || (touching_ && (world_.collides(q.x(), q.y(), m) ||
                                       world_.collidesPerson(q.x(), q.y(), m, t_ + dt)));
-  if (p_.collisions && touch) {
+  // Blocked when the step runs into something; a robot that was already touching (a person
+  // walked into it) may move, so that it can get free.
+  if (p_.collisions && touch && !was_touching_) {
     base_.revertLastStep();
     bumped_ = true;
   }
+  const Eigen::Vector3d q2 = base_.truePose();
+  was_touching_ = world_.collides(q2.x(), q2.y(), p_.robot_radius) ||
+                  world_.collidesPerson(q2.x(), q2.y(), p_.robot_radius, t_ + dt);
   t_ += dt;
 }
 

@@ -78,7 +78,7 @@ class SimRobot {
   std::unique_ptr<StereoRenderer> renderer_;
   RenderOptions render_opt_;
   double t_ = 0, tilt_ = 0, tilt_cmd_ = 0;
-  bool bumped_ = false, touching_ = false;
+  bool bumped_ = false, touching_ = false, was_touching_ = false;
   unsigned contacts_ = 0;
 };
 
