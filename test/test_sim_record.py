@@ -49,6 +49,8 @@ class SimRecord(unittest.TestCase):
         info = bag.get_type_and_topic_info().topics
         for t in TOPICS:
             self.assertIn(t, info, "missing topic " + t)
+        contacts = [m.data for _, m, _ in bag.read_messages(topics=["/sim/contacts"])]
+        self.assertEqual(contacts, [0], "one /sim/contacts message (0) on a path without contact")
         n_left = info["/stereo/left/image_raw"].message_count
         self.assertEqual(n_left, info["/stereo/right/image_raw"].message_count)
         gt = read_tum(self.a[1])
