@@ -22,7 +22,7 @@ export CCACHE_NOHASHDIR := 1
 endif
 CATKIN_MAKE := catkin_make -C $(WS) -j$(JOBS) $(CMAKE_ARGS)
 
-.PHONY: deps venv build test demo bench clean rviz-shot eval-waiter
+.PHONY: deps venv build test demo bench clean rviz-shot eval-waiter eval-nav
 
 deps:
 	@bash scripts/install_deps.sh
@@ -54,6 +54,14 @@ bench: build venv
 # José the waiter over 20 seeded runs in the reception (docs/supervisor.md); not in `make test`.
 eval-waiter: build
 	@source $(WS)/devel/setup.bash && nice -n 10 /usr/bin/python3 bench/eval_waiter.py --runs 20 --out out/eval_waiter
+# Closed-loop navigation on the simulator: NAV_GOALS seeded goals per follower (POMDP and
+# pure pursuit) + the walker scenario + NAV_DOCKS docking approaches in reception
+# -> out/nav_eval.md (docs/navigation.md).
+NAV_GOALS ?= 20
+NAV_DOCKS ?= 10
+eval-nav: build
+	@source $(WS)/devel/setup.bash && nice -n 10 /usr/bin/python3 -m sigma_robot.nav_eval \
+	  --goals $(NAV_GOALS) --walker --dock $(NAV_DOCKS) --out out/nav_eval.md
 
 rviz-shot: build
 	@source $(WS)/devel/setup.bash && bash scripts/rviz_screenshot.sh
