@@ -16,7 +16,7 @@ from nav_msgs.msg import OccupancyGrid, Odometry, Path
 from nav_msgs.srv import GetMap, GetPlan
 from std_srvs.srv import Empty
 
-from sigma_robot.testing import CollectingTest
+from sigma_robot.testing import CollectingTest, ros_wait
 
 
 def pose(frame, x, y, yaw=0.0):
@@ -46,6 +46,12 @@ class Navigation(CollectingTest, unittest.TestCase):
         assert cls.client.wait_for_server(rospy.Duration(60)), 'no move_base action server'
         rospy.wait_for_service('/navigator/make_plan', 30)
         assert cls.wait(lambda: cls.gt and cls.costmaps, 30), 'no ground truth / costmap'
+        # Ready when the navigator itself sees the robot in map (its tf buffer, not ours): a
+        # plan from the robot's pose (empty start) exists. On a loaded machine this takes seconds.
+        mp = rospy.ServiceProxy('/navigator/make_plan', GetPlan)
+        assert ros_wait(lambda: len(mp(start=PoseStamped(), goal=pose('map', 9.0, 6.0),
+                                       tolerance=0.0).plan.poses) > 0, 60), \
+            'the navigator never localized (no map -> base_link in its tf buffer within 60 s)'
 
     def gt_pose(self):
         with self.lock:
