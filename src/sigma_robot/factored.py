@@ -138,6 +138,47 @@ class FactoredBelief(object):
     def reset(self):
         self.belief = self.model.b0.copy()
 
+    def state_index(self, state):
+        """{state var: value} (names or indices, every variable) -> flat state index."""
+        s = 0
+        for name, values in self.state_vars:
+            if name not in state:
+                raise KeyError('state has no value for %r' % name)
+            v = state[name]
+            if not isinstance(v, int):
+                if v not in values:
+                    raise ValueError('%r is not a value of %s (%s)' % (v, name, values))
+                v = values.index(v)
+            s = s * len(values) + v
+        return s
+
+    def set_state(self, state):
+        """The belief becomes certain of one state given as {var: value}."""
+        import numpy
+        b = numpy.zeros(self.model.num_states)
+        b[self.state_index(state)] = 1.0
+        self.belief = b
+
+    def set_marginals(self, marginals):
+        """The belief becomes the product of independent marginals {var: {value: p}}; a
+        variable left out is uniform."""
+        import numpy
+        b = numpy.ones(1)
+        for name, values in self.state_vars:
+            m = marginals.get(name)
+            if m is None:
+                p = numpy.full(len(values), 1.0 / len(values))
+            else:
+                unknown = set(m) - set(values)
+                if unknown:
+                    raise ValueError('%s has no value %s' % (name, sorted(unknown)))
+                p = numpy.array([float(m.get(v, 0.0)) for v in values])
+                if p.sum() <= 0:
+                    raise ValueError('marginal of %s sums to 0' % name)
+                p = p / p.sum()
+            b = numpy.kron(b, p)   # the earlier variable is the more significant digit
+        self.belief = b
+
     def observation_index(self, observation):
         """{obs var: value} -> joint observation index (mixed radix)."""
         z = 0
