@@ -42,7 +42,8 @@ class TestMessengerPomdp(unittest.TestCase):
         self.assertAlmostEqual(m.b0.max(), 1.0 / 1728)          # uniform b0
         self.assertEqual(messenger_pomdp.MAX_DURATIONS['N'], 120)
         self.assertEqual(sum(messenger_pomdp.MAX_DURATIONS.values()), 182)
-        self.assertEqual(m.R.max(), messenger_pomdp.DELIVERY_REWARD)
+        self.assertAlmostEqual(m.R.max(), messenger_pomdp.DELIVERY_REWARD - messenger_pomdp.STEP_COST)
+        self.assertAlmostEqual(m.R.min(), -messenger_pomdp.STEP_COST)
 
     def test_fig_4_6_trace_receiver_at_second_location(self):
         self.assertEqual(self.stats['iterations'], 60)

@@ -37,6 +37,10 @@ MAX_DURATIONS = dict(W=1, N=120, L=20, GNG=1, ASN=8, ARN=8, AM=8, C=8, GM=8)  # 
 DIALOGUE = ('ASN', 'ARN', 'AM', 'C', 'GM')
 DISCOUNT = 0.95
 DELIVERY_REWARD = 10.0
+# Every action also costs STEP_COST: a constant shift of all rewards, which leaves the optimal
+# policy unchanged, but with all rewards >= 0 Perseus' V_0 = 0 ties every belief after any
+# backup and HM backs up one point forever (docs/messenger_models.md).
+STEP_COST = 0.05
 
 # Transition parameters (docs/messenger_models.md, table "transitions").
 P_APPROACH = 0.2      # W: someone walks up to the waiting robot, per action
@@ -216,11 +220,13 @@ def observation(act, var):
 
 
 def reward(act):
-    """GM to the confirmed receiver (present) earns the delivery reward; nothing else pays."""
+    """GM to the confirmed receiver (present) earns the delivery reward; every action costs
+    STEP_COST."""
     if act != 'GM':
-        return None
+        return [], lambda a: -STEP_COST
     return P('msg', 'pc', 'conf'), lambda a: (DELIVERY_REWARD if a['msg'] == 'has' and
-                                              a['pc'] == T and a['conf'] == 'yes' else 0.0)
+                                              a['pc'] == T and a['conf'] == 'yes' else 0.0) \
+        - STEP_COST
 
 
 def text():
@@ -248,8 +254,7 @@ def text():
                                                     '%s/obs %s' % (act, var))))
         out.append('  endobserve')
         r = reward(act)
-        if r:
-            out.append('  cost %s' % value_text(r[0], lambda a, f=r[1]: -f(a)))
+        out.append('  cost %s' % value_text(r[0], lambda a, f=r[1]: -f(a)))
         out.append('endaction')
     out.append('')
     out.append('reward (0)')

@@ -1,0 +1,95 @@
+#!/usr/bin/python3
+"""Thesis Table 4.1 (message delivery) on models/messenger/messenger.pomdp.spudd.
+
+For each belief-selection heuristic (SU, SM, HM) and seed: Perseus with 3,500 beliefs from
+random trajectories, uniform b0, Spaan & Vlassis' B~ rule, until V(b0) reaches --target (or
+the time cap); then --runs simulations of the policy (discounted reward). Prints one JSON line
+per run and per heuristic, and writes the table beside the thesis' numbers to --table.
+Needs the built `mdp` and `pomdp` tools (source devel/setup.bash).
+
+  nice -n 10 bench/messenger_pomdp_bench.py [--seeds 10] [--runs 5000] [--target 5.5]
+"""
+import argparse
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'src'))
+from sigma_robot.pomdp_testutil import REPO, find_executable, run_json  # noqa: E402
+
+MODEL = os.path.join(REPO, 'models', 'messenger', 'messenger.pomdp.spudd')
+THESIS = {'su': (1610, 1.8), 'sm': (1272, 1.8), 'hm': (1565, 1.7)}
+
+
+def mean_sd(xs):
+    m = sum(xs) / len(xs)
+    sd = math.sqrt(sum((x - m) ** 2 for x in xs) / (len(xs) - 1)) if len(xs) > 1 else 0.0
+    return m, sd
+
+
+def table(rows, args):
+    out = ['| heuristic | seeds | reached target | backups | thesis backups | stages | V(b0) |'
+           ' simulated discounted reward | thesis reward | seconds |',
+           '|---|---|---|---|---|---|---|---|---|---|']
+    for r in rows:
+        tb, tr = THESIS[r['selection']]
+        out.append('| %s | %d | %d/%d | %.0f ± %.0f | %d | %.0f | %.3f | %.3f ± %.3f | %.1f | %.1f |'
+                   % (r['selection'].upper(), r['seeds'], r['reached'], r['seeds'],
+                      r['backups_mean'], r['backups_sd'], tb, r['stages_mean'],
+                      r['value_b0_mean'], r['reward_mean'], r['reward_sd'], tr,
+                      r['seconds_mean']))
+    return '\n'.join(out) + '\n'
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
+    ap.add_argument('--seeds', type=int, default=10)
+    ap.add_argument('--beliefs', type=int, default=3500)
+    ap.add_argument('--runs', type=int, default=5000, help='simulations per policy')
+    ap.add_argument('--horizon', type=int, default=100)
+    ap.add_argument('--target', type=float, default=5.5, help='stop once V(b0) >= this')
+    ap.add_argument('--time-limit', type=float, default=300, help='per solve (s)')
+    ap.add_argument('--selections', default='su,sm,hm')
+    ap.add_argument('--table', help='write the Markdown table here')
+    args = ap.parse_args()
+    tmp = tempfile.mkdtemp(prefix='messenger_bench_')
+    flat = os.path.join(tmp, 'messenger.pomdp')
+    subprocess.check_call([find_executable('mdp'), 'flatten', MODEL, '--out', flat],
+                          stdout=subprocess.DEVNULL)
+    rows = []
+    for sel in args.selections.split(','):
+        runs = []
+        for seed in range(1, args.seeds + 1):
+            pol = os.path.join(tmp, '%s_%d.alpha' % (sel, seed))
+            r = run_json(['solve', flat, '--collection', 'random', '--selection', sel,
+                          '--beliefs', args.beliefs, '--improvement', 'perseus',
+                          '--target', args.target, '--time-limit', args.time_limit,
+                          '--seed', seed, '--out', pol], timeout=args.time_limit + 600)
+            ev = run_json(['evaluate', flat, pol, '--runs', args.runs, '--horizon',
+                           args.horizon, '--seed', seed], timeout=3600)
+            r.update(problem='messenger', seed=seed, reached=r['value_b0'] >= args.target,
+                     reward=ev['mean_discounted_reward'], reward_stderr=ev['stderr'])
+            print(json.dumps(r), flush=True)
+            runs.append(r)
+        summ = dict(problem='messenger', selection=sel, beliefs=args.beliefs,
+                    target=args.target, seeds=len(runs), runs=args.runs,
+                    reached=sum(r['reached'] for r in runs))
+        for key in ('backups', 'reward', 'value_b0', 'seconds', 'iterations'):
+            m, sd = mean_sd([r[key] for r in runs])
+            summ[key + '_mean'], summ[key + '_sd'] = m, sd
+        summ['stages_mean'] = summ['iterations_mean']
+        summ['thesis_backups'], summ['thesis_reward'] = THESIS[sel]
+        print(json.dumps(summ), flush=True)
+        rows.append(summ)
+    text = table(rows, args)
+    sys.stdout.write(text)
+    if args.table:
+        with open(args.table, 'w') as f:
+            f.write(text)
+
+
+if __name__ == '__main__':
+    main()
