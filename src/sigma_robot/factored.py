@@ -17,9 +17,19 @@ observation variables), through the compiled sigma_robot.pomdp model; an observa
     bel = FactoredBelief.load('tiger.pomdp')
     bel.update('listen', {'growl': 'growl-left'})
     bel.marginals()['tiger-location']   # {'tiger-left': 0.85, 'tiger-right': 0.15}
+    bel.update('listen', {})            # observation variables left out are summed over
+    bel.set_state({...}); bel.set_marginals({'tiger-location': {'tiger-left': 0.7}})
+    bel.update('N', {'oal': 'false'}, beta=step_beta(k, 120))   # Δχ step k of a multi-step action
 
 See docs/pomdp_factored.md.
 """
+
+
+def step_beta(k, K):
+    """beta_k = min(1, k / K_a) (src/pomdp/multistep.h): k counts the current Δχ step."""
+    if K < 1 or k < 0:
+        raise ValueError('step_beta needs k >= 0 and K >= 1 (got k=%r, K=%r)' % (k, K))
+    return min(1.0, float(k) / K)
 
 
 class FactoredPolicy(object):
@@ -180,29 +190,65 @@ class FactoredBelief(object):
         self.belief = b
 
     def observation_index(self, observation):
-        """{obs var: value} -> joint observation index (mixed radix)."""
-        z = 0
-        for name, values in self.obs_vars:
-            if name not in observation:
-                raise KeyError('observation has no value for %r' % name)
-            v = observation[name]
-            if not isinstance(v, int):
-                if v not in values:
-                    raise ValueError('%r is not a value of %s (%s)' % (v, name, values))
-                v = values.index(v)
-            z = z * len(values) + v
-        return z
+        """{obs var: value} (every variable) -> joint observation index (mixed radix)."""
+        idx = self.observation_indices(observation)
+        if len(idx) != 1:
+            missing = [n for n, _ in self.obs_vars if n not in observation]
+            raise KeyError('observation has no value for %s' % missing)
+        return idx[0]
 
-    def update(self, action, observation):
-        """b <- b^{a,z}; returns p(z | a, b). Raises ValueError for an impossible z."""
+    def observation_indices(self, observation):
+        """Every joint observation index consistent with a partial {obs var: value}: a
+        variable left out may take any of its values."""
+        unknown = set(observation) - set(n for n, _ in self.obs_vars)
+        if unknown:
+            raise KeyError('%s: not observation variables (%s)'
+                           % (sorted(unknown), [n for n, _ in self.obs_vars]))
+        zs = [0]
+        for name, values in self.obs_vars:
+            if name in observation:
+                v = observation[name]
+                if not isinstance(v, int):
+                    if v not in values:
+                        raise ValueError('%r is not a value of %s (%s)' % (v, name, values))
+                    v = values.index(v)
+                elif not 0 <= v < len(values):
+                    raise ValueError('%s: index %d out of range' % (name, v))
+                choices = [v]
+            else:
+                choices = range(len(values))
+            zs = [z * len(values) + c for z in zs for c in choices]
+        return zs
+
+    def update(self, action, observation, beta=1.0):
+        """b <- b^{a,z}; returns p(z | a, b). `observation` is {obs var: value}; variables left
+        out are summed over (b' = sum_z p(z|a,b) b^{a,z} / sum_z p(z|a,b)). beta < 1 is the
+        Δχ step of a multi-step action (thesis §4.1.2, joint mixture, k known):
+        p(s'|s) = (1 - beta) [s' = s] + beta T_a(s, s'), with beta = step_beta(k, K_a).
+        Raises ValueError for an impossible observation."""
+        import numpy
         a = self.model.action_index(action) if not isinstance(action, int) else action
-        z = self.observation_index(observation)
-        p = self.model.observation_probability(self.belief, a, z)
-        if p <= 0:
+        if not 0.0 <= beta <= 1.0:
+            raise ValueError('beta must be in [0, 1], got %g' % beta)
+        b = self.belief
+        total, acc = 0.0, numpy.zeros(len(b))
+        for z in self.observation_indices(observation):
+            p = self.model.observation_probability(b, a, z) if beta > 0 else 0.0
+            stay = None
+            if beta < 1:
+                stay = b * self.model.observation_likelihood(a, z)
+            pz = beta * p + (0.0 if stay is None else (1 - beta) * stay.sum())
+            if pz <= 0:
+                continue
+            acc += (beta * p) * (self.model.update_belief(b, a, z) if p > 0 else 0.0)
+            if stay is not None:
+                acc += (1 - beta) * stay
+            total += pz
+        if total <= 0:
             raise ValueError('observation %r has probability 0 after %r' % (observation,
                                                                               action))
-        self.belief = self.model.update_belief(self.belief, a, z)
-        return p
+        self.belief = acc / total
+        return total
 
     def marginals(self):
         """{state var: {value: probability}}."""

@@ -71,6 +71,18 @@ PYBIND11_MODULE(_pomdp, mod) {
            py::arg("belief"), py::arg("action"), py::arg("observation"),
            "b^{a,z}: the belief after doing `action` and observing `observation` (names or "
            "indices)")
+      .def("observation_likelihood",
+           [](const Model& m, const py::object& a, const py::object& z) {
+             int ai = nameOrIndex(m.action_names, m.num_actions, a, "action");
+             int zi = nameOrIndex(m.observation_names, m.num_observations, z, "observation");
+             Eigen::VectorXd o = Eigen::VectorXd::Zero(m.num_states);
+             for (Eigen::SparseMatrix<double, Eigen::ColMajor>::InnerIterator it(m.Oc[ai], zi);
+                  it; ++it)
+               o[it.row()] = it.value();
+             return o;
+           },
+           py::arg("action"), py::arg("observation"),
+           "O(a, :, z): p(z | s', a) for every next state s' (for multi-step belief updates)")
       .def("observation_probability",
            [](const Model& m, const Eigen::VectorXd& b, const py::object& a, const py::object& z) {
              checkBelief(m, b);
