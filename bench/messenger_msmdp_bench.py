@@ -50,7 +50,7 @@ def policies(directory, joint):
         if key not in cache:
             cache[key] = tuple(joint.action(s).split('__'))
         return cache[key]
-    out = [('joint optimum', joint_fn)]
+    out = [('joint optimum', joint_fn, None)]
     for arb in ('priority', 'value'):
         agent = MessengerMsmdp.load(directory, arbiter=arb, reduced=True, suffix='_reduced')
         memo = {}
@@ -60,7 +60,7 @@ def policies(directory, joint):
             if key not in memo:
                 memo[key] = agent.act(s)
             return memo[key]
-        out.append(('MS-MDP, %s arbiter' % arb, fn))
+        out.append(('MS-MDP, %s arbiter' % arb, fn, agent))
     return out
 
 
@@ -79,8 +79,10 @@ def main():
     idle = dom.idle_state()
     v_joint = joint.value(idle)
     rows = []
-    for name, fn in policies(tmp, joint):
+    for name, fn, agent in policies(tmp, joint):
         vals = []
+        decisions = args.seeds * args.runs * args.horizon
+        counted = {'conflicts': 0, 'overrides': 0}
         for seed in range(1, args.seeds + 1):
             m, se = simulate(dom, fn, args.runs, args.horizon, seed)
             vals.append(m)
@@ -88,18 +90,24 @@ def main():
                                   runs=args.runs, horizon=args.horizon)), flush=True)
         mean = sum(vals) / len(vals)
         sd = math.sqrt(sum((v - mean) ** 2 for v in vals) / max(1, len(vals) - 1))
+        if agent is not None:   # memoised: counts distinct (state) decisions, not steps
+            counted = {'conflicts': agent.conflicts, 'overrides': agent.overrides}
         row = dict(policy=name, seeds=len(vals), runs=args.runs, horizon=args.horizon,
-                   reward_mean=mean, reward_sd=sd, joint_value_idle=v_joint)
+                   reward_mean=mean, reward_sd=sd, joint_value_idle=v_joint,
+                   distinct_conflict_states=counted['conflicts'],
+                   distinct_override_states=counted['overrides'], decisions=decisions)
         print(json.dumps(row), flush=True)
         rows.append(row)
     lines = ['| policy | simulated discounted reward from idle (mean ± sd over %d seeds × %d '
-             'runs, %d steps) | share of the joint optimum |' % (args.seeds, args.runs,
-                                                                 args.horizon),
-             '|---|---|---|']
+             'runs, %d steps) | share of the joint optimum | distinct states with a conflict '
+             '/ overridden |' % (args.seeds, args.runs, args.horizon),
+             '|---|---|---|---|']
     for r in rows:
-        lines.append('| %s | %.3f ± %.3f | %.0f %% |' % (
+        lines.append('| %s | %.3f ± %.3f | %.0f %% | %s |' % (
             r['policy'], r['reward_mean'], r['reward_sd'],
-            100 * r['reward_mean'] / rows[0]['reward_mean']))
+            100 * r['reward_mean'] / rows[0]['reward_mean'],
+            '—' if r['policy'].startswith('joint') else '%d / %d' % (
+                r['distinct_conflict_states'], r['distinct_override_states'])))
     lines.append('')
     lines.append('Joint MDP value at idle (SPUDD VI): %.3f.' % v_joint)
     text = '\n'.join(lines) + '\n'

@@ -31,7 +31,8 @@ class MessengerMsmdp(object):
         self.domain = domain
         self.policies = policies        # {module: FactoredPolicy}
         self.arbiter = arbiter
-        self.conflicts = 0
+        self.conflicts = 0   # decisions with conflicting proposals
+        self.overrides = 0   # of which the value arbiter did not keep the Navigator's action
 
     @classmethod
     def load(cls, directory, arbiter='priority', reduced=False, suffix=''):
@@ -72,6 +73,8 @@ class MessengerMsmdp(object):
             v = self.q('navigator', state, n) + self.q('dialogue', state, d)
             if best is None or v > best + 1e-12:
                 best, choice = v, (n, d)
+        if choice[0] != nav:
+            self.overrides += 1
         return choice[0], choice[1], ges
 
 
