@@ -9,7 +9,7 @@ import unittest
 
 import numpy as np
 
-from sigma_robot.factored import FactoredBelief, FactoredPolicy, step_beta
+from sigma_robot.factored import FactoredBelief, FactoredPolicy, step_beta, step_hazard
 from sigma_robot.pomdp_testutil import REPO, find_executable
 
 # Two state variables, two observation variables; a flips with 0.2 / 0.3, b stays;
@@ -99,6 +99,19 @@ class TestFactoredBelief(unittest.TestCase):
         self.bel.reset()
         self.bel.update('act', {'o1': 'p', 'o2': 's'}, beta=1.0)
         np.testing.assert_allclose(self.bel.belief, b1.belief, atol=1e-12)
+
+    def test_step_hazard_completes_linearly(self):
+        K = 120
+        running = 1.0
+        for k in range(1, K + 1):
+            running *= 1 - step_hazard(k, K)
+            self.assertAlmostEqual(1 - running, float(k) / K, places=12)
+        self.assertEqual(step_hazard(200, K), 1.0)
+        # beta_k = k / K applied every step: almost surely complete by k = 30.
+        run_beta = 1.0
+        for k in range(1, 31):
+            run_beta *= 1 - step_beta(k, K)
+        self.assertLess(run_beta, 0.03)
 
     def test_set_state_and_marginals(self):
         self.bel.set_state({'a': 'y', 'b': 'v'})

@@ -9,7 +9,7 @@ import unittest
 
 from sigma_robot import messenger_pomdp, pomdp
 from sigma_robot.factored import FactoredBelief
-from sigma_robot.messenger_scenario import EXPECTED, EXPECTED_FIRST, collapse, run
+from sigma_robot.messenger_scenario import EXPECTED, EXPECTED_FIRST, collapse, run, run_1hz
 from sigma_robot.pomdp_testutil import REPO, find_executable
 
 MODEL = os.path.join(REPO, 'models', 'messenger', 'messenger.pomdp.spudd')
@@ -53,6 +53,25 @@ class TestMessengerPomdp(unittest.TestCase):
             self.assertEqual(collapse(actions), EXPECTED, 'seed %d: %s' % (seed, actions))
             self.assertTrue(world.delivered)
             self.assertEqual(actions.count('W'), world.arrival)   # waits until the sender came
+
+    def test_fig_4_6_trace_at_1hz(self):
+        # The executive at Δχ = 1 s (belief updated each second with the multi-step model,
+        # the ΔX policy asked each second) gives the same sequence, with the first route 60 s.
+        for seed in (1, 2, 3):
+            world, trace = run_1hz(self.policy, self.belief, seed=seed)
+            self.assertTrue(world.delivered, seed)
+            self.assertEqual(collapse([a for _, a, _, _ in trace]), EXPECTED, seed)
+            starts = [(t, a) for t, a, k, _ in trace if k == 1]
+            n1 = [t for t, a in starts if a == 'N'][0]
+            self.assertEqual([a for t, a in starts if t > n1][0], 'C')
+            self.assertEqual([t for t, a in starts if a == 'C'][0] - n1, 60)
+        # beta_k = k / K_a applied every second makes the 120-s navigation look finished
+        # after ~30 s, so the robot localizes mid-route and never arrives.
+        world, trace = run_1hz(self.policy, self.belief, seed=1, hazard=False,
+                               max_seconds=300)
+        self.assertFalse(world.delivered)
+        acts = collapse([a for _, a, _, _ in trace])
+        self.assertEqual(acts[5:8], ['N', 'L', 'N'])
 
     def test_receiver_at_first_location(self):
         world, trace = run(self.policy, self.belief, seed=1, receiver_at=1)

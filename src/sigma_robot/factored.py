@@ -32,6 +32,17 @@ def step_beta(k, K):
     return min(1.0, float(k) / K)
 
 
+def step_hazard(k, K):
+    """1 / (K - k + 1) for k <= K (1 after): the per-step mixture weight under which the
+    action has completed by step k with probability exactly k / K (prod_j (1 - h_j) =
+    1 - k / K). Applying beta_k = k / K itself at every step instead makes an action look
+    complete after ~sqrt(2K) steps (prod_j (1 - j / K) ~ exp(-k^2 / 2K): 15 s of a 120-s
+    navigation leave 39 %, 30 s 2 %); docs/messenger_models.md."""
+    if K < 1 or k < 1:
+        raise ValueError('step_hazard needs k >= 1 and K >= 1 (got k=%r, K=%r)' % (k, K))
+    return 1.0 if k >= K else 1.0 / (K - k + 1)
+
+
 class FactoredPolicy(object):
     """A solved factored MDP: variables, actions, and the value / policy diagrams."""
 
@@ -220,11 +231,14 @@ class FactoredBelief(object):
             zs = [z * len(values) + c for z in zs for c in choices]
         return zs
 
-    def update(self, action, observation, beta=1.0):
+    def update(self, action, observation, beta=1.0, running_observation=None):
         """b <- b^{a,z}; returns p(z | a, b). `observation` is {obs var: value}; variables left
         out are summed over (b' = sum_z p(z|a,b) b^{a,z} / sum_z p(z|a,b)). beta < 1 is the
         Δχ step of a multi-step action (thesis §4.1.2, joint mixture, k known):
         p(s'|s) = (1 - beta) [s' = s] + beta T_a(s, s'), with beta = step_beta(k, K_a).
+        running_observation: the action whose observation model holds while `action` has not
+        completed (its behaviour silent, only the always-on sensors reporting; the messenger
+        uses 'W'): b' ~ (1 - beta) b O_run(z) + beta (T_a^T b) O_a(z). Default: O_a for both.
         Raises ValueError for an impossible observation."""
         import numpy
         a = self.model.action_index(action) if not isinstance(action, int) else action
@@ -236,7 +250,8 @@ class FactoredBelief(object):
             p = self.model.observation_probability(b, a, z) if beta > 0 else 0.0
             stay = None
             if beta < 1:
-                stay = b * self.model.observation_likelihood(a, z)
+                stay = b * self.model.observation_likelihood(
+                    a if running_observation is None else running_observation, z)
             pz = beta * p + (0.0 if stay is None else (1 - beta) * stay.sum())
             if pz <= 0:
                 continue

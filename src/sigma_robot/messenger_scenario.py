@@ -116,3 +116,68 @@ def run(policy, belief, seed=1, max_steps=60, **world_kw):
         if world.delivered or world.wrong_delivery:
             break
     return world, trace
+
+
+class ScriptedWorld1Hz(object):
+    """The same run at Δχ = 1 s: an answer comes ANSWER_S seconds into a question, the first
+    route takes ROUTE_S[0] s, on the second the robot gets lost after LOST_S s and wanders
+    (no flag) until it localizes (LOCALIZE_S s), after which the route takes ROUTE_S[1] s.
+    step(action, k) -> observation, with k the seconds the action has run (1 = just started).
+    """
+    ANSWER_S, ROUTE_S, LOST_S, LOCALIZE_S = 3, (60, 40), 30, 5
+
+    def __init__(self, seed):
+        self.w = ScriptedWorld(seed)     # the whole-action outcomes
+        self.lost_pending = True
+
+    def step(self, a, k):
+        w = self.w
+        quiet = w.obs()
+        if a in ('W', 'GNG'):
+            return w.step(a)
+        if a in ('ASN', 'ARN', 'AM', 'C', 'GM'):
+            return w.step(a) if k == self.ANSWER_S else quiet
+        if a == 'L':
+            return w.step(a) if k == self.LOCALIZE_S else quiet
+        if a == 'N':
+            if w.target == 2 and self.lost_pending:
+                if k == self.LOST_S:
+                    self.lost_pending = False
+                    w.lost = True
+                    w.person = None
+                return w.obs()
+            if w.lost:
+                return w.obs()
+            w.get_lost = False
+            route = self.ROUTE_S[0] if w.target == 1 else self.ROUTE_S[1]
+            return w.step('N') if k == route else w.obs(fv='false')
+        raise ValueError('unknown messenger action %r' % a)
+
+
+def run_1hz(policy, belief, seed=1, max_seconds=900, hazard=True, running_observation='W',
+            commit=('L',)):
+    """The executive of thesis §4.1.2 at 1 Hz: each second the ΔX policy picks an action at
+    the tracked belief; the same action continues the running one (k + 1), another pre-empts
+    it (k = 1); the belief takes the Δχ step (1 - β)·I + β·T_a with β = step_hazard(k, K_a)
+    (or step_beta). An action in `commit` (L: σMCL's convergence is not observed) runs its
+    K_a steps unless pre-empted by nothing. Returns (world, [(second, action, k, obs)])."""
+    from sigma_robot.factored import step_beta, step_hazard
+    from sigma_robot.messenger_pomdp import MAX_DURATIONS
+    world = ScriptedWorld1Hz(seed)
+    belief.set_state(idle_state())
+    trace, running, k = [], None, 0
+    for t in range(1, max_seconds + 1):
+        if running in commit and k < MAX_DURATIONS[running]:
+            a = running
+        else:
+            a = belief.model.action_names[policy.action(belief.belief)]
+        k = k + 1 if a == running else 1
+        running = a
+        z = world.step(a, k)
+        K = MAX_DURATIONS[a]
+        beta = step_hazard(min(k, K), K) if hazard else step_beta(k, K)
+        belief.update(a, z, beta=beta, running_observation=running_observation)
+        trace.append((t, a, k, z))
+        if world.w.delivered or world.w.wrong_delivery:
+            break
+    return world.w, trace
