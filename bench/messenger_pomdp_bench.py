@@ -7,7 +7,8 @@ the time cap); then --runs simulations of the policy (discounted reward). Prints
 per run and per heuristic, and writes the table beside the thesis' numbers to --table.
 Needs the built `mdp` and `pomdp` tools (source devel/setup.bash).
 
-  nice -n 10 bench/messenger_pomdp_bench.py [--seeds 10] [--runs 5000] [--target 5.5]
+  nice -n 10 bench/messenger_pomdp_bench.py [--seeds 10] [--runs 5000] [--target 4.5]
+      [--first-seed 1] [--from-jsonl earlier_run.jsonl] [--table docs/x.md]
 """
 import argparse
 import json
@@ -47,10 +48,14 @@ def table(rows, args):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     ap.add_argument('--seeds', type=int, default=10)
+    ap.add_argument('--first-seed', type=int, default=1)
+    ap.add_argument('--from-jsonl', action='append', default=[],
+                    help='also count the per-seed lines of an earlier run log (repeatable)')
     ap.add_argument('--beliefs', type=int, default=3500)
     ap.add_argument('--runs', type=int, default=5000, help='simulations per policy')
+    ap.add_argument('--jsonl', help='append the per-seed lines here as they come')
     ap.add_argument('--horizon', type=int, default=100)
-    ap.add_argument('--target', type=float, default=5.5, help='stop once V(b0) >= this')
+    ap.add_argument('--target', type=float, default=4.5, help='stop once V(b0) >= this')
     ap.add_argument('--time-limit', type=float, default=300, help='per solve (s)')
     ap.add_argument('--selections', default='su,sm,hm')
     ap.add_argument('--table', help='write the Markdown table here')
@@ -60,9 +65,16 @@ def main():
     subprocess.check_call([find_executable('mdp'), 'flatten', MODEL, '--out', flat],
                           stdout=subprocess.DEVNULL)
     rows = []
+    logged = {}
+    for path in args.from_jsonl:
+        with open(path) as f:
+            for line in f:
+                r = json.loads(line)
+                if 'seed' in r:
+                    logged.setdefault(r['selection'], []).append(r)
     for sel in args.selections.split(','):
-        runs = []
-        for seed in range(1, args.seeds + 1):
+        runs = list(logged.get(sel, []))
+        for seed in range(args.first_seed, args.first_seed + args.seeds):
             pol = os.path.join(tmp, '%s_%d.alpha' % (sel, seed))
             r = run_json(['solve', flat, '--collection', 'random', '--selection', sel,
                           '--beliefs', args.beliefs, '--improvement', 'perseus',
@@ -73,6 +85,9 @@ def main():
             r.update(problem='messenger', seed=seed, reached=r['value_b0'] >= args.target,
                      reward=ev['mean_discounted_reward'], reward_stderr=ev['stderr'])
             print(json.dumps(r), flush=True)
+            if args.jsonl:
+                with open(args.jsonl, 'a') as f:
+                    f.write(json.dumps(r) + '\n')
             runs.append(r)
         summ = dict(problem='messenger', selection=sel, beliefs=args.beliefs,
                     target=args.target, seeds=len(runs), runs=args.runs,
