@@ -12,8 +12,24 @@ namespace dd {
 
 namespace {
 constexpr NodeId kEmpty = 0xffffffffu;
-constexpr size_t kCacheSize = size_t(1) << 22;  // 64 MB; lossy
-enum Tag : uint32_t { kApply = 1, kRestrict = 16, kSum = 17, kMax = 18 };
+// Lossy operation cache: one entry per slot, 16 bytes. It starts small (fits the CPU caches)
+// and doubles with the unique table up to kMaxCache entries (256 MB).
+constexpr size_t kMinCache = size_t(1) << 14;
+constexpr size_t kMaxCache = size_t(1) << 24;
+enum Tag : uint32_t { kApply = 1, kRestrict = 16, kSum = 17, kMax = 18, kSumProduct = 19 };
+// Children buffers for the recursions: on the stack up to this arity.
+constexpr int kInlineArity = 8;
+struct Kids {
+  NodeId small[kInlineArity];
+  std::vector<NodeId> big;
+  NodeId* p;
+  explicit Kids(int n) : p(small) {
+    if (n > kInlineArity) {
+      big.resize(n);
+      p = big.data();
+    }
+  }
+};
 
 uint64_t mix(uint64_t h, uint64_t v) {
   h ^= v + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
@@ -35,7 +51,17 @@ uint64_t bitsOf(double v) {
 }  // namespace
 
 Manager::Manager()
-    : table_(1 << 12, {kEmpty, 0}), cache_(kCacheSize) {}
+    : table_(1 << 12, {kEmpty, 0}), cache_(kMinCache) {}
+
+void Manager::resizeCache(size_t entries) {
+  entries = std::min(std::max(entries, kMinCache), kMaxCache);
+  if (entries == cache_.size()) return;
+  std::vector<CacheEntry> old(entries);
+  old.swap(cache_);
+  // Keep what fits (the slot depends on the size); entries are lossy anyway.
+  for (const CacheEntry& e : old)
+    if (e.tag) cacheStore(e.tag, e.f, e.g, e.result);
+}
 
 int Manager::addVar(const std::string& name, int arity) {
   if (arity < 1) throw std::invalid_argument("dd::Manager::addVar: variable '" + name +
@@ -88,8 +114,18 @@ NodeId Manager::findOrAdd(int var, const NodeId* kids, double v) {
   nodes_.push_back(n);
   table_[h] = {id, tag};
   peak_nodes_ = std::max(peak_nodes_, nodes_.size());
-  if (++table_used_ * 2 > table_.size()) growTable();
+  if (++table_used_ * 2 > table_.size()) {
+    growTable();
+    if (cache_.size() < table_.size() / 2) resizeCache(table_.size() / 2);
+  }
   return id;
+}
+
+NodeId Manager::makeNode(int var, const NodeId* kids) {
+  const int ar = arity_[var];
+  for (int i = 1; i < ar; ++i)
+    if (kids[i] != kids[0]) return findOrAdd(var, kids, 0.0);
+  return kids[0];
 }
 
 NodeId Manager::constant(double v) {
@@ -132,10 +168,12 @@ double Manager::applyLeaf(Op op, double a, double b) {
   return 0.0;
 }
 
-bool Manager::cacheLookup(uint32_t tag, NodeId f, NodeId g, NodeId* out) const {
+bool Manager::cacheLookup(uint32_t tag, NodeId f, NodeId g, NodeId* out) {
+  ++cache_lookups_;
   const CacheEntry& e = cache_[fmix(mix(mix(tag, f), g)) & (cache_.size() - 1)];
   if (e.tag == tag && e.f == f && e.g == g) {
     *out = e.result;
+    ++cache_hits_;
     return true;
   }
   return false;
@@ -185,10 +223,38 @@ NodeId Manager::apply(Op op, NodeId f, NodeId g) {
   if (cacheLookup(tag, f, g, &r)) return r;
   const int vf = lf ? INT_MAX : var(f), vg = lg ? INT_MAX : var(g);
   const int top = std::min(vf, vg);
-  std::vector<NodeId> kids(arity_[top]);
-  for (int i = 0; i < arity_[top]; ++i)
-    kids[i] = apply(op, vf == top ? child(f, i) : f, vg == top ? child(g, i) : g);
-  r = node(top, kids);
+  const int ar = arity_[top];
+  Kids kids(ar);
+  for (int i = 0; i < ar; ++i)
+    kids.p[i] = apply(op, vf == top ? child(f, i) : f, vg == top ? child(g, i) : g);
+  r = makeNode(top, kids.p);
+  cacheStore(tag, f, g, r);
+  return r;
+}
+
+NodeId Manager::sumProduct(NodeId f, NodeId g, int v) {
+  bool lf = isLeaf(f), lg = isLeaf(g);
+  if ((lf && value(f) == 0.0) || (lg && value(g) == 0.0)) return constant(0.0);
+  const int vf = lf ? INT_MAX : var(f), vg = lg ? INT_MAX : var(g);
+  const int top = std::min(vf, vg);
+  if (top > v) return scale(mul(f, g), arity_[v]);  // neither tests v
+  if (lf && value(f) == 1.0) return sumOut(g, v);
+  if (lg && value(g) == 1.0) return sumOut(f, v);
+  if (f > g) std::swap(f, g);
+  const uint32_t tag = kSumProduct | (static_cast<uint32_t>(v) << 8);
+  NodeId r;
+  if (cacheLookup(tag, f, g, &r)) return r;
+  const int ar = arity_[top];
+  const bool tf = !isLeaf(f) && var(f) == top, tg = !isLeaf(g) && var(g) == top;
+  if (top == v) {
+    r = mul(tf ? child(f, 0) : f, tg ? child(g, 0) : g);
+    for (int i = 1; i < ar; ++i) r = add(r, mul(tf ? child(f, i) : f, tg ? child(g, i) : g));
+  } else {
+    Kids kids(ar);
+    for (int i = 0; i < ar; ++i)
+      kids.p[i] = sumProduct(tf ? child(f, i) : f, tg ? child(g, i) : g, v);
+    r = makeNode(top, kids.p);
+  }
   cacheStore(tag, f, g, r);
   return r;
 }
@@ -200,9 +266,9 @@ NodeId Manager::restrict(NodeId f, int v, int val) {
   NodeId r;
   if (cacheLookup(tag, f, static_cast<NodeId>(val), &r)) return r;
   const int top = var(f);
-  std::vector<NodeId> kids(arity_[top]);
-  for (int i = 0; i < arity_[top]; ++i) kids[i] = restrict(child(f, i), v, val);
-  r = node(top, kids);
+  Kids kids(arity_[top]);
+  for (int i = 0; i < arity_[top]; ++i) kids.p[i] = restrict(child(f, i), v, val);
+  r = makeNode(top, kids.p);
   cacheStore(tag, f, static_cast<NodeId>(val), r);
   return r;
 }
@@ -218,9 +284,9 @@ NodeId Manager::abstract(NodeId f, int v, bool sum) {
     for (int i = 1; i < arity_[top]; ++i)
       r = apply(sum ? Op::Add : Op::Max, r, child(f, i));
   } else {
-    std::vector<NodeId> kids(arity_[top]);
-    for (int i = 0; i < arity_[top]; ++i) kids[i] = abstract(child(f, i), v, sum);
-    r = node(top, kids);
+    Kids kids(arity_[top]);
+    for (int i = 0; i < arity_[top]; ++i) kids.p[i] = abstract(child(f, i), v, sum);
+    r = makeNode(top, kids.p);
   }
   cacheStore(tag, f, 0, r);
   return r;
@@ -392,7 +458,7 @@ size_t Manager::size(NodeId f) const { return size(std::vector<NodeId>{f}); }
 
 #undef SIGMA_DD_WALK
 
-void Manager::collect(const std::vector<NodeId*>& roots) {
+size_t Manager::collect(const std::vector<NodeId*>& roots) {
   std::vector<char> live(nodes_.size(), 0);
   std::vector<NodeId> stack;
   for (NodeId* r : roots) stack.push_back(*r);
@@ -421,13 +487,18 @@ void Manager::collect(const std::vector<NodeId*>& roots) {
   }
   nodes_.swap(nodes);
   children_.swap(kids);
-  size_t cap = 1 << 12;
+  // The table keeps its size (the next collection comes when as many nodes exist again), so
+  // no growth steps are repeated between collections; it only grows past that.
+  size_t cap = table_.size();
   while (cap < nodes_.size() * 2 + 2) cap *= 2;
   table_.assign(cap / 2, {kEmpty, 0});  // growTable() doubles it
   table_used_ = nodes_.size();
   growTable();
-  std::fill(cache_.begin(), cache_.end(), CacheEntry());
+  // Results in the cache name dead or renumbered nodes: start it afresh, sized to what lives.
+  std::vector<CacheEntry>(std::min(std::max(table_.size() / 2, kMinCache), kMaxCache))
+      .swap(cache_);
   for (NodeId* r : roots) *r = remap[*r];
+  return nodes_.size();
 }
 
 }  // namespace dd

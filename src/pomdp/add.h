@@ -1,6 +1,7 @@
 // A compact algebraic decision diagram (ADD) package with multi-valued variables (Debian has
-// no CUDD): hash-consed nodes (unique table), a lossy operation cache, apply (+ - x / max min
-// >=), restrict, sum-out / max-out, renaming, evaluation, APRICODD-style leaf merging, and a
+// no CUDD): hash-consed nodes (unique table), a lossy operation cache that grows with the node
+// count, apply (+ - x / max min >=), restrict, sum-out / max-out, a fused sum-of-product
+// (variable elimination step), renaming, evaluation, APRICODD-style leaf merging, and a
 // compacting garbage collector.
 //
 // Variables are created in the order they are added: variable 0 is tested first (the root
@@ -54,6 +55,9 @@ class Manager {
   // sum_v f|var=v and max_v f|var=v.
   NodeId sumOut(NodeId f, int var);
   NodeId maxOut(NodeId f, int var);
+  // sum_v (f x g)|var=v without building f x g above var (the product-then-sum-out step of
+  // variable elimination fused into one cached recursion).
+  NodeId sumProduct(NodeId f, NodeId g, int var);
   // f with each variable v replaced by var_map[v] (any permutation-like map; -1 = keep).
   NodeId rename(NodeId f, const std::vector<int>& var_map);
   // Applies fn to every leaf (uncached between calls).
@@ -78,8 +82,12 @@ class Manager {
   size_t numNodes() const { return nodes_.size(); }
   size_t peakNodes() const { return peak_nodes_; }
 
-  // Keeps only what is reachable from *roots, renumbering them in place; clears the cache.
-  void collect(const std::vector<NodeId*>& roots);
+  // Keeps only what is reachable from *roots, renumbering them in place; clears the cache
+  // (and sizes it to the live nodes). Returns the number of nodes kept.
+  size_t collect(const std::vector<NodeId*>& roots);
+  // Operation-cache statistics since construction (lookups, hits).
+  size_t cacheLookups() const { return cache_lookups_; }
+  size_t cacheHits() const { return cache_hits_; }
 
  private:
   struct Node {
@@ -94,7 +102,10 @@ class Manager {
   uint64_t hashNode(int var, const NodeId* kids, double v) const;
   NodeId findOrAdd(int var, const NodeId* kids, double v);
   void growTable();
-  bool cacheLookup(uint32_t tag, NodeId f, NodeId g, NodeId* out) const;
+  bool cacheLookup(uint32_t tag, NodeId f, NodeId g, NodeId* out);
+  void resizeCache(size_t entries);
+  // node() without the argument checks (internal callers build valid children).
+  NodeId makeNode(int var, const NodeId* kids);
   void cacheStore(uint32_t tag, NodeId f, NodeId g, NodeId r);
   NodeId abstract(NodeId f, int var, bool sum);
   static double applyLeaf(Op op, double a, double b);
@@ -107,8 +118,9 @@ class Manager {
   // mismatching probes never touch nodes_); id kEmpty = free.
   std::vector<std::pair<NodeId, uint32_t>> table_;
   size_t table_used_ = 0;
-  std::vector<CacheEntry> cache_;
+  std::vector<CacheEntry> cache_;  // power-of-two size, grows with the node count
   size_t peak_nodes_ = 0;
+  size_t cache_lookups_ = 0, cache_hits_ = 0;
 };
 
 }  // namespace dd

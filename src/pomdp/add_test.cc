@@ -147,6 +147,42 @@ TEST(Add, RestrictSumOutMaxOutRename) {
   }
 }
 
+TEST(Add, SumProductEqualsMultiplyThenSumOut) {
+  std::mt19937 rng(23);
+  for (int trial = 0; trial < 30; ++trial) {
+    Fixture fx;
+    auto ta = fx.randomTable(rng), tb = fx.randomTable(rng);
+    NodeId a = fx.build(ta), b = fx.build(tb);
+    for (int v = 0; v < 4; ++v) {
+      NodeId fused = fx.mg.sumProduct(a, b, v);
+      NodeId plain = fx.mg.sumOut(fx.mg.mul(a, b), v);
+      EXPECT_EQ(fused, plain) << "trial " << trial << " var " << v;
+      EXPECT_EQ(fx.mg.sumProduct(b, a, v), fused);
+      // Brute force at every assignment.
+      for (int i = 0; i < fx.total(); ++i) {
+        std::vector<int> asg = fx.assignment(i);
+        double sum = 0;
+        for (int k = 0; k < kArity[v]; ++k) {
+          asg[v] = k;
+          sum += fx.mg.evaluate(a, asg) * fx.mg.evaluate(b, asg);
+        }
+        ASSERT_NEAR(fx.mg.evaluate(fused, fx.assignment(i)), sum, 1e-12);
+      }
+    }
+  }
+  // The cache grows with the node count and the results stay exact after a collection.
+  Fixture fx;
+  std::mt19937 r2(5);
+  NodeId a = fx.build(fx.randomTable(r2)), b = fx.build(fx.randomTable(r2));
+  NodeId s = fx.mg.sumProduct(a, b, 1);
+  const double at0 = fx.mg.evaluate(s, fx.assignment(7));
+  std::vector<NodeId*> roots{&a, &b, &s};
+  fx.mg.collect(roots);
+  EXPECT_EQ(fx.mg.sumProduct(a, b, 1), s);
+  EXPECT_DOUBLE_EQ(fx.mg.evaluate(s, fx.assignment(7)), at0);
+  EXPECT_GT(fx.mg.cacheLookups(), 0u);
+}
+
 TEST(Add, ApproximateMergesLeavesWithinTolerance) {
   Fixture fx;
   std::mt19937 rng(3);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 
 namespace sigma {
 namespace pomdp {
@@ -33,38 +34,113 @@ double expectOverInit(FactoredModel* m, dd::NodeId f) {
   return mg.value(p);
 }
 
-std::vector<dd::NodeId> spuddBackup(FactoredModel* m, dd::NodeId V, double deadline) {
+namespace {
+// The variable-elimination schedule of one backup: next-state variables top-down (default) or
+// bottom-up, and for each action and step the CPTs (indices into act.cpt) that enter just
+// before that variable is summed out: a CPT enters at the first next-state variable in that
+// order that it tests or owns. Top-down replaces the primed variables at the top of V' by the
+// current-state variables their CPTs test, level by level; bottom-up (SPUDD's textbook order)
+// leaves the top primed variables and the current ones the lower CPTs test both in the
+// partial sums, which then branch on both (traffic_dual3: 580k-node partial sums against 60k).
+struct Schedule {
+  std::vector<int> order;                                  // next-state dd vars, bottom-up
+  std::vector<std::vector<std::vector<size_t>>> factors;  // [action][step] -> cpt indices
+};
+
+Schedule makeSchedule(FactoredModel* m, bool bottom_up) {
   dd::Manager& mg = *m->mgr;
-  const dd::NodeId Vp = mg.rename(V, m->primeMap());
-  std::vector<int> next_vars;
-  for (const auto& v : m->vars) next_vars.push_back(v.next);
-  std::sort(next_vars.rbegin(), next_vars.rend());  // bottom-up elimination
-  std::vector<dd::NodeId> Q;
+  Schedule s;
+  for (const auto& v : m->vars) s.order.push_back(v.next);
+  std::sort(s.order.begin(), s.order.end());
+  if (bottom_up) std::reverse(s.order.begin(), s.order.end());
   for (auto& act : m->actions) {
-    // A CPT enters before its own x_i' is summed out, even when it does not test x_i'
-    // (P(x_i') constant = 1/arity), or before any next variable it tests.
-    std::vector<std::pair<dd::NodeId, std::vector<int>>> factors;
+    std::vector<std::vector<size_t>> steps(s.order.size());
     for (size_t i = 0; i < act.cpt.size(); ++i) {
-      factors.emplace_back(act.cpt[i], mg.support(act.cpt[i]));
-      factors.back().second.push_back(m->vars[i].next);
+      std::vector<int> sup = mg.support(act.cpt[i]);
+      sup.push_back(m->vars[i].next);
+      for (size_t k = 0; k < s.order.size(); ++k)
+        if (std::find(sup.begin(), sup.end(), s.order[k]) != sup.end()) {
+          steps[k].push_back(i);
+          break;
+        }
     }
-    std::vector<char> used(factors.size(), 0);
-    dd::NodeId acc = Vp;
-    for (int x : next_vars) {
-      for (size_t f = 0; f < factors.size(); ++f) {
-        if (used[f]) continue;
-        const auto& sup = factors[f].second;
-        if (std::find(sup.begin(), sup.end(), x) == sup.end()) continue;
-        acc = mg.mul(acc, factors[f].first);
-        used[f] = 1;
-      }
-      acc = mg.sumOut(acc, x);
-      if (deadline > 0 && now() > deadline) return {};
-    }
-    dd::NodeId q = mg.apply(dd::Op::Sub, m->reward, act.cost);
-    Q.push_back(mg.add(q, mg.scale(acc, m->discount)));
+    s.factors.push_back(steps);
   }
-  return Q;
+  return s;
+}
+
+struct Backup {
+  FactoredModel* m;
+  const Schedule& sched;
+  size_t gc_nodes;
+  size_t* live;  // nodes kept by the last collection
+  std::vector<dd::NodeId*> extra;
+
+  // acc[a * steps + k] = the partial sum of action a after step k (kept for sharing: an
+  // action whose step-k input and factors equal an earlier action's reuses its result).
+  std::vector<dd::NodeId> acc;
+  std::vector<dd::NodeId> Q;
+  dd::NodeId Vp = 0;
+
+  void maybeCollect(dd::NodeId* V, size_t upto) {
+    dd::Manager& mg = *m->mgr;
+    if (mg.numNodes() <= std::max(gc_nodes, 2 * *live)) return;
+    std::vector<dd::NodeId*> roots = m->roots();
+    roots.insert(roots.end(), extra.begin(), extra.end());
+    roots.push_back(V);
+    roots.push_back(&Vp);
+    for (auto& q : Q) roots.push_back(&q);
+    for (size_t i = 0; i < upto; ++i) roots.push_back(&acc[i]);
+    *live = mg.collect(roots);
+  }
+
+  bool run(dd::NodeId* V, double deadline) {
+    dd::Manager& mg = *m->mgr;
+    const size_t steps = sched.order.size(), nA = m->actions.size();
+    Vp = mg.rename(*V, m->primeMap());
+    acc.assign(nA * steps, 0);
+    Q.assign(nA, 0);
+    std::vector<dd::NodeId> ids, other;
+    for (size_t a = 0; a < nA; ++a) {
+      for (size_t k = 0; k < steps; ++k) {
+        const dd::NodeId before = k == 0 ? Vp : acc[a * steps + k - 1];
+        auto factorIds = [&](size_t act, std::vector<dd::NodeId>* out) {
+          out->clear();
+          for (size_t i : sched.factors[act][k]) out->push_back(m->actions[act].cpt[i]);
+          std::sort(out->begin(), out->end());
+        };
+        factorIds(a, &ids);
+        bool reused = false;
+        for (size_t b = 0; b < a && !reused; ++b) {
+          if ((k == 0 ? Vp : acc[b * steps + k - 1]) != before) continue;
+          factorIds(b, &other);
+          if (other != ids) continue;
+          acc[a * steps + k] = acc[b * steps + k];
+          reused = true;
+        }
+        if (!reused) {
+          dd::NodeId prod = mg.constant(1.0);
+          for (dd::NodeId f : ids) prod = mg.mul(prod, f);
+          acc[a * steps + k] = mg.sumProduct(before, prod, sched.order[k]);
+          if (deadline > 0 && now() > deadline) return false;
+          maybeCollect(V, a * steps + k + 1);
+        }
+      }
+      const FactoredAction& act = m->actions[a];
+      dd::NodeId q = mg.apply(dd::Op::Sub, m->reward, act.cost);
+      Q[a] = mg.add(q, mg.scale(steps ? acc[a * steps + steps - 1] : Vp, m->discount));
+    }
+    return true;
+  }
+};
+}  // namespace
+
+std::vector<dd::NodeId> spuddBackup(FactoredModel* m, dd::NodeId V, double deadline) {
+  Schedule sched = makeSchedule(m, false);
+  size_t live = 0;
+  Backup b{m, sched, SIZE_MAX, &live, {}, {}, {}, 0};
+  if (!b.run(&V, deadline)) return {};
+  return b.Q;
 }
 
 SpuddSolution spuddValueIteration(FactoredModel* m, const ValueIterationOptions& opts) {
@@ -82,16 +158,21 @@ SpuddSolution spuddValueIteration(FactoredModel* m, const ValueIterationOptions&
   sol.policy = mg.constant(0.0);
   std::vector<dd::NodeId> Q;
   const double deadline = opts.time_limit > 0 ? t0 + opts.time_limit : 0;
+  const Schedule sched = makeSchedule(m, opts.bottom_up);
+  size_t live = mg.numNodes();
   for (int it = 1; it <= max_it; ++it) {
-    std::vector<dd::NodeId> next = spuddBackup(m, sol.value, deadline);
-    if (next.empty()) break;  // out of time: keep V_{it-1} and its policy
-    Q.swap(next);
+    Backup b{m, sched, opts.gc_nodes, &live, {}, {}, {}, 0};
+    for (auto& q : Q) b.extra.push_back(&q);  // the last complete backup (for the policy)
+    if (!b.run(&sol.value, deadline)) break;  // out of time: keep V_{it-1} and its policy
+    Q.swap(b.Q);
     dd::NodeId V = Q[0];
     for (size_t a = 1; a < Q.size(); ++a) V = mg.max(V, Q[a]);
     if (opts.approx_tolerance > 0) V = mg.approximate(V, opts.approx_tolerance);
     sol.bellman_error = maxAbs(mg, mg.apply(dd::Op::Sub, V, sol.value));
     sol.value = V;
     sol.iterations = it;
+    sol.value_nodes = mg.size(sol.value);
+    if (opts.progress) opts.progress(sol, now() - t0);
     if (horizon > 0) {
       sol.converged = it == horizon;
     } else if (sol.bellman_error < threshold) {
@@ -99,11 +180,11 @@ SpuddSolution spuddValueIteration(FactoredModel* m, const ValueIterationOptions&
       break;
     }
     if (deadline > 0 && now() > deadline) break;
-    if (mg.numNodes() > opts.gc_nodes) {
+    if (mg.numNodes() > std::max(opts.gc_nodes, 2 * live)) {
       std::vector<dd::NodeId*> roots = m->roots();
       roots.push_back(&sol.value);
       for (auto& q : Q) roots.push_back(&q);  // the final policy is built from the last Q
-      mg.collect(roots);
+      live = mg.collect(roots);
     }
   }
   // The greedy policy of the last backup: the first action whose Q attains max_a Q_a.

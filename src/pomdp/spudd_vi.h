@@ -2,7 +2,10 @@
 //
 //   V_0 = 0,  Q_a = R - C_a + g sum_{x'} prod_i P_a(x_i' | x, x') V_n(x'),  V_{n+1} = max_a Q_a
 // The sum over x' is variable elimination: the next-state variables are summed out bottom-up,
-// each after multiplying in every CPT that mentions it (so synchronic arcs are handled).
+// each right after multiplying in the CPTs that enter there (a CPT enters at the lowest
+// next-state variable it tests or owns, so synchronic arcs are handled), product and sum-out
+// fused (dd::Manager::sumProduct). Primed V is built once per backup; an action whose CPTs at
+// a step equal an earlier action's (and whose partial sum so far is the same) reuses it.
 // Finite horizon H (the file's `horizon`, or the option): exactly H backups. Infinite horizon:
 // stop when the largest change d < epsilon (1 - g) / g (epsilon = the file's tolerance), then
 // |V - V*| < epsilon. The policy ADD (leaves = action index, ties to the first action) is the
@@ -10,6 +13,7 @@
 // V_n within `approx_tolerance`.
 #pragma once
 #include <Eigen/Dense>
+#include <functional>
 #include <vector>
 
 #include "pomdp/add.h"
@@ -25,7 +29,13 @@ struct ValueIterationOptions {
   int max_iterations = 100000;
   double time_limit = 0;          // seconds; 0 = none (an unfinished backup is dropped)
   double approx_tolerance = 0;    // APRICODD leaf merging of V_n (0 = exact)
-  size_t gc_nodes = 4000000;      // collect garbage when the manager holds more nodes
+  // Garbage collection (also inside a backup): when the manager holds more than
+  // max(gc_nodes, 2 x the nodes kept by the last collection).
+  size_t gc_nodes = size_t(1) << 18;
+  // Elimination order of the next-state variables: top-down (default) or bottom-up.
+  bool bottom_up = false;
+  // Called after every backup with the solution so far and the elapsed seconds (may be empty).
+  std::function<void(const struct SpuddSolution&, double)> progress;
 };
 
 struct SpuddSolution {

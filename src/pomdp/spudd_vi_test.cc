@@ -82,6 +82,38 @@ TEST(SpuddVi, PomdpFilesAsMdps) {
   EXPECT_NEAR(t.spudd.value_init, 200.0, 0.001 + 1e-9);
 }
 
+TEST(SpuddVi, EliminationOrderAndGarbageCollectionDoNotChangeValues) {
+  // Top-down (default), bottom-up, and top-down collecting garbage inside every backup (tiny
+  // threshold, so ids are renumbered mid-backup) agree with the flat oracle.
+  for (const char* f : {"coffee.90.SPUDD", "bi_ring_6.net"}) {
+    SCOPED_TRACE(f);
+    size_t peak_default = 0;
+    FactoredModel ref = readSpuddFile(kDir + f);
+    Model flat = flatten(ref);
+    ValueIterationOptions o;
+    FlatSolution oracle =
+        flatValueIteration(flat, effectiveHorizon(ref, o), effectiveEpsilon(ref, o));
+    for (int variant = 0; variant < 3; ++variant) {
+      FactoredModel m = readSpuddFile(kDir + f);
+      ValueIterationOptions ov;
+      ov.bottom_up = variant == 1;
+      if (variant == 2) ov.gc_nodes = 2000;
+      int calls = 0;
+      ov.progress = [&](const SpuddSolution& s, double) { calls = s.iterations; };
+      SpuddSolution s = spuddValueIteration(&m, ov);
+      EXPECT_EQ(s.iterations, oracle.iterations);
+      EXPECT_EQ(calls, s.iterations);
+      for (int st = 0; st < flat.num_states; ++st)
+        ASSERT_NEAR(m.mgr->evaluate(s.value, stateAssignment(m, st)), oracle.U(st), 1e-6)
+            << "variant " << variant << " state " << st;
+      if (variant == 0) peak_default = s.peak_nodes;
+      if (variant == 2) {
+        EXPECT_LT(s.peak_nodes, peak_default);
+      }
+    }
+  }
+}
+
 TEST(SpuddVi, ApproximationStaysWithinItsBound) {
   FactoredModel exact = readSpuddFile(kDir + "bi_ring_6.net");
   FactoredModel approx = readSpuddFile(kDir + "bi_ring_6.net");

@@ -1,11 +1,12 @@
 // mdp: factored (SPUDD-format) MDP / POMDP tool.
 //   mdp solve FILE [--method spudd|flat] [--horizon H] [--time-limit S] [--epsilon E]
-//       [--approx T] [--out FILE.policy]
+//       [--approx T] [--order top-down|bottom-up] [--out FILE.policy] [--progress 1]
 //     Value iteration (SPUDD over ADDs, or flat on the enumerated model); prints one JSON line
 //     {"method","value_init","iterations","converged","bellman_error","seconds","cpu_seconds",
 //      "peak_rss_mb",
 //      "add_nodes","value_nodes","policy_nodes","peak_nodes","states","horizon"}.
-//     A POMDP file is solved as its fully observable MDP.
+//     A POMDP file is solved as its fully observable MDP. --progress 1: one JSON line per
+//     SPUDD backup on stderr (iteration, bellman_error, seconds, value_nodes, manager_nodes).
 //   mdp flatten FILE --out FILE.pomdp [--discount G]
 //     Writes the enumerated POMDP in Cassandra's format (for `pomdp solve`); prints sizes.
 //   mdp info FILE      prints variables, actions, states, observations, dialect.
@@ -64,7 +65,8 @@ Args parseArgs(int argc, char** argv, int first) {
 
 int usage() {
   std::cerr << "usage: mdp solve FILE [--method spudd|flat] [--horizon H] [--time-limit S]\n"
-               "           [--epsilon E] [--approx T] [--out FILE.policy]\n"
+               "           [--epsilon E] [--approx T] [--order top-down|bottom-up]\n"
+               "           [--out FILE.policy] [--progress 1]\n"
                "       mdp flatten FILE --out FILE.pomdp [--discount G]\n"
                "       mdp info FILE\n";
   return 2;
@@ -96,6 +98,18 @@ int solve(const Args& args) {
   o.epsilon = args.num("epsilon", -1);
   o.time_limit = args.num("time-limit", 0);
   o.approx_tolerance = args.num("approx", 0);
+  const std::string order = args.get("order", "top-down");
+  if (order != "top-down" && order != "bottom-up")
+    throw std::invalid_argument("--order: top-down or bottom-up, not " + order);
+  o.bottom_up = order == "bottom-up";
+  if (args.get("progress", "0") != "0")
+    o.progress = [&m](const SpuddSolution& s, double t) {
+      std::fprintf(stderr,
+                   "{\"iteration\": %d, \"bellman_error\": %.6g, \"seconds\": %.3f, "
+                   "\"value_nodes\": %zu, \"manager_nodes\": %zu, \"peak_rss_mb\": %.1f}\n",
+                   s.iterations, s.bellman_error, t, s.value_nodes, m.mgr->numNodes(),
+                   peakRssMb());
+    };
   const std::string method = args.get("method", "spudd");
   const std::string out = args.get("out", "");
   dd::NodeId value, policy;
