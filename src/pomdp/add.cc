@@ -129,8 +129,10 @@ NodeId Manager::makeNode(int var, const NodeId* kids) {
 }
 
 NodeId Manager::constant(double v) {
-  if (v == 0.0) v = 0.0;  // one zero (no -0)
   if (std::isnan(v)) throw std::domain_error("dd::Manager: NaN leaf");
+  // A power-of-two step keeps the rounding exact for integers (action indices, 0/1 masks).
+  if (snap_ > 0 && std::fabs(v) < 4.5e15) v = std::ldexp(std::nearbyint(std::ldexp(v, snap_exp_)), -snap_exp_);
+  if (v == 0.0) v = 0.0;  // one zero (no -0)
   return findOrAdd(-1, nullptr, v);
 }
 

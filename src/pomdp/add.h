@@ -9,6 +9,7 @@
 // double. Nodes are reduced (no node has all children equal) and unique, so equal functions
 // have equal ids. Ids stay valid until collect(), which renumbers the nodes it keeps.
 #pragma once
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -32,6 +33,14 @@ class Manager {
   const std::string& varName(int var) const { return var_names_[var]; }
 
   NodeId constant(double v);
+  // Leaf values are rounded to multiples of 2^-k, the largest power of two <= `step` (0 =
+  // exact, the default), so that values equal up to floating-point round-off share one leaf;
+  // |error| <= step / 2 per operation; integers stay exact.
+  void setLeafSnap(double step) {
+    snap_ = step > 0 ? std::ldexp(1.0, -(snap_exp_ = -std::ilogb(step))) : 0;
+    if (step > 0 && snap_ > step) snap_ = std::ldexp(1.0, -(++snap_exp_));
+  }
+  double leafSnap() const { return snap_; }
   // The reduced, unique node testing `var` with these children (each child's variable must be
   // below `var`); returns children[0] when all children are equal.
   NodeId node(int var, const std::vector<NodeId>& children);
@@ -121,6 +130,8 @@ class Manager {
   std::vector<CacheEntry> cache_;  // power-of-two size, grows with the node count
   size_t peak_nodes_ = 0;
   size_t cache_lookups_ = 0, cache_hits_ = 0;
+  double snap_ = 0;
+  int snap_exp_ = 0;
 };
 
 }  // namespace dd

@@ -159,6 +159,8 @@ SpuddSolution spuddValueIteration(FactoredModel* m, const ValueIterationOptions&
   std::vector<dd::NodeId> Q;
   const double deadline = opts.time_limit > 0 ? t0 + opts.time_limit : 0;
   const Schedule sched = makeSchedule(m, opts.bottom_up);
+  const double old_snap = mg.leafSnap();
+  mg.setLeafSnap(opts.leaf_snap);
   size_t live = mg.numNodes();
   for (int it = 1; it <= max_it; ++it) {
     Backup b{m, sched, opts.gc_nodes, &live, {}, {}, {}, 0};
@@ -199,6 +201,7 @@ SpuddSolution spuddValueIteration(FactoredModel* m, const ValueIterationOptions&
     }
     sol.policy = pol;
   }
+  mg.setLeafSnap(old_snap);
   sol.seconds = now() - t0;
   sol.value_nodes = mg.size(sol.value);
   sol.policy_nodes = mg.size(sol.policy);

@@ -1,10 +1,12 @@
 // mdp: factored (SPUDD-format) MDP / POMDP tool.
 //   mdp solve FILE [--method spudd|flat] [--horizon H] [--time-limit S] [--epsilon E]
-//       [--approx T] [--order top-down|bottom-up] [--out FILE.policy] [--progress 1]
+//       [--approx T] [--order top-down|bottom-up] [--gc-nodes N] [--snap S]
+//       [--out FILE.policy] [--progress 1]
 //     Value iteration (SPUDD over ADDs, or flat on the enumerated model); prints one JSON line
 //     {"method","value_init","iterations","converged","bellman_error","seconds","cpu_seconds",
 //      "peak_rss_mb",
-//      "add_nodes","value_nodes","policy_nodes","peak_nodes","states","horizon"}.
+//      "add_nodes","value_nodes","policy_nodes","peak_nodes","cache_hit_rate","states",
+//      "horizon"}.
 //     A POMDP file is solved as its fully observable MDP. --progress 1: one JSON line per
 //     SPUDD backup on stderr (iteration, bellman_error, seconds, value_nodes, manager_nodes).
 //   mdp flatten FILE --out FILE.pomdp [--discount G]
@@ -65,7 +67,8 @@ Args parseArgs(int argc, char** argv, int first) {
 
 int usage() {
   std::cerr << "usage: mdp solve FILE [--method spudd|flat] [--horizon H] [--time-limit S]\n"
-               "           [--epsilon E] [--approx T] [--order top-down|bottom-up]\n"
+               "           [--epsilon E] [--approx T] [--order top-down|bottom-up] [--gc-nodes N]\n"
+               "           [--snap S]\n"
                "           [--out FILE.policy] [--progress 1]\n"
                "       mdp flatten FILE --out FILE.pomdp [--discount G]\n"
                "       mdp info FILE\n";
@@ -102,6 +105,8 @@ int solve(const Args& args) {
   if (order != "top-down" && order != "bottom-up")
     throw std::invalid_argument("--order: top-down or bottom-up, not " + order);
   o.bottom_up = order == "bottom-up";
+  o.leaf_snap = args.num("snap", o.leaf_snap);
+  if (args.flags.count("gc-nodes")) o.gc_nodes = static_cast<size_t>(args.num("gc-nodes", 0));
   if (args.get("progress", "0") != "0")
     o.progress = [&m](const SpuddSolution& s, double t) {
       std::fprintf(stderr,
@@ -149,10 +154,13 @@ int solve(const Args& args) {
               "%s, \"bellman_error\": %.3g, \"seconds\": %.3f, \"cpu_seconds\": %.3f, "
               "\"peak_rss_mb\": %.1f, "
               "\"add_nodes\": %zu, \"value_nodes\": %zu, \"policy_nodes\": %zu, "
-              "\"peak_nodes\": %zu, \"states\": %.0f, \"horizon\": %d}\n",
+              "\"peak_nodes\": %zu, \"cache_hit_rate\": %.3f, \"states\": %.0f, "
+              "\"horizon\": %d}\n",
               method.c_str(), value_init, iterations, converged ? "true" : "false", bellman,
               seconds, cpuSeconds(), peakRssMb(), m.mgr->size(std::vector<dd::NodeId>{value, policy}), vn, pn,
-              peak_nodes, m.numStates(), effectiveHorizon(m, o));
+              peak_nodes,
+              m.mgr->cacheLookups() ? double(m.mgr->cacheHits()) / m.mgr->cacheLookups() : 0.0,
+              m.numStates(), effectiveHorizon(m, o));
   return 0;
 }
 
