@@ -1,6 +1,7 @@
 // A compact algebraic decision diagram (ADD) package with multi-valued variables (Debian has
-// no CUDD): hash-consed nodes (unique table), a lossy operation cache, apply (+ - x / max min
-// >=), restrict, sum-out / max-out, renaming, evaluation, APRICODD-style leaf merging, and a
+// no CUDD): hash-consed nodes (unique table), a lossy operation cache that grows with the node
+// count, apply (+ - x / max min >=), restrict, sum-out / max-out, a fused sum-of-product
+// (variable elimination step), renaming, evaluation, APRICODD-style leaf merging, and a
 // compacting garbage collector.
 //
 // Variables are created in the order they are added: variable 0 is tested first (the root
@@ -8,6 +9,7 @@
 // double. Nodes are reduced (no node has all children equal) and unique, so equal functions
 // have equal ids. Ids stay valid until collect(), which renumbers the nodes it keeps.
 #pragma once
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -31,6 +33,14 @@ class Manager {
   const std::string& varName(int var) const { return var_names_[var]; }
 
   NodeId constant(double v);
+  // Leaf values are rounded to multiples of 2^-k, the largest power of two <= `step` (0 =
+  // exact, the default), so that values equal up to floating-point round-off share one leaf;
+  // |error| <= step / 2 per operation; integers stay exact.
+  void setLeafSnap(double step) {
+    snap_ = step > 0 ? std::ldexp(1.0, -(snap_exp_ = -std::ilogb(step))) : 0;
+    if (step > 0 && snap_ > step) snap_ = std::ldexp(1.0, -(++snap_exp_));
+  }
+  double leafSnap() const { return snap_; }
   // The reduced, unique node testing `var` with these children (each child's variable must be
   // below `var`); returns children[0] when all children are equal.
   NodeId node(int var, const std::vector<NodeId>& children);
@@ -54,6 +64,9 @@ class Manager {
   // sum_v f|var=v and max_v f|var=v.
   NodeId sumOut(NodeId f, int var);
   NodeId maxOut(NodeId f, int var);
+  // sum_v (f x g)|var=v without building f x g above var (the product-then-sum-out step of
+  // variable elimination fused into one cached recursion).
+  NodeId sumProduct(NodeId f, NodeId g, int var);
   // f with each variable v replaced by var_map[v] (any permutation-like map; -1 = keep).
   NodeId rename(NodeId f, const std::vector<int>& var_map);
   // Applies fn to every leaf (uncached between calls).
@@ -78,8 +91,12 @@ class Manager {
   size_t numNodes() const { return nodes_.size(); }
   size_t peakNodes() const { return peak_nodes_; }
 
-  // Keeps only what is reachable from *roots, renumbering them in place; clears the cache.
-  void collect(const std::vector<NodeId*>& roots);
+  // Keeps only what is reachable from *roots, renumbering them in place; clears the cache
+  // (and sizes it to the live nodes). Returns the number of nodes kept.
+  size_t collect(const std::vector<NodeId*>& roots);
+  // Operation-cache statistics since construction (lookups, hits).
+  size_t cacheLookups() const { return cache_lookups_; }
+  size_t cacheHits() const { return cache_hits_; }
 
  private:
   struct Node {
@@ -94,7 +111,10 @@ class Manager {
   uint64_t hashNode(int var, const NodeId* kids, double v) const;
   NodeId findOrAdd(int var, const NodeId* kids, double v);
   void growTable();
-  bool cacheLookup(uint32_t tag, NodeId f, NodeId g, NodeId* out) const;
+  bool cacheLookup(uint32_t tag, NodeId f, NodeId g, NodeId* out);
+  void resizeCache(size_t entries);
+  // node() without the argument checks (internal callers build valid children).
+  NodeId makeNode(int var, const NodeId* kids);
   void cacheStore(uint32_t tag, NodeId f, NodeId g, NodeId r);
   NodeId abstract(NodeId f, int var, bool sum);
   static double applyLeaf(Op op, double a, double b);
@@ -107,8 +127,11 @@ class Manager {
   // mismatching probes never touch nodes_); id kEmpty = free.
   std::vector<std::pair<NodeId, uint32_t>> table_;
   size_t table_used_ = 0;
-  std::vector<CacheEntry> cache_;
+  std::vector<CacheEntry> cache_;  // power-of-two size, grows with the node count
   size_t peak_nodes_ = 0;
+  size_t cache_lookups_ = 0, cache_hits_ = 0;
+  double snap_ = 0;
+  int snap_exp_ = 0;
 };
 
 }  // namespace dd
