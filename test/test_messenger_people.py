@@ -38,10 +38,11 @@ class PeopleTest(unittest.TestCase):
 
     def test_sightings_reorder(self):
         gen = LocationGenerator(self.db)
-        gen.sighting('bob', 4.2, 16.8)              # bob seen twice near his second place
+        gen.sighting('bob', 4.2, 16.8)              # bob seen three times near his second place
         gen.sighting('bob', 3.9, 17.3)
+        gen.sighting('bob', 4.4, 16.1)              # the same cell as the first
         gen.sighting('alice', 12.0, 3.0)            # somebody else's sighting does not count
-        self.assertEqual(gen.places.near('bob', 4.0, 17.0), 2)
+        self.assertEqual(gen.places.near('bob', 4.0, 17.0), 3)
         gen.start('bob')
         self.assertEqual(gen.next_goal()[:2], (4.0, 17.0))
         self.assertEqual(gen.next_goal()[:2], (12.0, 3.0))
