@@ -109,6 +109,7 @@ class MsmdpStateTest(unittest.TestCase):
         self.assertEqual(s['at_location'], 'true')
         s = self.m.update(Outputs(answers=[('yes_no', 'no')]))
         self.assertEqual((s['yes_no'], s['receiver_unreachable']), ('no', 'true'))
+        self.assertEqual((s['has_location'], s['at_location']), ('false', 'false'))
         s = self.m.update(Outputs(goal='val'))                  # the next location
         self.assertEqual((s['yes_no'], s['receiver_unreachable'], s['at_location']),
                          ('none', 'false', 'false'))

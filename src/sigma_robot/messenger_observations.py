@@ -128,7 +128,10 @@ class MsmdpState(object):
             elif kind == 'yes_no' and v in ('yes', 'no'):
                 s['yes_no'] = v
                 if v == 'no' and s['at_location'] == 'true':
-                    s['receiver_unreachable'] = 'true'
+                    # the Manager discards the ruled-out location (ours: the Navigator's
+                    # sub-MDP does not see yes_no, and its policy would wait there)
+                    s.update(receiver_unreachable='true', has_location='false',
+                             at_location='false')
         if out.goal == 'val':
             self.new_goal()
             s['has_location'] = 'true'
