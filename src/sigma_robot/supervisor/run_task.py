@@ -166,8 +166,12 @@ def plot(out, world, path, offers, groups, hb):
 
 
 def main(argv=None):
+    argv = sys.argv[1:] if argv is None else argv
+    if argv and argv[0] == 'messenger':      # HOMER (issue 15): sigma_robot.messenger_task
+        from sigma_robot.messenger_task import main as messenger_main
+        return messenger_main(argv[1:])
     ap = argparse.ArgumentParser(prog='run_task', description=__doc__.split('\n')[0])
-    ap.add_argument('task', choices=['waiter'])
+    ap.add_argument('task', choices=['waiter', 'messenger'])
     ap.add_argument('--world', default='reception')
     ap.add_argument('--seed', type=int, default=0)
     ap.add_argument('--out', required=True)
