@@ -22,7 +22,7 @@ export CCACHE_NOHASHDIR := 1
 endif
 CATKIN_MAKE := catkin_make -C $(WS) -j$(JOBS) $(CMAKE_ARGS)
 
-.PHONY: deps venv build test demo bench clean rviz-shot eval-waiter eval-nav
+.PHONY: deps venv build test demo bench clean rviz-shot eval-waiter eval-nav eval-messenger
 
 deps:
 	@bash scripts/install_deps.sh
@@ -62,6 +62,11 @@ NAV_DOCKS ?= 10
 eval-nav: build
 	@source $(WS)/devel/setup.bash && nice -n 10 /usr/bin/python3 -m sigma_robot.nav_eval \
 	  --goals $(NAV_GOALS) --walker --dock $(NAV_DOCKS) --out out/nav_eval.md
+
+# HOMER the messenger: 20 seeded deliveries per policy on the in-process mock (docs/messenger.md).
+eval-messenger: build
+	@mkdir -p out && source $(WS)/devel/setup.bash && nice -n 10 /usr/bin/python3 bench/messenger_eval.py \
+	  --seeds 20 --table out/messenger_eval.md > out/messenger_eval.jsonl && cat out/messenger_eval.md
 
 rviz-shot: build
 	@source $(WS)/devel/setup.bash && bash scripts/rviz_screenshot.sh

@@ -151,12 +151,12 @@ def main(argv=None):
     except ImportError as e:
         res['plot_error'] = str(e)
     if a.trace:
-        prev = None
+        # Fig 4.6/4.7 style: time, what was observed in the second before, the new action
+        prev, seen = None, {}
         for e in ex.timeline:
             if e['action'] != prev:
-                sys.stderr.write('%4d s  %-28s %s\n' % (e['t'], e['action'],
-                                                        e.get('obs', e.get('state'))))
-            prev = e['action']
+                sys.stderr.write('%4d s  %-50s -> %s\n' % (e['t'], seen, e['action']))
+            prev, seen = e['action'], e.get('obs', e.get('state'))
     print(json.dumps(res))
     sys.stdout.flush()
     return 0 if res['right_person'] else 1
