@@ -58,7 +58,8 @@ def main():
     if a.table:
         with open(a.table, 'w') as f:
             f.write('| policy | right person | wrong person | contacts | time per delivery '
-                    '[s] mean (max) | questions | locations tried |\n|---|---|---|---|---|---|---|\n')
+                    '[s] mean (max) | questions | locations tried |\n'
+                    '|---|---|---|---|---|---|---|\n')
             for s in rows:
                 f.write('| %s | %d/%d | %d | %d | %.1f (%d) | %.2f | %.2f |\n' % (
                     s['policy'], s['right_person'], s['runs'], s['wrong_person'], s['contacts'],

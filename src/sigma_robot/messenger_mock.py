@@ -28,7 +28,8 @@ class MockMessengerWorld(object):
         self.receiver_at = receiver_at
         self.missing_answer = missing_answer
         self.lost_after_s, self.lost_route = lost_after_s, lost_route
-        self.speed, self.detour, self.answer_s, self.localize_s = speed, detour, answer_s, localize_s
+        self.speed, self.detour = speed, detour
+        self.answer_s, self.localize_s = answer_s, localize_s
         self.arrival = arrival if arrival is not None else rng.randint(2, 6)
         self.t = 0
         self.pose = db.home

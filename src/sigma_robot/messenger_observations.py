@@ -36,7 +36,8 @@ class Outputs(object):
         if goal not in (None, 'val', 'nomore'):
             raise ValueError("messenger observations: goal must be 'val', 'nomore' or None, "
                              "not %r" % (goal,))
-        self.face_visible, self.answers, self.nav, self.goal = face_visible, list(answers), nav, goal
+        self.face_visible, self.answers = face_visible, list(answers)
+        self.nav, self.goal = nav, goal
         self.voice, self.battery, self.std_xy, self.called = voice, battery, std_xy, called
 
     def answer(self, kind):

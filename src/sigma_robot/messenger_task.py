@@ -7,7 +7,8 @@ Only the in-process mock (messenger_mock: 1-Hz kinematic robot, scripted people,
 obstacles) is wired: the real simulator stack for the messenger is not (yet); without --mock
 the runner says so and exits 2. The seed picks the sender and receiver from the people
 database and, unless given, the scenario: receiver at location 1 + seed % 2; a missing answer
-when seed % 5 == 3; the localization degraded 10 s into the route to the receiver when seed % 5 == 4.
+when seed % 5 == 3; the localization degraded 10 s into the route to the receiver when
+seed % 5 == 4.
 """
 import argparse
 import hashlib
@@ -103,7 +104,8 @@ def main(argv=None):
     ap.add_argument('--sim', action='store_true', help='the real simulator stack (not wired)')
     ap.add_argument('--receiver-at', type=int, choices=[1, 2])
     ap.add_argument('--missing-answer', type=int, choices=[0, 1])
-    ap.add_argument('--lost-after', type=int, help='localization degraded S s into the route to the receiver (0: never)')
+    ap.add_argument('--lost-after', type=int,
+                    help='localization degraded S s into the route to the receiver (0: never)')
     ap.add_argument('--time-limit', type=int, default=1200, help='simulated seconds')
     ap.add_argument('--policy-file', help='a solved POMDP alpha file (else solved and cached)')
     ap.add_argument('--cache', default=os.path.join(os.environ.get(
