@@ -63,6 +63,21 @@ class MessengerTaskTest(unittest.TestCase):
         self.assertEqual(acts.count('ARN'), 2, acts)          # the thesis' repeated question
         self.assertGreater(r['questions'], 4)
 
+    def test_navigation_preempted_when_receiver_met(self):
+        # carol (receiver at her 2nd location) steps in front of the robot 10 s into the
+        # first route: 2 s of faces later the POMDP pre-empts N with C, she says yes: GM
+        w = MockMessengerWorld(self.db, 'dave', 'carol', seed=1, receiver_at=2, met_after_s=10)
+        ex = PomdpExecutive(self.policy, self.belief, w, self.db)
+        r = ex.run(400)
+        starts = [(e['t'], e['action']) for i, e in enumerate(ex.timeline)
+                  if i == 0 or ex.timeline[i - 1]['action'] != e['action']]
+        self.assertEqual([a for _, a in starts][-3:], ['N', 'C', 'GM'])
+        n, c = starts[-3][0], starts[-2][0]
+        self.assertLess(c - n, 20)                           # long before the route's end
+        self.assertEqual(w.cancelled, 1)                     # the navigation was cancelled
+        self.assertTrue(r['right_person'])
+        self.assertEqual(r['locations_tried'], 1)
+
     def test_msmdp_both_arbiters(self):
         for arb in ('priority', 'value'):
             agent = MessengerMsmdp.load(os.path.join(REPO, 'models', 'messenger'), arbiter=arb)

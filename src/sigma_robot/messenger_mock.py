@@ -7,7 +7,8 @@ seconds after each is asked; at a location the person there (the receiver or som
 answers the yes/no question. Options per run (seeded): the receiver at their first or second
 location; a missing receiver name (the first answer is empty: the robot must re-ask); the
 localization degraded `lost_after_s` seconds into a route (the route then never ends until a
-localization). Behaviour interfaces as the supervisor's (navigate: start/poll/cancel →
+localization); the receiver met on the way (`met_after_s` into the first route: they stand
+in front of the robot, which cannot pass). Behaviour interfaces as the supervisor's (navigate: start/poll/cancel →
 NavResult; localize: start/poll → LocalizeResult), so the executives drive either.
 There are no obstacles here: `contacts` is always 0 (only the real simulator measures it).
 """
@@ -22,7 +23,7 @@ from sigma_robot.supervisor.navigate import NavResult
 class MockMessengerWorld(object):
     def __init__(self, db, sender, receiver, seed=0, receiver_at=1, missing_answer=False,
                  lost_after_s=None, lost_route=2, speed=0.3, detour=1.3, answer_s=3,
-                 localize_s=5, arrival=None):
+                 localize_s=5, arrival=None, met_after_s=None):
         rng = random.Random(seed)
         self.db, self.sender, self.receiver = db, sender, receiver
         self.receiver_at = receiver_at
@@ -30,13 +31,15 @@ class MockMessengerWorld(object):
         self.lost_after_s, self.lost_route = lost_after_s, lost_route
         self.speed, self.detour = speed, detour
         self.answer_s, self.localize_s = answer_s, localize_s
+        self.met_after_s = met_after_s   # the receiver walks up S s into the first route
+        self.met = False
         self.arrival = arrival if arrival is not None else rng.randint(2, 6)
         self.t = 0
         self.pose = db.home
         self.place = 'home'        # home | (name, i) a person's location i | 'away'
         self.sender_here = False
         self.nav_goal = self.nav_left = self.nav_result = None
-        self.routes = 0
+        self.routes = self.cancelled = 0
         self.lost = False
         self.loc_left = self.loc_result = None
         self.question, self.q_age, self.asked = None, 0, {}
@@ -51,6 +54,8 @@ class MockMessengerWorld(object):
         location the robot is at (the receiver only at receiver_at)."""
         if self.place == 'home':
             return self.sender if self.sender_here else None
+        if self.met:
+            return self.receiver
         if self.place == 'away' or self.nav_left is not None:
             return None
         name, i = self.place
@@ -70,6 +75,7 @@ class MockMessengerWorld(object):
         if self.nav_left is not None:
             self.nav_left = None
             self.place = 'away'
+            self.cancelled += 1
 
     def localize_start(self):
         self.loc_left, self.loc_result = self.localize_s, None
@@ -108,7 +114,10 @@ class MockMessengerWorld(object):
                     self._route_t == self.lost_after_s):
                 self.lost = True
                 self.lost_after_s = None       # once
-            if not self.lost:
+            if self.met_after_s is not None and self.routes == 1 and \
+                    self._route_t == self.met_after_s:
+                self.met = True                # the receiver stands in the robot's way
+            if not self.lost and not self.met:
                 self.nav_left -= 1
                 f = 1.0 / max(1, self.nav_left + 1)
                 g = self.nav_goal

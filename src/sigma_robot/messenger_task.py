@@ -106,6 +106,8 @@ def main(argv=None):
     ap.add_argument('--missing-answer', type=int, choices=[0, 1])
     ap.add_argument('--lost-after', type=int,
                     help='localization degraded S s into the route to the receiver (0: never)')
+    ap.add_argument('--met-after', type=int,
+                    help='the receiver steps in front of the robot S s into the first route')
     ap.add_argument('--time-limit', type=int, default=1200, help='simulated seconds')
     ap.add_argument('--policy-file', help='a solved POMDP alpha file (else solved and cached)')
     ap.add_argument('--cache', default=os.path.join(os.environ.get(
@@ -128,7 +130,7 @@ def main(argv=None):
         return fail('run_task messenger: %s' % e)
     sc = scenario(a.seed, db.names(), a.receiver_at,
                   None if a.missing_answer is None else bool(a.missing_answer), a.lost_after)
-    world = MockMessengerWorld(db, seed=a.seed, **sc)
+    world = MockMessengerWorld(db, seed=a.seed, met_after_s=a.met_after, **sc)
     if a.policy == 'pomdp':
         policy, belief = pomdp_policy(a.cache, a.policy_file)
         ex = PomdpExecutive(policy, belief, world, db)
