@@ -11,6 +11,8 @@
   <arg name="planner" default="astar" doc="bfs | astar | ompl"/>
   <arg name="obstacle_memory" default="true" doc="false reproduces the thesis (obstacles forgotten out of view)"/>
   <arg name="seed" default="1" doc="OMPL seed"/>
+  <arg name="floor_model" doc="floor disparity model (nav_train_floor): the reception's stone floor has its own (models/floor_reception.yaml), the other worlds models/floor_sim.yaml"
+       default="$(eval find('sigma_robot') + '/models/' + ('floor_reception.yaml' if world == 'reception' else 'floor_sim.yaml'))"/>
 
   <node pkg="sigma_robot" type="map_loader" name="map_loader" args="$(arg map)" required="true"/>
 
@@ -26,5 +28,6 @@
     <param name="planner" value="$(arg planner)"/>
     <param name="obstacle_memory" value="$(arg obstacle_memory)"/>
     <param name="seed" value="$(arg seed)"/>
+    <param name="floor_model" value="$(arg floor_model)"/>
   </node>
 </launch>

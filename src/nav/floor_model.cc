@@ -146,6 +146,7 @@ void FloorModelTrainer::addSample(int row, double tilt, double d) {
   s.n += 1;
   s.sum += d;
   s.sum2 += d * d;
+  s.samples.push_back(static_cast<float>(d));
 }
 
 void FloorModelTrainer::addView(const cv::Mat& disparity, const cv::Mat& floor, double tilt) {
@@ -163,9 +164,22 @@ void FloorModelTrainer::addView(const cv::Mat& disparity, const cv::Mat& floor, 
   }
 }
 
-FloorModel FloorModelTrainer::fit(int min_tilts, int min_samples, const std::string& basis) const {
+namespace {
+// Median of v (reorders it).
+double medianOf(std::vector<float>* v) {
+  const size_t h = v->size() / 2;
+  std::nth_element(v->begin(), v->begin() + h, v->end());
+  return (*v)[h];
+}
+}  // namespace
+
+FloorModel FloorModelTrainer::fit(int min_tilts, int min_samples, const std::string& basis,
+                                  const std::string& estimator) const {
   if (basis != "line" && basis != "sincos")
     throw std::invalid_argument("floor model basis must be line or sincos, got '" + basis + "'");
+  if (estimator != "moments" && estimator != "robust")
+    throw std::invalid_argument("floor model estimator must be moments or robust, got '" + estimator + "'");
+  const bool robust = estimator == "robust";
   FloorModel m(rows_, cols_);
   m.basis = basis;
   const bool sc = basis == "sincos";
@@ -178,10 +192,27 @@ FloorModel FloorModelTrainer::fit(int min_tilts, int min_samples, const std::str
     for (size_t k = 0; k < tilts_.size(); ++k) {
       const Stats& s = stats_[k][i];
       if (s.n < min_samples) continue;
-      const double mu = s.sum / s.n;
       t.push_back(tilts_[k]);
-      mean.push_back(mu);
-      sd.push_back(std::sqrt(std::max(0.0, s.sum2 / s.n - mu * mu)));
+      if (robust) {
+        std::vector<float> v = s.samples;
+        const double med = medianOf(&v);
+        for (float& x : v) x = std::abs(x - static_cast<float>(med));
+        const double mad_sigma = 1.4826 * medianOf(&v);
+        // The std of the inliers (within 3 MAD-sigmas of the median): the floor's own spread,
+        // without the mismatches.
+        double n = 0, s2 = 0;
+        for (float x : v)
+          if (x <= 3 * mad_sigma) {
+            n += 1;
+            s2 += double(x) * x;
+          }
+        mean.push_back(med);
+        sd.push_back(n > 0 ? std::sqrt(s2 / n) : mad_sigma);
+      } else {
+        const double mu = s.sum / s.n;
+        mean.push_back(mu);
+        sd.push_back(std::sqrt(std::max(0.0, s.sum2 / s.n - mu * mu)));
+      }
     }
     if (static_cast<int>(t.size()) < std::max(2, min_tilts)) continue;
     // Least squares v ~ a f1(t) + b f2(t) (2 x 2 normal equations).

@@ -72,13 +72,18 @@ class FloorModelTrainer {
   void addView(const cv::Mat& disparity, const cv::Mat& floor, double tilt);
   // Direct sample (for tests): one floor disparity of a row at a tilt.
   void addSample(int row, double tilt, double disparity);
-  // Fits every row with >= min_tilts tilts of >= min_samples samples each.
-  FloorModel fit(int min_tilts = 3, int min_samples = 20, const std::string& basis = "line") const;
+  // Fits every row with >= min_tilts tilts of >= min_samples samples each. `estimator`:
+  // "moments" (mean and std of the samples, the thesis') or "robust" (median and 1.4826 x the
+  // median absolute deviation: SGBM's mismatches on weakly textured floors, a few px off, no
+  // longer widen the Gaussian until it accepts obstacles).
+  FloorModel fit(int min_tilts = 3, int min_samples = 20, const std::string& basis = "line",
+                 const std::string& estimator = "moments") const;
   int tiltCount() const { return static_cast<int>(tilts_.size()); }
 
  private:
   struct Stats {
     double n = 0, sum = 0, sum2 = 0;
+    std::vector<float> samples;  // for the robust estimator
   };
   int tiltIndex(double tilt);
   int rows_, cols_;

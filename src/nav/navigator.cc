@@ -43,6 +43,7 @@ PlanResult Navigator::makePlan(const Eigen::Vector2d& start, const Eigen::Vector
 
 void Navigator::cancel() {
   status_ = NavStatus::kIdle;
+  dock_ = false;
   path_.clear();
 }
 
@@ -57,12 +58,19 @@ NavCommand Navigator::abort(const std::string& why) {
 
 bool Navigator::replan(const Eigen::Vector2d& from, double now, std::string* why) {
   last_plan_ = now;
-  PlanResult r = planner_->plan(*cm_, from, goal_.head<2>());
+  // A docking goal whose final segment became blocked (a person on it): another pre-dock point.
+  if (dock_ && !footprintClear(predock_, goal_.head<2>())) return choosePredock(from, why);
+  return planTo(from, why);
+}
+
+bool Navigator::planTo(const Eigen::Vector2d& from, std::string* why) {
+  PlanResult r = planner_->plan(*cm_, from, dock_ ? predock_ : Eigen::Vector2d(goal_.head<2>()));
   if (!r.ok) {
     *why = r.error;
     return false;
   }
   path_ = std::move(r.path);
+  if (dock_) path_.push_back(goal_.head<2>());  // the final segment, driven by approach()
   wp_ = 0;
   ++replans_;
   return true;
@@ -80,15 +88,76 @@ NavCommand Navigator::setGoal(const Eigen::Vector3d& goal, double now, const Eig
   if (!cm_) return abort("no map: nothing received on the map topic yet");
   if (!pose) return abort("not localized: no pose of base_link in the map frame");
   std::string why;
-  if (!replan(pose->head<2>(), now, &why)) return abort(why);
+  dock_ = false;
+  last_plan_ = now;
+  if (p_.dock_clearance > 0) {
+    int gx, gy;
+    const double need = cm_->params().robot_radius + p_.footprint_margin;
+    if (cm_->cellOf(goal.head<2>(), &gx, &gy) && cm_->cost(gx, gy) < Costmap::kLethal &&
+        clearanceAt(goal.head<2>()) < need)
+      return abort("goal in an obstacle (the robot's disc would come closer than " + fmt1(100 * need) +
+                   " cm to one)");
+  }
+  if (!choosePredock(pose->head<2>(), &why) && !planTo(pose->head<2>(), &why)) return abort(why);
   status_ = NavStatus::kActive;
   NavCommand c;
   c.status = status_;
-  c.text = "planned";
+  c.text = dock_ ? "planned (docking through the pre-dock point)" : "planned";
   return c;
 }
 
+double Navigator::clearanceAt(const Eigen::Vector2d& p) const {
+  int x, y;
+  if (!cm_->cellOf(p, &x, &y)) return 0;
+  // obstacleDistance is between cell centres; the obstacle cell reaches half a cell closer.
+  return cm_->obstacleDistance(x, y) - 0.5 * cm_->resolution();
+}
+
+bool Navigator::footprintClear(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
+  const double need = cm_->params().robot_radius + p_.footprint_margin;
+  const int n = std::max(1, static_cast<int>((b - a).norm() / (0.5 * cm_->resolution())));
+  for (int k = 0; k <= n; ++k)
+    if (clearanceAt(a + (b - a) * (double(k) / n)) < need) return false;
+  return true;
+}
+
+bool Navigator::choosePredock(const Eigen::Vector2d& from, std::string* why) {
+  if (!(p_.dock_clearance > 0)) return false;
+  const Eigen::Vector2d g = goal_.head<2>();
+  int gx, gy;
+  if (!cm_->cellOf(g, &gx, &gy) || cm_->cost(gx, gy) >= Costmap::kLethal) return false;
+  const double c0 = clearanceAt(g);
+  if (c0 >= p_.dock_clearance || c0 < cm_->params().robot_radius + p_.footprint_margin) return false;
+  // Candidates on a circle around the goal: clear of the inflation's inscribed zone, the
+  // straight segment to the goal clear of the disc; most clearance first (up to the inflation
+  // radius), then the closest to the goal's heading axis.
+  struct Cand {
+    double score;
+    Eigen::Vector2d p;
+  };
+  std::vector<Cand> cands;
+  const int n = 32;
+  for (int k = 0; k < n; ++k) {
+    const double a = 2 * M_PI * k / n;
+    const Eigen::Vector2d q = g + p_.predock_distance * Eigen::Vector2d(std::cos(a), std::sin(a));
+    int qx, qy;
+    if (!cm_->cellOf(q, &qx, &qy) || !cm_->traversable(qx, qy) || !footprintClear(q, g)) continue;
+    // Off the goal's heading axis (a dock is entered straight, along its axis).
+    const double off = std::min(std::abs(wrap(a - goal_.z())), std::abs(wrap(a - goal_.z() - M_PI)));
+    cands.push_back({std::min(clearanceAt(q), cm_->params().inflation_radius) - 0.5 * off / M_PI, q});
+  }
+  std::sort(cands.begin(), cands.end(), [](const Cand& x, const Cand& y) { return x.score > y.score; });
+  for (size_t i = 0; i < cands.size() && i < 6; ++i) {
+    dock_ = true;
+    predock_ = cands[i].p;
+    if (planTo(from, why)) return true;
+  }
+  dock_ = false;
+  return false;
+}
+
 bool Navigator::pathBlocked(const Eigen::Vector2d& from) const {
+  if (dock_ && !footprintClear(predock_, goal_.head<2>())) return true;
   double along = 0;
   for (size_t i = std::max<size_t>(wp_, 1); i < path_.size(); ++i) {
     along += (path_[i] - path_[i - 1]).norm();
@@ -224,7 +293,18 @@ NavCommand Navigator::approach(const Eigen::Vector3d& pose) {
     } else {
       c.v = std::min(p_.approach_vel, std::max(0.03, 0.5 * d));
       c.w = std::clamp(1.5 * bearing, -p_.max_rot, p_.max_rot);
-      c.text = "approach";
+      c.text = dock_ ? "approach (dock)" : "approach";
+      // Footprint check on the costmap (static + local layer): no step that brings the disc
+      // closer than footprint_margin to an obstacle; turning in place is always allowed.
+      const Eigen::Vector2d xy = pose.head<2>();
+      const double step = std::min(d, 0.2);
+      const Eigen::Vector2d ahead = xy + step * Eigen::Vector2d(std::cos(pose.z()), std::sin(pose.z()));
+      const double need = cm_->params().robot_radius + p_.footprint_margin;
+      const double here = clearanceAt(xy), there = clearanceAt(ahead);
+      if (there < need && there < here) {
+        c.v = c.w = 0;
+        c.text = "approach: waiting (an obstacle in the footprint)";
+      }
     }
     return c;
   }
@@ -286,8 +366,19 @@ NavCommand Navigator::update(double now, const Eigen::Vector3d* pose, const Wind
     c.text = "recovery: rotate in place";
     return c;
   }
-  if (d < p_.approach_distance) in_approach_ = true;
-  else if (d > 1.5 * p_.approach_distance) in_approach_ = false;
+  if (dock_) {
+    // Docking: the final segment starts at the pre-dock point, or anywhere as close once the
+    // straight line to the goal is clear for the disc.
+    if ((xy - predock_).norm() < p_.predock_tolerance ||
+        (d < p_.predock_distance + p_.predock_tolerance && footprintClear(xy, goal_.head<2>())))
+      in_approach_ = true;
+    else if (d > p_.predock_distance + 0.5)
+      in_approach_ = false;
+  } else if (d < p_.approach_distance) {
+    in_approach_ = true;
+  } else if (d > 1.5 * p_.approach_distance) {
+    in_approach_ = false;
+  }
   if (in_approach_) return approach(*pose);
   const bool periodic = p_.replan_period > 0 && now - last_plan_ > p_.replan_period;
   if (periodic || (now - last_plan_ > 1.0 && pathBlocked(xy))) {

@@ -42,6 +42,18 @@ struct NavigatorParams {
   // static or remembered obstacle becomes a rotation toward the waypoint. false: the thesis.
   bool costmap_guard = true;
   double guard_time = 0.7;           // [s]
+  // Docking (goals beside an obstacle, e.g. a home base against a counter): a goal closer than
+  // `dock_clearance` to an obstacle is reached through a pre-dock point `predock_distance` from
+  // it, outside the inflation, in the direction with the most clearance whose straight
+  // segment to the goal keeps the robot's disc clear; the follower drives toward the pre-dock
+  // point until it is within `predock_tolerance` of it, or as close to the goal with a clear
+  // straight line, and the final approach drives that segment. dock_clearance <= 0: never.
+  double dock_clearance = 0.8;       // [m]
+  double predock_distance = 1.2;     // [m]
+  double predock_tolerance = 0.3;    // [m]
+  // Final approach (both kinds): a forward step that would bring the robot's disc closer than
+  // this to an obstacle (static or local layer) is not taken; the robot waits (recoveries).
+  double footprint_margin = 0.05;    // [m]
 };
 
 enum class NavStatus { kIdle, kActive, kSucceeded, kAborted };
@@ -72,6 +84,9 @@ class Navigator {
   NavCommand update(double now, const Eigen::Vector3d* pose, const WindowOccupancy* view);
 
   const std::vector<Eigen::Vector2d>& path() const { return path_; }
+  // Docking goal: the pre-dock point (valid while docking() is true).
+  bool docking() const { return dock_; }
+  const Eigen::Vector2d& predock() const { return predock_; }
   int replans() const { return replans_; }
   int recoveries() const { return recoveries_; }
   // Plans from `start` to `goal` without changing the active goal (make_plan).
@@ -80,6 +95,7 @@ class Navigator {
  private:
   NavCommand abort(const std::string& why);
   bool replan(const Eigen::Vector2d& from, double now, std::string* why);
+  bool planTo(const Eigen::Vector2d& from, std::string* why);  // to the goal or the pre-dock point
   bool pathBlocked(const Eigen::Vector2d& from) const;
   Eigen::Vector2d nextWaypoint(const Eigen::Vector2d& xy);
   bool lineClear(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
@@ -87,6 +103,12 @@ class Navigator {
   NavCommand follow(const Eigen::Vector3d& pose, const WindowOccupancy* view, double now);
   NavCommand approach(const Eigen::Vector3d& pose);
   void guard(const Eigen::Vector3d& pose, double bearing, NavCommand* c) const;
+  // Clearance [m] of the robot centre at p (large off obstacles, 0 off the map).
+  double clearanceAt(const Eigen::Vector2d& p) const;
+  // The disc of robot_radius + footprint_margin stays clear along the segment.
+  bool footprintClear(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
+  // Picks the pre-dock point for goal_ (dock_, predock_); false if it is not a docking goal.
+  bool choosePredock(const Eigen::Vector2d& from, std::string* why);
 
   NavigatorParams p_;
   PlannerParams pp_;
@@ -100,7 +122,8 @@ class Navigator {
   size_t wp_ = 0;
   double last_plan_ = 0, last_pose_time_ = 0, progress_time_ = 0, best_dist_ = 1e9;
   double recovery_until_ = -1;
-  bool in_approach_ = false, reached_xy_ = false;
+  bool in_approach_ = false, reached_xy_ = false, dock_ = false;
+  Eigen::Vector2d predock_ = Eigen::Vector2d::Zero();
   int replans_ = 0, recoveries_ = 0, pomdp_action_ = kForward, progress_replans_ = -1;
 };
 

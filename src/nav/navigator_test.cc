@@ -98,6 +98,83 @@ TEST_P(NavigatorFollowers, ThroughTheDoorToThePreciseGoalPose) {
               r.text.c_str());
 }
 
+// 6 x 4 m room, 0.05 m cells, a 0.6 x 1.8 m counter against the west wall (as reception's home
+// base); robot radius 0.25 + clearance 0.1, inflation 1 m (the navigator's defaults).
+std::shared_ptr<Costmap> counterMap() {
+  GridMap m(120, 80, 0.05);
+  for (int i = 0; i < 120; ++i) m.at(i, 0) = m.at(i, 79) = 100;
+  for (int j = 0; j < 80; ++j) m.at(0, j) = m.at(119, j) = 100;
+  for (int i = 0; i < 12; ++i)
+    for (int j = 22; j < 58; ++j) m.at(i, j) = 100;  // x < 0.6, 1.1 <= y < 2.9
+  return std::make_shared<Costmap>(m, CostmapParams());
+}
+
+// Docking beside the counter, facing away from it (the base 0.75 m and, inside the inscribed
+// radius, 0.33 m from its face), from the far side of the room facing the counter; both
+// followers. The final segment starts at the pre-dock point in front of the base.
+TEST_P(NavigatorFollowers, DocksBesideTheCounterThroughThePredockPoint) {
+  for (const double base_x : {1.35, 0.93}) {
+    NavigatorParams p;
+    p.follower = GetParam();
+    Navigator nav(p, PlannerParams(), pomdp());
+    nav.setCostmap(counterMap());
+    const Eigen::Vector3d goal(base_x, 2.0, 0.0);
+    const DriveResult r = drive(nav, {4.5, 2.6, M_PI}, goal, 400);
+    EXPECT_EQ(r.status, NavStatus::kSucceeded) << r.text << " base x " << base_x;
+    EXPECT_LT((r.pose.head<2>() - goal.head<2>()).norm(), p.xy_goal_tolerance + 1e-9);
+    EXPECT_LT(std::abs(std::remainder(r.pose.z() - goal.z(), 2 * M_PI)), p.yaw_goal_tolerance);
+    // The disc (0.25 m) kept the footprint margin from the counter and the walls.
+    EXPECT_GT(r.min_clearance - 0.025, 0.25 + p.footprint_margin - 1e-6) << "base x " << base_x;
+    EXPECT_NEAR(nav.predock().x(), base_x + p.predock_distance, 0.1);
+    EXPECT_NEAR(nav.predock().y(), 2.0, 0.25);
+    std::printf("[ %s ] dock at x %.2f: %.1f s, min clearance %.2f m, %s\n", GetParam().c_str(), base_x, r.time,
+                r.min_clearance, r.text.c_str());
+  }
+}
+
+TEST(Navigator, DockingGoalsAndTheFootprintCheck) {
+  NavigatorParams p;
+  p.follower = "pure_pursuit";
+  Navigator nav(p, PlannerParams(), nullptr);
+  auto cm = counterMap();
+  nav.setCostmap(cm);
+  Eigen::Vector3d q(4.0, 2.0, M_PI);
+  // In the open: no docking; beside the counter: docking; the disc would touch it: refused.
+  ASSERT_EQ(nav.setGoal({3.0, 2.0, 0}, 0, &q).status, NavStatus::kActive);
+  EXPECT_FALSE(nav.docking());
+  ASSERT_EQ(nav.setGoal({1.35, 2.0, 0}, 0, &q).status, NavStatus::kActive);
+  EXPECT_TRUE(nav.docking());
+  EXPECT_GT(cm->obstacleDistance(int(nav.predock().x() / 0.05), int(nav.predock().y() / 0.05)), 1.0);
+  EXPECT_EQ(nav.path().back(), Eigen::Vector2d(1.35, 2.0));
+  const NavCommand touch = nav.setGoal({0.8, 2.0, 0}, 0, &q);
+  EXPECT_EQ(touch.status, NavStatus::kAborted);
+  EXPECT_NE(touch.text.find("goal in an obstacle"), std::string::npos) << touch.text;
+  p.dock_clearance = 0;  // disabled: the planner's own goal
+  nav.setParams(p, PlannerParams());
+  ASSERT_EQ(nav.setGoal({1.35, 2.0, 0}, 0, &q).status, NavStatus::kActive);
+  EXPECT_FALSE(nav.docking());
+  // Final approach: a person (local layer) on the segment 0.3 m ahead stops the robot.
+  p.dock_clearance = 0.8;
+  nav.setParams(p, PlannerParams());
+  CostmapParams cp = cm->params();
+  cp.obstacle_hits = 1;
+  cp.obstacle_static_margin = 0;
+  cm->setParams(cp);
+  Eigen::Vector3d at(2.55, 2.0, M_PI);  // the pre-dock point, facing the base
+  ASSERT_EQ(nav.setGoal({1.35, 2.0, 0}, 0, &at).status, NavStatus::kActive);
+  NavCommand c = nav.update(0.2, &at, nullptr);
+  EXPECT_GT(c.v, 0) << c.text;
+  std::vector<Eigen::Vector2d> person;
+  for (double a = 0; a < 2 * M_PI; a += 0.2) person.push_back(Eigen::Vector2d(2.0, 2.0) + 0.15 * Eigen::Vector2d(std::cos(a), std::sin(a)));
+  cm->updateObstacles(person, {}, 0.4);
+  c = nav.update(0.4, &at, nullptr);
+  EXPECT_EQ(c.v, 0);
+  EXPECT_NE(c.text.find("waiting"), std::string::npos) << c.text;
+  cm->clearObstacles();  // the person left
+  c = nav.update(0.6, &at, nullptr);
+  EXPECT_GT(c.v, 0) << c.text;
+}
+
 INSTANTIATE_TEST_SUITE_P(Both, NavigatorFollowers, ::testing::Values("pure_pursuit", "pomdp"));
 
 TEST(Navigator, AbortReasons) {

@@ -152,6 +152,10 @@ class NavigatorNodelet : public nodelet::Nodelet {
     np_.obstacle_stop = c.obstacle_stop;
     np_.blocked_lookahead = c.blocked_lookahead;
     np_.costmap_guard = c.costmap_guard;
+    np_.footprint_margin = c.footprint_margin;
+    np_.dock_clearance = c.dock_clearance;
+    np_.predock_distance = c.predock_distance;
+    np_.predock_tolerance = c.predock_tolerance;
     pp_.cost_weight = c.cost_weight;
     pp_.ompl_planner = c.ompl_planner;
     pp_.ompl_time = c.ompl_time;

@@ -6,7 +6,10 @@
 //   nav_train_floor --world worlds/office.yaml --out models/floor_sim.yaml
 //                   [--poses 12] [--tilts 10] [--tilt-min 0] [--tilt-max 0.7] [--seed 1]
 //                   [--resolution 320x240] [--basis sincos|line]
+//                   [--estimator moments|robust]
 // --basis line is the thesis' line in the tilt; sincos (default) the exact pinhole form.
+// --estimator robust: median and MAD per row and tilt instead of mean and std (weakly
+// textured floors, e.g. reception's stone: SGBM's outliers no longer widen the Gaussian).
 // --median 5: the held-out check cleans the mask as the navigator does (~mask_median).
 #include <cmath>
 #include <cstdio>
@@ -23,7 +26,7 @@
 using namespace sigma;
 
 int main(int argc, char** argv) {
-  std::string world_path, out, res = "320x240", basis = "sincos";
+  std::string world_path, out, res = "320x240", basis = "sincos", estimator = "moments", check;
   int poses = 12, tilts = 10, median = 5;
   double tilt_min = 0.0, tilt_max = 0.7;
   unsigned seed = 1;
@@ -40,10 +43,12 @@ int main(int argc, char** argv) {
       else if (f == "--resolution") res = a.value();
       else if (f == "--basis") basis = a.value();
       else if (f == "--median") median = std::stoi(a.value());
+      else if (f == "--estimator") estimator = a.value();
+      else if (f == "--check") check = a.value();
       else a.positional({});
     }
-    if (world_path.empty() || out.empty() || tilts < 2 || poses < 1)
-      throw std::invalid_argument("need --world and --out, --tilts >= 2, --poses >= 1");
+    if (world_path.empty() || (out.empty() && check.empty()) || tilts < 2 || poses < 1)
+      throw std::invalid_argument("need --world and --out (or --check MODEL), --tilts >= 2, --poses >= 1");
     int w, h;
     if (std::sscanf(res.c_str(), "%dx%d", &w, &h) != 2) throw std::invalid_argument("bad --resolution " + res);
     const sim::World world = sim::loadWorld(world_path);
@@ -65,7 +70,7 @@ int main(int argc, char** argv) {
       return floor;
     };
     int done = 0;
-    for (int k = 0; k < poses; ++k) {
+    for (int k = 0; check.empty() && k < poses; ++k) {
       Eigen::Vector3d q;
       // A pose with 1.5 m of free floor around it (the training views should see mostly floor).
       for (int tries = 0;; ++tries) {
@@ -87,12 +92,18 @@ int main(int argc, char** argv) {
         ++done;
       }
     }
-    nav::FloorModel model = trainer.fit(3, 20, basis);
-    model.camera = "simulator " + res + " hfov 66 deg baseline 0.12 m camera_z 1.0 m (" +
+    nav::FloorModel model;
+    if (check.empty()) {
+      model = trainer.fit(3, 20, basis, estimator);
+      model.camera = "simulator " + res + " hfov 66 deg baseline 0.12 m camera_z 1.0 m (" +
                    world.name + ", " + std::to_string(poses) + " poses, seed " + std::to_string(seed) + ")";
+      model.write(out);
+    } else {
+      model = nav::FloorModel::read(check);  // only the held-out check below, on this world
+      out = check;
+    }
     int valid = 0;
     for (int i = 0; i < model.rows(); ++i) valid += model.row(i).valid;
-    model.write(out);
     // Held-out check: other seeded poses (any free pose, obstacles in view), at intermediate
     // tilts; among pixels with a disparity: floor recall and non-floor (obstacle) recall.
     long floor_n = 0, floor_hit = 0, obst_n = 0, obst_hit = 0;
@@ -122,9 +133,9 @@ int main(int argc, char** argv) {
           }
         }
     }
-    std::printf("{\"tool\": \"nav_train_floor\", \"basis\": \"%s\", \"views\": %d, \"tilts\": %d, \"rows\": %d, "
+    std::printf("{\"tool\": \"nav_train_floor\", \"basis\": \"%s\", \"estimator\": \"%s\", \"views\": %d, \"tilts\": %d, \"rows\": %d, "
                 "\"trained_rows\": %d, \"heldout_floor_recall\": %.3f, "
-                "\"heldout_obstacle_recall\": %.3f, \"median\": %d, \"out\": \"%s\"}\n", basis.c_str(), done, trainer.tiltCount(),
+                "\"heldout_obstacle_recall\": %.3f, \"median\": %d, \"out\": \"%s\"}\n", basis.c_str(), estimator.c_str(), done, trainer.tiltCount(),
                 model.rows(), valid, floor_n ? double(floor_hit) / floor_n : 0.0,
                 obst_n ? double(obst_hit) / obst_n : 0.0, median, out.c_str());
   } catch (const std::exception& e) {
