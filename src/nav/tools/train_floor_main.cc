@@ -10,6 +10,8 @@
 // --basis line is the thesis' line in the tilt; sincos (default) the exact pinhole form.
 // --estimator robust: median and MAD per row and tilt instead of mean and std (weakly
 // textured floors, e.g. reception's stone: SGBM's outliers no longer widen the Gaussian).
+// --sigma-scale k: the fitted std lines times k (a wider floor band: fewer floor pixels lost
+// to disparity noise, lower obstacles missed).
 // --median 5: the held-out check cleans the mask as the navigator does (~mask_median).
 #include <cmath>
 #include <cstdio>
@@ -27,6 +29,7 @@ using namespace sigma;
 
 int main(int argc, char** argv) {
   std::string world_path, out, res = "320x240", basis = "sincos", estimator = "moments", check;
+  double sigma_scale = 1.0;
   int poses = 12, tilts = 10, median = 5;
   double tilt_min = 0.0, tilt_max = 0.7;
   unsigned seed = 1;
@@ -45,6 +48,7 @@ int main(int argc, char** argv) {
       else if (f == "--median") median = std::stoi(a.value());
       else if (f == "--estimator") estimator = a.value();
       else if (f == "--check") check = a.value();
+      else if (f == "--sigma-scale") sigma_scale = std::stod(a.value());
       else a.positional({});
     }
     if (world_path.empty() || (out.empty() && check.empty()) || tilts < 2 || poses < 1)
@@ -95,6 +99,10 @@ int main(int argc, char** argv) {
     nav::FloorModel model;
     if (check.empty()) {
       model = trainer.fit(3, 20, basis, estimator);
+      for (int i = 0; i < model.rows(); ++i) {
+        model.row(i).sigma_slope *= sigma_scale;
+        model.row(i).sigma_intercept *= sigma_scale;
+      }
       model.camera = "simulator " + res + " hfov 66 deg baseline 0.12 m camera_z 1.0 m (" +
                    world.name + ", " + std::to_string(poses) + " poses, seed " + std::to_string(seed) + ")";
       model.write(out);
