@@ -3,8 +3,10 @@
 the POMDP follower, ground-truth localization, the office's true grid as the map;
   - one seeded random goal (seed 1: room A) reached within 0.3 m without contact;
   - the walker scenario (worlds/office_walker.yaml: a person steps onto the route (8, 5) ->
-    (13, 5) from t = 4 s and stays): the goal is still reached, without contact.
-Runtime: about 2 minutes on 2 cores."""
+    (13, 5) from t = 4 s and stays): the goal is still reached, without contact;
+  - docking in reception: away from the home base (1.5, 6, 0) to (3.3, 7), then back onto it
+    (beside the counter: through the pre-dock point) within 10 cm and 5 deg, without contact.
+Runtime: about 3 minutes on 2 cores."""
 import os
 import sys
 import unittest
@@ -29,6 +31,13 @@ class TestNavEval(unittest.TestCase):
     def test_walker(self):
         self.check(nav_eval.run_one('office_walker', 'pomdp', 1, 1, 'ground_truth', 10.0,
                                     goals_json='[[13.0, 5.0, 0.0]]'), 1)
+
+    def test_dock(self):
+        rows = nav_eval.run_one('reception', 'pomdp', 0, 1, 'ground_truth', 10.0,
+                                goals_json='[[3.3, 7.0, 3.0], [1.5, 6.0, 0.0]]')
+        self.check(rows, 2)
+        self.assertLessEqual(rows[1]['error_m'], 0.10, rows[1])
+        self.assertLessEqual(rows[1]['yaw_error_deg'], 5.0, rows[1])
 
 
 if __name__ == '__main__':

@@ -303,7 +303,8 @@ NavCommand Navigator::approach(const Eigen::Vector3d& pose) {
       const double here = clearanceAt(xy), there = clearanceAt(ahead);
       if (there < need && there < here) {
         c.v = c.w = 0;
-        c.text = "approach: waiting (an obstacle in the footprint)";
+        c.text = "approach: waiting (an obstacle in the footprint: clearance " + fmt1(100 * there) +
+                 " cm ahead, " + fmt1(100 * here) + " cm here)";
       }
     }
     return c;
@@ -347,6 +348,9 @@ NavCommand Navigator::update(double now, const Eigen::Vector3d* pose, const Wind
   if (left < best_dist_ - 0.1) {
     best_dist_ = left;
     progress_time_ = now;
+    // A recovery that got the robot going again (1 m of progress since) is forgotten, as
+    // move_base's recovery index is reset once control succeeds.
+    if (recoveries_ > 0 && best_dist_ < recovery_left_ - 1.0) recoveries_ = 0;
   }
   if (now - progress_time_ > p_.blocked_time && !(in_approach_ && reached_xy_)) {
     if (recoveries_ >= p_.max_recoveries)
@@ -358,7 +362,8 @@ NavCommand Navigator::update(double now, const Eigen::Vector3d* pose, const Wind
     replan(xy, now, &why);
     recovery_until_ = now + p_.recovery_rotate_time;
     progress_time_ = now;
-    best_dist_ = remaining(xy);
+    best_dist_ = in_approach_ ? d : remaining(xy);
+    recovery_left_ = best_dist_;
     progress_replans_ = replans_;
   }
   if (now < recovery_until_) {

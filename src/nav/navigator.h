@@ -32,7 +32,7 @@ struct NavigatorParams {
   double yaw_goal_tolerance = 5 * M_PI / 180;  // [rad]
   double replan_period = 15.0;       // [s] (thesis: 15 s); <= 0: never
   double blocked_time = 30.0;        // [s] without 0.1 m of progress along the path -> recovery
-  int max_recoveries = 2;            // recoveries before aborting
+  int max_recoveries = 2;            // recoveries before aborting (reset after 1 m of progress)
   double recovery_rotate_time = 6.0; // [s] rotation in place during a recovery
   double localization_timeout = 2.0; // [s] without a pose -> abort "not localized"
   double obstacle_stop = 0.5;        // pure pursuit: stop when the centre window is this full
@@ -121,7 +121,7 @@ class Navigator {
   std::vector<Eigen::Vector2d> path_;
   size_t wp_ = 0;
   double last_plan_ = 0, last_pose_time_ = 0, progress_time_ = 0, best_dist_ = 1e9;
-  double recovery_until_ = -1;
+  double recovery_until_ = -1, recovery_left_ = 0;
   bool in_approach_ = false, reached_xy_ = false, dock_ = false;
   Eigen::Vector2d predock_ = Eigen::Vector2d::Zero();
   int replans_ = 0, recoveries_ = 0, pomdp_action_ = kForward, progress_replans_ = -1;

@@ -262,9 +262,9 @@ def main(argv=None):
             all_rows += rows
             within = [r for r in docks if r['error_m'] <= 0.10 and r['yaw_error_deg'] <= 5.0]
             dock_line = ('Docking (reception home base, %s, ground truth): %d / %d approaches end within '
-                         '10 cm and 5 deg; errors %s m, %s deg.\n\n' % (
+                         '10 cm and 5 deg; errors %s m, %s deg; contacts %d (all %d goals).\n\n' % (
                              f, len(within), len(docks), [r['error_m'] for r in docks],
-                             [r['yaw_error_deg'] for r in docks]))
+                             [r['yaw_error_deg'] for r in docks], sum(r['contacts'] for r in rows), len(rows)))
     with open(a.out, 'w') as out:
         out.write('# Navigation evaluation (%s, seed %d, localization %s)\n\n' % (a.world, a.seed, a.localization))
         out.write('| follower | world | success | contacts | min clearance [m] | median error [m] | s/m (median) |\n')
