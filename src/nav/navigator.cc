@@ -248,6 +248,15 @@ NavCommand Navigator::follow(const Eigen::Vector3d& pose, const WindowOccupancy*
   const WindowOccupancy clear;
   const WindowOccupancy& w = view ? *view : clear;
   if (p_.follower == "pomdp") {
+    // The POMDP's bearing observation "behind" (beyond +-90 deg) does not say which side the
+    // waypoint is on: its belief is symmetric and the policy dithers left / right. Such a
+    // waypoint is turned to in place first (toward its side); the belief restarts after.
+    if (std::abs(bearing) > p_.behind_turn) {
+      c.w = bearing > 0 ? p_.max_rot : -p_.max_rot;
+      c.text = "pomdp: waypoint behind, rotate toward it";
+      pomdp_->reset();
+      return c;
+    }
     const int z = pathObservation(occupancyBin(w.left), occupancyBin(w.right), occupancyBin(w.centre),
                                   bearingBin(bearing));
     pomdp_action_ = pomdp_->step(z);

@@ -41,6 +41,9 @@ struct NavigatorParams {
   // forward command whose position `guard_time` s ahead lies within the inscribed radius of a
   // static or remembered obstacle becomes a rotation toward the waypoint. false: the thesis.
   bool costmap_guard = true;
+  // POMDP follower: a waypoint farther than this off the heading (the observation's "behind",
+  // which has no side) is turned to in place, toward its side, before the policy resumes.
+  double behind_turn = M_PI / 2;     // [rad]; >= pi: never (the thesis)
   double guard_time = 0.7;           // [s]
   // Docking (goals beside an obstacle, e.g. a home base against a counter): a goal closer than
   // `dock_clearance` to an obstacle is reached through a pre-dock point `predock_distance` from

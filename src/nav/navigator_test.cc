@@ -175,6 +175,28 @@ TEST(Navigator, DockingGoalsAndTheFootprintCheck) {
   EXPECT_GT(c.v, 0) << c.text;
 }
 
+TEST(Navigator, PomdpTurnsToAWaypointBehindWithoutDithering) {
+  NavigatorParams p;
+  Navigator nav(p, PlannerParams(), pomdp());
+  nav.setCostmap(counterMap());
+  // Goal 3 m behind, to the right (bearing about -150 deg): rotate right, only.
+  Eigen::Vector3d q(2.0, 2.0, 0.0);
+  ASSERT_EQ(nav.setGoal({5.0, 1.5, 0.0}, 0, &q).status, NavStatus::kActive);
+  q.z() = 2.45;
+  const WindowOccupancy clear;
+  int turns = 0;
+  for (double t = 0.2; t < 30; t += 0.2) {
+    const double bearing = std::remainder(std::atan2(1.5 - q.y(), 5.0 - q.x()) - q.z(), 2 * M_PI);
+    const NavCommand c = nav.update(t, &q, &clear);
+    if (std::abs(bearing) < M_PI / 2 - 0.1) break;
+    EXPECT_LT(c.w, 0) << "t " << t << " bearing " << bearing << " " << c.text;
+    EXPECT_EQ(c.v, 0);
+    q.z() += c.w * 0.2;
+    ++turns;
+  }
+  EXPECT_GT(turns, 20);  // ~75 deg at 10 deg/s
+}
+
 INSTANTIATE_TEST_SUITE_P(Both, NavigatorFollowers, ::testing::Values("pure_pursuit", "pomdp"));
 
 TEST(Navigator, AbortReasons) {

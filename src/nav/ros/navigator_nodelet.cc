@@ -153,6 +153,7 @@ class NavigatorNodelet : public nodelet::Nodelet {
     np_.blocked_lookahead = c.blocked_lookahead;
     np_.costmap_guard = c.costmap_guard;
     np_.footprint_margin = c.footprint_margin;
+    np_.behind_turn = c.behind_turn;
     np_.dock_clearance = c.dock_clearance;
     np_.predock_distance = c.predock_distance;
     np_.predock_tolerance = c.predock_tolerance;
