@@ -57,6 +57,26 @@ TEST(FloorModel, TrainingOnSyntheticRowsRecoversTheLines) {
   EXPECT_NEAR(m.tilt_max, 0.54, 1e-12);
 }
 
+// SGBM mismatches on a weakly textured floor: 10 % of the samples uniform over 0..40 px. The
+// moments widen sigma several-fold; the robust estimator keeps the floor's own mean and spread.
+TEST(FloorModel, RobustEstimatorIgnoresMismatches) {
+  FloorModelTrainer tr(1, 8);
+  std::mt19937 rng(5);
+  std::normal_distribution<double> n01;
+  std::uniform_real_distribution<double> u(0.5, 40);
+  std::bernoulli_distribution outlier(0.1);
+  for (int k = 0; k < 10; ++k) {
+    const double t = 0.06 * k;
+    for (int j = 0; j < 2000; ++j) tr.addSample(0, t, outlier(rng) ? u(rng) : 20 * t + 10 + 0.5 * n01(rng));
+  }
+  const FloorModel mo = tr.fit(3, 20, "line", "moments"), ro = tr.fit(3, 20, "line", "robust");
+  EXPECT_GT(mo.sigma(0, 0.3), 2.0);
+  EXPECT_NEAR(ro.sigma(0, 0.3), 0.5, 0.06);
+  EXPECT_NEAR(ro.expected(0, 0.3), 16.0, 0.05);
+  EXPECT_GT(std::abs(mo.expected(0, 0.3) - 16.0), 0.1);
+  EXPECT_THROW(tr.fit(3, 20, "line", "mode"), std::invalid_argument);
+}
+
 TEST(FloorModel, PeakOneScoreAndThreshold) {
   Synthetic syn;
   std::mt19937 rng(4);
