@@ -242,9 +242,10 @@ def main(argv=None):
     all_rows, table, dock_line = [], [], ''
     with open(a.out + '.log', 'w') as log:
         for f in a.followers.split(','):
-            rows = run_one(a.world, f, a.goals, a.seed, a.localization, a.rate, log=log)
-            all_rows += rows
-            table.append((f, a.world, summary(rows)))
+            if a.goals > 0:
+                rows = run_one(a.world, f, a.goals, a.seed, a.localization, a.rate, log=log)
+                all_rows += rows
+                table.append((f, a.world, summary(rows)))
             if a.walker:
                 rows = run_one('office_walker', f, 1, a.seed, a.localization, a.rate,
                                goals_json='[[13.0, 5.0, 0.0]]', log=log)
