@@ -23,7 +23,8 @@ DEFAULTS = dict(
     replan_period=2.0,      # [s] re-run the goal planner this often while driving
     replan_distance=1.0,    # [m] a new target this far from the current one...
     replan_margin=0.05,     # ...and this much more desirable replaces it
-    nav_timeout=120.0,      # [s] per goal
+    nav_timeout=120.0,      # [s] per goal, plus nav_time_per_m per metre to it (straight line):
+    nav_time_per_m=20.0,    # the navigator drives 9-15 s/m at the thesis' speeds (docs/navigation.md)
     refill_timeout=10.0,    # [s] at the base without food after a trip -> No-more-food
     max_trips=0,            # trips after which Start -> Done (0 = keep serving)
     serve_distance=1.5,     # [m] stand-off from the group's centre (conversation distance)
@@ -135,7 +136,10 @@ class Waiter(object):
         self.target, self.goal, d, people = planned[0], planned[1], planned[2], planned[3]
         self.serving_people = people
         self._last_plan = self.now
-        self.nav.start(self.goal[0], self.goal[1], self.goal[2], self.p['nav_timeout'])
+        robot = self.pose_fn()
+        dist = math.hypot(self.goal[0] - robot[0], self.goal[1] - robot[1]) if robot else 0.0
+        self.nav.start(self.goal[0], self.goal[1], self.goal[2],
+                       self.p['nav_timeout'] + self.p['nav_time_per_m'] * dist)
         self.event('goal', target=list(self.target), goal=list(self.goal), D=d, people=people)
 
     # ---------------------------------------------------------------- states
