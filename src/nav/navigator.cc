@@ -60,6 +60,8 @@ bool Navigator::replan(const Eigen::Vector2d& from, double now, std::string* why
   last_plan_ = now;
   // A docking goal whose final segment became blocked (a person on it): another pre-dock point.
   if (dock_ && !footprintClear(predock_, goal_.head<2>())) return choosePredock(from, why);
+  // A goal that became a docking goal (people seen beside or in front of it since).
+  if (!dock_ && !in_approach_ && choosePredock(from, why)) return true;
   return planTo(from, why);
 }
 
@@ -127,7 +129,17 @@ bool Navigator::choosePredock(const Eigen::Vector2d& from, std::string* why) {
   int gx, gy;
   if (!cm_->cellOf(g, &gx, &gy) || cm_->cost(gx, gy) >= Costmap::kLethal) return false;
   const double c0 = clearanceAt(g);
-  if (c0 >= p_.dock_clearance || c0 < cm_->params().robot_radius + p_.footprint_margin) return false;
+  if (c0 < cm_->params().robot_radius + p_.footprint_margin) return false;
+  // Also a goal that faces an obstacle close ahead (a serving pose facing people): the robot
+  // would have it in front of it all along its final metres, where the follower turns away.
+  double facing = 1e9;
+  const Eigen::Vector2d dir(std::cos(goal_.z()), std::sin(goal_.z()));
+  for (double s = 0; s <= p_.dock_facing; s += 0.5 * cm_->resolution())
+    if (clearanceAt(g + s * dir) < cm_->params().robot_radius + p_.footprint_margin) {
+      facing = s;
+      break;
+    }
+  if (c0 >= p_.dock_clearance && facing > p_.dock_facing) return false;
   // Candidates on a circle around the goal: clear of the inflation's inscribed zone, the
   // straight segment to the goal clear of the disc; most clearance first (up to the inflation
   // radius), then the closest to the goal's heading axis.

@@ -46,12 +46,14 @@ struct NavigatorParams {
   double behind_turn = M_PI / 2;     // [rad]; >= pi: never (the thesis)
   double guard_time = 0.7;           // [s]
   // Docking (goals beside an obstacle, e.g. a home base against a counter): a goal closer than
-  // `dock_clearance` to an obstacle is reached through a pre-dock point `predock_distance` from
+  // `dock_clearance` to an obstacle, or whose heading faces one within `dock_facing` (a serving
+  // pose facing people), is reached through a pre-dock point `predock_distance` from
   // it, outside the inflation, in the direction with the most clearance whose straight
   // segment to the goal keeps the robot's disc clear; the follower drives toward the pre-dock
   // point until it is within `predock_tolerance` of it, or as close to the goal with a clear
   // straight line, and the final approach drives that segment. dock_clearance <= 0: never.
   double dock_clearance = 0.8;       // [m]
+  double dock_facing = 1.5;          // [m] ... or facing an obstacle this close ahead (<= 0: not)
   double predock_distance = 1.2;     // [m]
   double predock_tolerance = 0.3;    // [m]
   // Final approach (both kinds): a forward step that would bring the robot's disc closer than

@@ -146,6 +146,12 @@ TEST(Navigator, DockingGoalsAndTheFootprintCheck) {
   EXPECT_TRUE(nav.docking());
   EXPECT_GT(cm->obstacleDistance(int(nav.predock().x() / 0.05), int(nav.predock().y() / 0.05)), 1.0);
   EXPECT_EQ(nav.path().back(), Eigen::Vector2d(1.35, 2.0));
+  // In the open but facing the east wall 1.0 m ahead: docked too (from the west).
+  ASSERT_EQ(nav.setGoal({4.6, 1.5, 0}, 0, &q).status, NavStatus::kActive);
+  EXPECT_TRUE(nav.docking());
+  EXPECT_LT(nav.predock().x(), 4.6 - 1.0);
+  ASSERT_EQ(nav.setGoal({4.6, 1.5, M_PI}, 0, &q).status, NavStatus::kActive);  // facing the room
+  EXPECT_FALSE(nav.docking());
   const NavCommand touch = nav.setGoal({0.8, 2.0, 0}, 0, &q);
   EXPECT_EQ(touch.status, NavStatus::kAborted);
   EXPECT_NE(touch.text.find("goal in an obstacle"), std::string::npos) << touch.text;

@@ -155,6 +155,7 @@ class NavigatorNodelet : public nodelet::Nodelet {
     np_.footprint_margin = c.footprint_margin;
     np_.behind_turn = c.behind_turn;
     np_.dock_clearance = c.dock_clearance;
+    np_.dock_facing = c.dock_facing;
     np_.predock_distance = c.predock_distance;
     np_.predock_tolerance = c.predock_tolerance;
     pp_.cost_weight = c.cost_weight;
