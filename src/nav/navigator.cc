@@ -83,7 +83,7 @@ NavCommand Navigator::setGoal(const Eigen::Vector3d& goal, double now, const Eig
   goal_ = goal;
   replans_ = recoveries_ = 0;
   in_approach_ = false;
-  recovery_until_ = -1;
+  recovery_until_ = wait_since_ = short_by_ = -1;
   best_dist_ = 1e9;
   progress_time_ = last_pose_time_ = now;
   if (pomdp_) pomdp_->reset();
@@ -300,35 +300,42 @@ NavCommand Navigator::follow(const Eigen::Vector3d& pose, const WindowOccupancy*
   return c;
 }
 
-NavCommand Navigator::approach(const Eigen::Vector3d& pose) {
+NavCommand Navigator::approach(const Eigen::Vector3d& pose, double now) {
   NavCommand c;
   c.status = NavStatus::kActive;
   const Eigen::Vector2d dxy = goal_.head<2>() - pose.head<2>();
   const double d = dxy.norm();
-  if (d > p_.xy_goal_tolerance * (reached_xy_ ? 2.0 : 1.0)) {
+  if (short_by_ <= 0 && d > p_.xy_goal_tolerance * (reached_xy_ ? 2.0 : 1.0)) {
     reached_xy_ = false;
     const double bearing = wrap(std::atan2(dxy.y(), dxy.x()) - pose.z());
     if (std::abs(bearing) > 0.3) {
       c.w = std::copysign(p_.max_rot, bearing);
       c.text = "approach: turn to the goal";
-    } else {
-      c.v = std::min(p_.approach_vel, std::max(0.03, 0.5 * d));
-      c.w = std::clamp(1.5 * bearing, -p_.max_rot, p_.max_rot);
-      c.text = dock_ ? "approach (dock)" : "approach";
-      // Footprint check on the costmap (static + local layer): no step that brings the disc
-      // closer than footprint_margin to an obstacle; turning in place is always allowed.
-      const Eigen::Vector2d xy = pose.head<2>();
-      const double step = std::min(d, 0.2);
-      const Eigen::Vector2d ahead = xy + step * Eigen::Vector2d(std::cos(pose.z()), std::sin(pose.z()));
-      const double need = cm_->params().robot_radius + p_.footprint_margin;
-      const double here = clearanceAt(xy), there = clearanceAt(ahead);
-      if (there < need && there < here) {
-        c.v = c.w = 0;
-        c.text = "approach: waiting (an obstacle in the footprint: clearance " + fmt1(100 * there) +
-                 " cm ahead, " + fmt1(100 * here) + " cm here)";
-      }
+      return c;
     }
-    return c;
+    c.v = std::min(p_.approach_vel, std::max(0.03, 0.5 * d));
+    c.w = std::clamp(1.5 * bearing, -p_.max_rot, p_.max_rot);
+    c.text = dock_ ? "approach (dock)" : "approach";
+    // Footprint check on the costmap (static + local layer): no step that brings the disc
+    // closer than footprint_margin to an obstacle; turning in place is always allowed.
+    const Eigen::Vector2d xy = pose.head<2>();
+    const double step = std::min(d, 0.2);
+    const Eigen::Vector2d ahead = xy + step * Eigen::Vector2d(std::cos(pose.z()), std::sin(pose.z()));
+    const double need = cm_->params().robot_radius + p_.footprint_margin;
+    const double here = clearanceAt(xy), there = clearanceAt(ahead);
+    if (!(there < need && there < here)) {
+      wait_since_ = -1;
+      return c;
+    }
+    c.v = c.w = 0;
+    c.text = "approach: waiting (an obstacle in the footprint: clearance " + fmt1(100 * there) +
+             " cm ahead, " + fmt1(100 * here) + " cm here)";
+    if (wait_since_ < 0) wait_since_ = now;
+    // Within blocked_goal_tolerance of a goal something now stands at (a person stepped beside
+    // the serving pose): after blocked_goal_wait the position is accepted, the robot turns to
+    // the goal heading and the goal ends there (the text says so).
+    if (!(d <= p_.blocked_goal_tolerance && now - wait_since_ >= p_.blocked_goal_wait)) return c;
+    short_by_ = d;
   }
   reached_xy_ = true;
   const double err = wrap(goal_.z() - pose.z());
@@ -336,7 +343,9 @@ NavCommand Navigator::approach(const Eigen::Vector3d& pose) {
     status_ = NavStatus::kSucceeded;
     path_.clear();
     c.status = status_;
-    c.text = "goal reached";
+    c.text = short_by_ > 0 ? "goal reached " + fmt1(100 * short_by_) +
+                                 " cm short (an obstacle at the goal)"
+                           : "goal reached";
     return c;
   }
   c.w = std::copysign(std::min(p_.max_rot, std::max(0.05, std::abs(err))), err);
@@ -405,7 +414,7 @@ NavCommand Navigator::update(double now, const Eigen::Vector3d* pose, const Wind
   } else if (d > 1.5 * p_.approach_distance) {
     in_approach_ = false;
   }
-  if (in_approach_) return approach(*pose);
+  if (in_approach_) return approach(*pose, now);
   const bool periodic = p_.replan_period > 0 && now - last_plan_ > p_.replan_period;
   if (periodic || (now - last_plan_ > 1.0 && pathBlocked(xy))) {
     std::string why;

@@ -59,6 +59,10 @@ struct NavigatorParams {
   // Final approach (both kinds): a forward step that would bring the robot's disc closer than
   // this to an obstacle (static or local layer) is not taken; the robot waits (recoveries).
   double footprint_margin = 0.05;    // [m]
+  // A final approach blocked that close to the goal for blocked_goal_wait ends there (turned to
+  // the goal heading; "goal reached N cm short"); 0: never.
+  double blocked_goal_tolerance = 0.3;  // [m]
+  double blocked_goal_wait = 5.0;       // [s]
 };
 
 enum class NavStatus { kIdle, kActive, kSucceeded, kAborted };
@@ -106,7 +110,7 @@ class Navigator {
   bool lineClear(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
   double remaining(const Eigen::Vector2d& xy) const;  // path length left from the robot
   NavCommand follow(const Eigen::Vector3d& pose, const WindowOccupancy* view, double now);
-  NavCommand approach(const Eigen::Vector3d& pose);
+  NavCommand approach(const Eigen::Vector3d& pose, double now);
   void guard(const Eigen::Vector3d& pose, double bearing, NavCommand* c) const;
   // Clearance [m] of the robot centre at p (large off obstacles, 0 off the map).
   double clearanceAt(const Eigen::Vector2d& p) const;
@@ -126,7 +130,7 @@ class Navigator {
   std::vector<Eigen::Vector2d> path_;
   size_t wp_ = 0;
   double last_plan_ = 0, last_pose_time_ = 0, progress_time_ = 0, best_dist_ = 1e9;
-  double recovery_until_ = -1, recovery_left_ = 0;
+  double recovery_until_ = -1, recovery_left_ = 0, wait_since_ = -1, short_by_ = -1;
   bool in_approach_ = false, reached_xy_ = false, dock_ = false;
   Eigen::Vector2d predock_ = Eigen::Vector2d::Zero();
   int replans_ = 0, recoveries_ = 0, pomdp_action_ = kForward, progress_replans_ = -1;

@@ -179,6 +179,25 @@ TEST(Navigator, DockingGoalsAndTheFootprintCheck) {
   cm->clearObstacles();  // the person left
   c = nav.update(0.6, &at, nullptr);
   EXPECT_GT(c.v, 0) << c.text;
+  // 0.25 m short of the goal, a person steps right beside it: the robot waits 5 s, then accepts
+  // the position, turns to the goal heading and succeeds "short".
+  Eigen::Vector3d near(1.6, 2.0, M_PI);
+  ASSERT_EQ(nav.setGoal({1.35, 2.0, 0}, 1.0, &near).status, NavStatus::kActive);
+  EXPECT_GT(nav.update(1.1, &near, nullptr).v, 0);  // the final approach has started
+  person.clear();
+  for (double a = 0; a < 2 * M_PI; a += 0.2) person.push_back(Eigen::Vector2d(1.2, 2.35) + 0.1 * Eigen::Vector2d(std::cos(a), std::sin(a)));
+  cm->updateObstacles(person, {}, 1.0);
+  double t = 1.2;
+  for (; t < 4.0; t += 0.2) EXPECT_EQ(nav.update(t, &near, nullptr).v, 0);
+  EXPECT_TRUE(nav.active());
+  for (; t < 40 && c.status != NavStatus::kSucceeded; t += 0.2) {
+    c = nav.update(t, &near, nullptr);
+    EXPECT_EQ(c.v, 0);
+    near.z() += c.w * 0.2;
+  }
+  EXPECT_EQ(c.status, NavStatus::kSucceeded);
+  EXPECT_NE(c.text.find("25.0 cm short"), std::string::npos) << c.text;
+  EXPECT_LT(std::abs(std::remainder(near.z(), 2 * M_PI)), p.yaw_goal_tolerance);
 }
 
 TEST(Navigator, PomdpTurnsToAWaypointBehindWithoutDithering) {

@@ -156,6 +156,8 @@ class NavigatorNodelet : public nodelet::Nodelet {
     np_.behind_turn = c.behind_turn;
     np_.dock_clearance = c.dock_clearance;
     np_.dock_facing = c.dock_facing;
+    np_.blocked_goal_tolerance = c.blocked_goal_tolerance;
+    np_.blocked_goal_wait = c.blocked_goal_wait;
     np_.predock_distance = c.predock_distance;
     np_.predock_tolerance = c.predock_tolerance;
     pp_.cost_weight = c.cost_weight;
