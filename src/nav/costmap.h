@@ -81,6 +81,8 @@ class Costmap {
   const std::vector<uint8_t>& costs() const { return cost_; }
   // Distance [m] from the cell centre to the nearest obstacle (static or local); large if none.
   double obstacleDistance(int x, int y) const { return dist_[size_t(y) * map_.width + x]; }
+  // The same to the nearest static obstacle only.
+  double staticObstacleDistance(int x, int y) const { return static_dist_[size_t(y) * map_.width + x]; }
 
   // Local obstacle layer. One view at time `now` [s]: `obstacles` are floor projections of
   // obstacle pixels, `free_points` of floor pixels, both in the map frame; cells under free

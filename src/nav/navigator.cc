@@ -334,7 +334,12 @@ NavCommand Navigator::approach(const Eigen::Vector3d& pose, double now) {
     // Within blocked_goal_tolerance of a goal something now stands at (a person stepped beside
     // the serving pose): after blocked_goal_wait the position is accepted, the robot turns to
     // the goal heading and the goal ends there (the text says so).
-    if (!(d <= p_.blocked_goal_tolerance && now - wait_since_ >= p_.blocked_goal_wait)) return c;
+    // Not for a goal beside a static obstacle (a dock: precise, and what blocks it is most
+    // likely the local layer's stereo phantoms, which the recoveries clear).
+    int gx, gy;
+    const bool beside_static = cm_->cellOf(goal_.head<2>(), &gx, &gy) &&
+                               cm_->staticObstacleDistance(gx, gy) - 0.5 * cm_->resolution() < p_.dock_clearance;
+    if (beside_static || !(d <= p_.blocked_goal_tolerance && now - wait_since_ >= p_.blocked_goal_wait)) return c;
     short_by_ = d;
   }
   reached_xy_ = true;

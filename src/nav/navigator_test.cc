@@ -179,13 +179,27 @@ TEST(Navigator, DockingGoalsAndTheFootprintCheck) {
   cm->clearObstacles();  // the person left
   c = nav.update(0.6, &at, nullptr);
   EXPECT_GT(c.v, 0) << c.text;
-  // 0.25 m short of the goal, a person steps right beside it: the robot waits 5 s, then accepts
-  // the position, turns to the goal heading and succeeds "short".
-  Eigen::Vector3d near(1.6, 2.0, M_PI);
-  ASSERT_EQ(nav.setGoal({1.35, 2.0, 0}, 1.0, &near).status, NavStatus::kActive);
+  // Beside the counter (static) the robot keeps waiting (a dock is precise; recoveries clear
+  // the local layer); in the open, 0.25 m short of the goal, a person steps right beside it:
+  // the robot waits 5 s, then accepts the position, turns to the goal heading, succeeds "short".
+  {
+    Eigen::Vector3d q2(1.6, 2.0, M_PI);
+    ASSERT_EQ(nav.setGoal({1.35, 2.0, 0}, 1.0, &q2).status, NavStatus::kActive);
+    EXPECT_GT(nav.update(1.1, &q2, nullptr).v, 0);
+    std::vector<Eigen::Vector2d> p2;
+    for (double a = 0; a < 2 * M_PI; a += 0.2) p2.push_back(Eigen::Vector2d(1.2, 2.35) + 0.1 * Eigen::Vector2d(std::cos(a), std::sin(a)));
+    cm->updateObstacles(p2, {}, 1.0);
+    NavCommand w;
+    for (double t2 = 1.2; t2 < 12; t2 += 0.2) w = nav.update(t2, &q2, nullptr);
+    EXPECT_EQ(w.status, NavStatus::kActive) << w.text;
+    EXPECT_NE(w.text.find("waiting"), std::string::npos) << w.text;
+    cm->clearObstacles();
+  }
+  Eigen::Vector3d near(3.25, 2.0, M_PI);
+  ASSERT_EQ(nav.setGoal({3.0, 2.0, 0}, 1.0, &near).status, NavStatus::kActive);
   EXPECT_GT(nav.update(1.1, &near, nullptr).v, 0);  // the final approach has started
   person.clear();
-  for (double a = 0; a < 2 * M_PI; a += 0.2) person.push_back(Eigen::Vector2d(1.2, 2.35) + 0.1 * Eigen::Vector2d(std::cos(a), std::sin(a)));
+  for (double a = 0; a < 2 * M_PI; a += 0.2) person.push_back(Eigen::Vector2d(2.85, 2.35) + 0.1 * Eigen::Vector2d(std::cos(a), std::sin(a)));
   cm->updateObstacles(person, {}, 1.0);
   double t = 1.2;
   for (; t < 4.0; t += 0.2) EXPECT_EQ(nav.update(t, &near, nullptr).v, 0);
