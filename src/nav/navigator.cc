@@ -43,6 +43,7 @@ PlanResult Navigator::makePlan(const Eigen::Vector2d& start, const Eigen::Vector
 
 void Navigator::cancel() {
   status_ = NavStatus::kIdle;
+  dock_ = false;
   path_.clear();
 }
 
@@ -57,12 +58,21 @@ NavCommand Navigator::abort(const std::string& why) {
 
 bool Navigator::replan(const Eigen::Vector2d& from, double now, std::string* why) {
   last_plan_ = now;
-  PlanResult r = planner_->plan(*cm_, from, goal_.head<2>());
+  // A docking goal whose final segment became blocked (a person on it): another pre-dock point.
+  if (dock_ && !footprintClear(predock_, goal_.head<2>())) return choosePredock(from, why);
+  // A goal that became a docking goal (people seen beside or in front of it since).
+  if (!dock_ && !in_approach_ && choosePredock(from, why)) return true;
+  return planTo(from, why);
+}
+
+bool Navigator::planTo(const Eigen::Vector2d& from, std::string* why) {
+  PlanResult r = planner_->plan(*cm_, from, dock_ ? predock_ : Eigen::Vector2d(goal_.head<2>()));
   if (!r.ok) {
     *why = r.error;
     return false;
   }
   path_ = std::move(r.path);
+  if (dock_) path_.push_back(goal_.head<2>());  // the final segment, driven by approach()
   wp_ = 0;
   ++replans_;
   return true;
@@ -73,22 +83,93 @@ NavCommand Navigator::setGoal(const Eigen::Vector3d& goal, double now, const Eig
   goal_ = goal;
   replans_ = recoveries_ = 0;
   in_approach_ = false;
-  recovery_until_ = -1;
+  recovery_until_ = wait_since_ = short_by_ = -1;
   best_dist_ = 1e9;
   progress_time_ = last_pose_time_ = now;
   if (pomdp_) pomdp_->reset();
   if (!cm_) return abort("no map: nothing received on the map topic yet");
   if (!pose) return abort("not localized: no pose of base_link in the map frame");
   std::string why;
-  if (!replan(pose->head<2>(), now, &why)) return abort(why);
+  dock_ = false;
+  last_plan_ = now;
+  if (p_.dock_clearance > 0) {
+    int gx, gy;
+    const double need = cm_->params().robot_radius + p_.footprint_margin;
+    if (cm_->cellOf(goal.head<2>(), &gx, &gy) && cm_->cost(gx, gy) < Costmap::kLethal &&
+        clearanceAt(goal.head<2>()) < need)
+      return abort("goal in an obstacle (the robot's disc would come closer than " + fmt1(100 * need) +
+                   " cm to one)");
+  }
+  if (!choosePredock(pose->head<2>(), &why) && !planTo(pose->head<2>(), &why)) return abort(why);
   status_ = NavStatus::kActive;
   NavCommand c;
   c.status = status_;
-  c.text = "planned";
+  c.text = dock_ ? "planned (docking through the pre-dock point)" : "planned";
   return c;
 }
 
+double Navigator::clearanceAt(const Eigen::Vector2d& p) const {
+  int x, y;
+  if (!cm_->cellOf(p, &x, &y)) return 0;
+  // obstacleDistance is between cell centres; the obstacle cell reaches half a cell closer.
+  return cm_->obstacleDistance(x, y) - 0.5 * cm_->resolution();
+}
+
+bool Navigator::footprintClear(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
+  const double need = cm_->params().robot_radius + p_.footprint_margin;
+  const int n = std::max(1, static_cast<int>((b - a).norm() / (0.5 * cm_->resolution())));
+  for (int k = 0; k <= n; ++k)
+    if (clearanceAt(a + (b - a) * (double(k) / n)) < need) return false;
+  return true;
+}
+
+bool Navigator::choosePredock(const Eigen::Vector2d& from, std::string* why) {
+  if (!(p_.dock_clearance > 0)) return false;
+  const Eigen::Vector2d g = goal_.head<2>();
+  int gx, gy;
+  if (!cm_->cellOf(g, &gx, &gy) || cm_->cost(gx, gy) >= Costmap::kLethal) return false;
+  const double c0 = clearanceAt(g);
+  if (c0 < cm_->params().robot_radius + p_.footprint_margin) return false;
+  // Also a goal that faces an obstacle close ahead (a serving pose facing people): the robot
+  // would have it in front of it all along its final metres, where the follower turns away.
+  double facing = 1e9;
+  const Eigen::Vector2d dir(std::cos(goal_.z()), std::sin(goal_.z()));
+  for (double s = 0; s <= p_.dock_facing; s += 0.5 * cm_->resolution())
+    if (clearanceAt(g + s * dir) < cm_->params().robot_radius + p_.footprint_margin) {
+      facing = s;
+      break;
+    }
+  if (c0 >= p_.dock_clearance && facing > p_.dock_facing) return false;
+  // Candidates on a circle around the goal: clear of the inflation's inscribed zone, the
+  // straight segment to the goal clear of the disc; most clearance first (up to the inflation
+  // radius), then the closest to the goal's heading axis.
+  struct Cand {
+    double score;
+    Eigen::Vector2d p;
+  };
+  std::vector<Cand> cands;
+  const int n = 32;
+  for (int k = 0; k < n; ++k) {
+    const double a = 2 * M_PI * k / n;
+    const Eigen::Vector2d q = g + p_.predock_distance * Eigen::Vector2d(std::cos(a), std::sin(a));
+    int qx, qy;
+    if (!cm_->cellOf(q, &qx, &qy) || !cm_->traversable(qx, qy) || !footprintClear(q, g)) continue;
+    // Off the goal's heading axis (a dock is entered straight, along its axis).
+    const double off = std::min(std::abs(wrap(a - goal_.z())), std::abs(wrap(a - goal_.z() - M_PI)));
+    cands.push_back({std::min(clearanceAt(q), cm_->params().inflation_radius) - 0.5 * off / M_PI, q});
+  }
+  std::sort(cands.begin(), cands.end(), [](const Cand& x, const Cand& y) { return x.score > y.score; });
+  for (size_t i = 0; i < cands.size() && i < 6; ++i) {
+    dock_ = true;
+    predock_ = cands[i].p;
+    if (planTo(from, why)) return true;
+  }
+  dock_ = false;
+  return false;
+}
+
 bool Navigator::pathBlocked(const Eigen::Vector2d& from) const {
+  if (dock_ && !footprintClear(predock_, goal_.head<2>())) return true;
   double along = 0;
   for (size_t i = std::max<size_t>(wp_, 1); i < path_.size(); ++i) {
     along += (path_[i] - path_[i - 1]).norm();
@@ -179,6 +260,15 @@ NavCommand Navigator::follow(const Eigen::Vector3d& pose, const WindowOccupancy*
   const WindowOccupancy clear;
   const WindowOccupancy& w = view ? *view : clear;
   if (p_.follower == "pomdp") {
+    // The POMDP's bearing observation "behind" (beyond +-90 deg) does not say which side the
+    // waypoint is on: its belief is symmetric and the policy dithers left / right. Such a
+    // waypoint is turned to in place first (toward its side); the belief restarts after.
+    if (std::abs(bearing) > p_.behind_turn) {
+      c.w = bearing > 0 ? p_.max_rot : -p_.max_rot;
+      c.text = "pomdp: waypoint behind, rotate toward it";
+      pomdp_->reset();
+      return c;
+    }
     const int z = pathObservation(occupancyBin(w.left), occupancyBin(w.right), occupancyBin(w.centre),
                                   bearingBin(bearing));
     pomdp_action_ = pomdp_->step(z);
@@ -210,23 +300,47 @@ NavCommand Navigator::follow(const Eigen::Vector3d& pose, const WindowOccupancy*
   return c;
 }
 
-NavCommand Navigator::approach(const Eigen::Vector3d& pose) {
+NavCommand Navigator::approach(const Eigen::Vector3d& pose, double now) {
   NavCommand c;
   c.status = NavStatus::kActive;
   const Eigen::Vector2d dxy = goal_.head<2>() - pose.head<2>();
   const double d = dxy.norm();
-  if (d > p_.xy_goal_tolerance * (reached_xy_ ? 2.0 : 1.0)) {
+  if (short_by_ <= 0 && d > p_.xy_goal_tolerance * (reached_xy_ ? 2.0 : 1.0)) {
     reached_xy_ = false;
     const double bearing = wrap(std::atan2(dxy.y(), dxy.x()) - pose.z());
     if (std::abs(bearing) > 0.3) {
       c.w = std::copysign(p_.max_rot, bearing);
       c.text = "approach: turn to the goal";
-    } else {
-      c.v = std::min(p_.approach_vel, std::max(0.03, 0.5 * d));
-      c.w = std::clamp(1.5 * bearing, -p_.max_rot, p_.max_rot);
-      c.text = "approach";
+      return c;
     }
-    return c;
+    c.v = std::min(p_.approach_vel, std::max(0.03, 0.5 * d));
+    c.w = std::clamp(1.5 * bearing, -p_.max_rot, p_.max_rot);
+    c.text = dock_ ? "approach (dock)" : "approach";
+    // Footprint check on the costmap (static + local layer): no step that brings the disc
+    // closer than footprint_margin to an obstacle; turning in place is always allowed.
+    const Eigen::Vector2d xy = pose.head<2>();
+    const double step = std::min(d, 0.2);
+    const Eigen::Vector2d ahead = xy + step * Eigen::Vector2d(std::cos(pose.z()), std::sin(pose.z()));
+    const double need = cm_->params().robot_radius + p_.footprint_margin;
+    const double here = clearanceAt(xy), there = clearanceAt(ahead);
+    if (!(there < need && there < here)) {
+      wait_since_ = -1;
+      return c;
+    }
+    c.v = c.w = 0;
+    c.text = "approach: waiting (an obstacle in the footprint: clearance " + fmt1(100 * there) +
+             " cm ahead, " + fmt1(100 * here) + " cm here)";
+    if (wait_since_ < 0) wait_since_ = now;
+    // Within blocked_goal_tolerance of a goal something now stands at (a person stepped beside
+    // the serving pose): after blocked_goal_wait the position is accepted, the robot turns to
+    // the goal heading and the goal ends there (the text says so).
+    // Not for a goal beside a static obstacle (a dock: precise, and what blocks it is most
+    // likely the local layer's stereo phantoms, which the recoveries clear).
+    int gx, gy;
+    const bool beside_static = cm_->cellOf(goal_.head<2>(), &gx, &gy) &&
+                               cm_->staticObstacleDistance(gx, gy) - 0.5 * cm_->resolution() < p_.dock_clearance;
+    if (beside_static || !(d <= p_.blocked_goal_tolerance && now - wait_since_ >= p_.blocked_goal_wait)) return c;
+    short_by_ = d;
   }
   reached_xy_ = true;
   const double err = wrap(goal_.z() - pose.z());
@@ -234,7 +348,9 @@ NavCommand Navigator::approach(const Eigen::Vector3d& pose) {
     status_ = NavStatus::kSucceeded;
     path_.clear();
     c.status = status_;
-    c.text = "goal reached";
+    c.text = short_by_ > 0 ? "goal reached " + fmt1(100 * short_by_) +
+                                 " cm short (an obstacle at the goal)"
+                           : "goal reached";
     return c;
   }
   c.w = std::copysign(std::min(p_.max_rot, std::max(0.05, std::abs(err))), err);
@@ -267,6 +383,9 @@ NavCommand Navigator::update(double now, const Eigen::Vector3d* pose, const Wind
   if (left < best_dist_ - 0.1) {
     best_dist_ = left;
     progress_time_ = now;
+    // A recovery that got the robot going again (1 m of progress since) is forgotten, as
+    // move_base's recovery index is reset once control succeeds.
+    if (recoveries_ > 0 && best_dist_ < recovery_left_ - 1.0) recoveries_ = 0;
   }
   if (now - progress_time_ > p_.blocked_time && !(in_approach_ && reached_xy_)) {
     if (recoveries_ >= p_.max_recoveries)
@@ -278,7 +397,8 @@ NavCommand Navigator::update(double now, const Eigen::Vector3d* pose, const Wind
     replan(xy, now, &why);
     recovery_until_ = now + p_.recovery_rotate_time;
     progress_time_ = now;
-    best_dist_ = remaining(xy);
+    best_dist_ = in_approach_ ? d : remaining(xy);
+    recovery_left_ = best_dist_;
     progress_replans_ = replans_;
   }
   if (now < recovery_until_) {
@@ -286,9 +406,20 @@ NavCommand Navigator::update(double now, const Eigen::Vector3d* pose, const Wind
     c.text = "recovery: rotate in place";
     return c;
   }
-  if (d < p_.approach_distance) in_approach_ = true;
-  else if (d > 1.5 * p_.approach_distance) in_approach_ = false;
-  if (in_approach_) return approach(*pose);
+  if (dock_) {
+    // Docking: the final segment starts at the pre-dock point, or anywhere as close once the
+    // straight line to the goal is clear for the disc.
+    if ((xy - predock_).norm() < p_.predock_tolerance ||
+        (d < p_.predock_distance + p_.predock_tolerance && footprintClear(xy, goal_.head<2>())))
+      in_approach_ = true;
+    else if (d > p_.predock_distance + 0.5)
+      in_approach_ = false;
+  } else if (d < p_.approach_distance) {
+    in_approach_ = true;
+  } else if (d > 1.5 * p_.approach_distance) {
+    in_approach_ = false;
+  }
+  if (in_approach_) return approach(*pose, now);
   const bool periodic = p_.replan_period > 0 && now - last_plan_ > p_.replan_period;
   if (periodic || (now - last_plan_ > 1.0 && pathBlocked(xy))) {
     std::string why;

@@ -32,7 +32,7 @@ struct NavigatorParams {
   double yaw_goal_tolerance = 5 * M_PI / 180;  // [rad]
   double replan_period = 15.0;       // [s] (thesis: 15 s); <= 0: never
   double blocked_time = 30.0;        // [s] without 0.1 m of progress along the path -> recovery
-  int max_recoveries = 2;            // recoveries before aborting
+  int max_recoveries = 2;            // recoveries before aborting (reset after 1 m of progress)
   double recovery_rotate_time = 6.0; // [s] rotation in place during a recovery
   double localization_timeout = 2.0; // [s] without a pose -> abort "not localized"
   double obstacle_stop = 0.5;        // pure pursuit: stop when the centre window is this full
@@ -41,7 +41,28 @@ struct NavigatorParams {
   // forward command whose position `guard_time` s ahead lies within the inscribed radius of a
   // static or remembered obstacle becomes a rotation toward the waypoint. false: the thesis.
   bool costmap_guard = true;
+  // POMDP follower: a waypoint farther than this off the heading (the observation's "behind",
+  // which has no side) is turned to in place, toward its side, before the policy resumes.
+  double behind_turn = M_PI / 2;     // [rad]; >= pi: never (the thesis)
   double guard_time = 0.7;           // [s]
+  // Docking (goals beside an obstacle, e.g. a home base against a counter): a goal closer than
+  // `dock_clearance` to an obstacle, or whose heading faces one within `dock_facing` (a serving
+  // pose facing people), is reached through a pre-dock point `predock_distance` from
+  // it, outside the inflation, in the direction with the most clearance whose straight
+  // segment to the goal keeps the robot's disc clear; the follower drives toward the pre-dock
+  // point until it is within `predock_tolerance` of it, or as close to the goal with a clear
+  // straight line, and the final approach drives that segment. dock_clearance <= 0: never.
+  double dock_clearance = 0.8;       // [m]
+  double dock_facing = 1.5;          // [m] ... or facing an obstacle this close ahead (<= 0: not)
+  double predock_distance = 1.2;     // [m]
+  double predock_tolerance = 0.3;    // [m]
+  // Final approach (both kinds): a forward step that would bring the robot's disc closer than
+  // this to an obstacle (static or local layer) is not taken; the robot waits (recoveries).
+  double footprint_margin = 0.05;    // [m]
+  // A final approach blocked that close to the goal for blocked_goal_wait ends there (turned to
+  // the goal heading; "goal reached N cm short"); 0: never.
+  double blocked_goal_tolerance = 0.3;  // [m]
+  double blocked_goal_wait = 5.0;       // [s]
 };
 
 enum class NavStatus { kIdle, kActive, kSucceeded, kAborted };
@@ -72,6 +93,9 @@ class Navigator {
   NavCommand update(double now, const Eigen::Vector3d* pose, const WindowOccupancy* view);
 
   const std::vector<Eigen::Vector2d>& path() const { return path_; }
+  // Docking goal: the pre-dock point (valid while docking() is true).
+  bool docking() const { return dock_; }
+  const Eigen::Vector2d& predock() const { return predock_; }
   int replans() const { return replans_; }
   int recoveries() const { return recoveries_; }
   // Plans from `start` to `goal` without changing the active goal (make_plan).
@@ -80,13 +104,20 @@ class Navigator {
  private:
   NavCommand abort(const std::string& why);
   bool replan(const Eigen::Vector2d& from, double now, std::string* why);
+  bool planTo(const Eigen::Vector2d& from, std::string* why);  // to the goal or the pre-dock point
   bool pathBlocked(const Eigen::Vector2d& from) const;
   Eigen::Vector2d nextWaypoint(const Eigen::Vector2d& xy);
   bool lineClear(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
   double remaining(const Eigen::Vector2d& xy) const;  // path length left from the robot
   NavCommand follow(const Eigen::Vector3d& pose, const WindowOccupancy* view, double now);
-  NavCommand approach(const Eigen::Vector3d& pose);
+  NavCommand approach(const Eigen::Vector3d& pose, double now);
   void guard(const Eigen::Vector3d& pose, double bearing, NavCommand* c) const;
+  // Clearance [m] of the robot centre at p (large off obstacles, 0 off the map).
+  double clearanceAt(const Eigen::Vector2d& p) const;
+  // The disc of robot_radius + footprint_margin stays clear along the segment.
+  bool footprintClear(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
+  // Picks the pre-dock point for goal_ (dock_, predock_); false if it is not a docking goal.
+  bool choosePredock(const Eigen::Vector2d& from, std::string* why);
 
   NavigatorParams p_;
   PlannerParams pp_;
@@ -99,8 +130,9 @@ class Navigator {
   std::vector<Eigen::Vector2d> path_;
   size_t wp_ = 0;
   double last_plan_ = 0, last_pose_time_ = 0, progress_time_ = 0, best_dist_ = 1e9;
-  double recovery_until_ = -1;
-  bool in_approach_ = false, reached_xy_ = false;
+  double recovery_until_ = -1, recovery_left_ = 0, wait_since_ = -1, short_by_ = -1;
+  bool in_approach_ = false, reached_xy_ = false, dock_ = false;
+  Eigen::Vector2d predock_ = Eigen::Vector2d::Zero();
   int replans_ = 0, recoveries_ = 0, pomdp_action_ = kForward, progress_replans_ = -1;
 };
 

@@ -152,6 +152,14 @@ class NavigatorNodelet : public nodelet::Nodelet {
     np_.obstacle_stop = c.obstacle_stop;
     np_.blocked_lookahead = c.blocked_lookahead;
     np_.costmap_guard = c.costmap_guard;
+    np_.footprint_margin = c.footprint_margin;
+    np_.behind_turn = c.behind_turn;
+    np_.dock_clearance = c.dock_clearance;
+    np_.dock_facing = c.dock_facing;
+    np_.blocked_goal_tolerance = c.blocked_goal_tolerance;
+    np_.blocked_goal_wait = c.blocked_goal_wait;
+    np_.predock_distance = c.predock_distance;
+    np_.predock_tolerance = c.predock_tolerance;
     pp_.cost_weight = c.cost_weight;
     pp_.ompl_planner = c.ompl_planner;
     pp_.ompl_time = c.ompl_time;
