@@ -29,3 +29,8 @@
     <description>sigma-MCL: 6-DoF Monte-Carlo localization in a 3D SIFT landmark map.</description>
   </class>
 </library>
+<library path="lib/libsigma_perception_ros">
+  <class name="sigma_robot/FaceDetectorNodelet" type="sigma_robot::FaceDetectorNodelet" base_class_type="nodelet::Nodelet">
+    <description>Skin-colour (Appendix A) or Haar/LBP cascade face detector with stereo depth: faces.</description>
+  </class>
+</library>

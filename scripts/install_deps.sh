@@ -20,6 +20,8 @@ PKGS=(
   libclang-rt-14-dev  # libFuzzer + ASan runtimes for clang (pomdp_reader_fuzz, src/pomdp)
   # textures for the simulator worlds and test images (OpenCV samples)
   opencv-doc
+  # Haar/LBP face cascades (src/perception cascade face detector)
+  opencv-data
   # headless rviz screenshots
   xvfb xauth libgl1-mesa-dri x11-apps imagemagick
 )

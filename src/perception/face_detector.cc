@@ -16,7 +16,9 @@ void FaceDetectorParams::validate() const {
   if (majority_window < 1 || majority_window % 2 == 0) bad("majority_window must be odd >= 1");
   if (min_area < 1) bad("min_area must be >= 1");
   if (!(face_width > 0) || !(face_height > 0)) bad("face_width and face_height must be > 0");
-  if (!(area_sigma > 0) || !(depth_sigma > 0)) bad("area_sigma and depth_sigma must be > 0");
+  if (!(area_sigma > 0) || !(depth_sigma > 0) || !(height_sigma > 0))
+    bad("area_sigma, depth_sigma and height_sigma must be > 0");
+  if (!(area_ratio > 0)) bad("area_ratio must be > 0");
   if (!(min_depth >= 0) || !(max_depth > min_depth)) bad("need 0 <= min_depth < max_depth");
 }
 
@@ -114,17 +116,24 @@ std::vector<FaceCandidate> components(const cv::Mat& mask, const cv::Mat& depth,
   return out;
 }
 
-void scoreCandidate(const FaceDetectorParams& p, const Intrinsics& K, FaceCandidate* c) {
+void scoreCandidate(const FaceDetectorParams& p, const Intrinsics& K, FaceCandidate* c,
+                    const Eigen::Isometry3d* T_floor_cam) {
+  c->p_height = 1;
+  c->height = 0;
   if (!(c->depth > 0)) {
     c->model_area = c->p_area = c->p_depth = c->score = 0;
     return;
   }
   const double D = c->depth;
   c->model_area = K.fx * K.fy * p.face_width * p.face_height / (D * D);
-  c->p_area = peakGaussian(c->area, c->model_area, p.area_sigma * c->model_area);
+  c->p_area = peakGaussian(c->area, p.area_ratio * c->model_area, p.area_sigma * c->model_area);
   c->p_depth = peakGaussian(D, p.depth_mean, p.depth_sigma);
-  c->score = c->p_area * c->p_depth;
   c->position = Eigen::Vector3d((c->u - K.cx) * D / K.fx, (c->v - K.cy) * D / K.fy, D);
+  if (T_floor_cam) {
+    c->height = (*T_floor_cam * c->position).z();
+    c->p_height = peakGaussian(c->height, p.height_mean, p.height_sigma);
+  }
+  c->score = c->p_area * c->p_depth * c->p_height;
 }
 
 FaceDetector::FaceDetector(const FaceDetectorParams& p) { setParams(p); }
@@ -135,8 +144,8 @@ void FaceDetector::setParams(const FaceDetectorParams& p) {
 }
 
 std::vector<FaceCandidate> FaceDetector::detect(const cv::Mat& bgr, const cv::Mat& depth,
-                                                const Intrinsics& K,
-                                                FaceDetectorDebug* debug) const {
+                                                const Intrinsics& K, FaceDetectorDebug* debug,
+                                                const Eigen::Isometry3d* T_floor_cam) const {
   if (bgr.type() != CV_8UC3)
     throw std::runtime_error("face detector: the image must be 8-bit BGR (3 channels)");
   if (depth.empty() || depth.type() != CV_32FC1 || depth.size() != bgr.size())
@@ -148,7 +157,7 @@ std::vector<FaceCandidate> FaceDetector::detect(const cv::Mat& bgr, const cv::Ma
   cv::Mat filtered = majorityFilter(mask, p_.majority_window);
   std::vector<FaceCandidate> cands =
       components(filtered, depth, p_.min_area, p_.min_depth, p_.max_depth);
-  for (FaceCandidate& c : cands) scoreCandidate(p_, K, &c);
+  for (FaceCandidate& c : cands) scoreCandidate(p_, K, &c, T_floor_cam);
   std::sort(cands.begin(), cands.end(),
             [](const FaceCandidate& a, const FaceCandidate& b) { return a.score > b.score; });
   std::vector<FaceCandidate> faces;

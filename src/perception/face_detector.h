@@ -3,15 +3,22 @@
 //   2. 7x7 majority filter (a pixel is set when more of its window is set than unset);
 //   3. 4-connected components, those with area < 49 px removed;
 //   4. each component's mean stereo depth D_i and score
-//        p(face | A_i, D_i) = N(A_i; A_m(D_i), area_sigma * A_m) * N(D_i; 2 m, 0.5 m)
+//        p(face | A_i, D_i) = N(A_i; area_ratio A_m, area_sigma A_m) * N(D_i; 2 m, depth_sigma)
 //      (peak-1 Gaussians) with A_m = fx fy W H / D_i^2 the pixel area of a W x H = 11 x 15 cm
 //      face model at D_i; faces are the components scoring above min_score (0.5), best first.
-// The thesis leaves the units of N(A_m, 4) open (§11): here the area sigma is a fraction of
-// A_m (area_sigma, default 0.35: the 11 x 15 (+-2) cm model spans -29 %..+34 % in area).
+//   5. (extension, when the camera's pose above the floor is known) times N(h_i; 1.55 m, 0.3 m)
+//      of the face's height above the floor: rejects hands, which have a face's area.
+// Choices the thesis leaves open (§11, docs/perception.md): the units of N(A_m, 4) -> the area
+// sigma is a fraction of A_m (0.5) around 0.8 A_m (faces seen up to 45 deg off-axis and the
+// majority filter's erosion make components smaller than the frontal model); the depth sigma
+// is 1.0 m, not the printed 0.5 m: with peak-1 Gaussians and "> 0.5", N(2, 0.5) only passes
+// faces at 1.41-2.59 m, while the thesis expects people at 1-3 m (depth_sigma 0.5,
+// area_ratio 1 restore the literal model).
 #pragma once
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <opencv2/core/mat.hpp>
 
 #include "perception/skin_model.h"
@@ -29,8 +36,10 @@ struct FaceDetectorParams {
   int majority_window = 7;      // odd; 1 = off
   int min_area = 49;            // [px] smaller components are removed
   double face_width = 0.11, face_height = 0.15;  // face model [m]
-  double area_sigma = 0.35;     // std of A_i around A_m, as a fraction of A_m
-  double depth_mean = 2.0, depth_sigma = 0.5;    // p(face|D) [m]
+  double area_ratio = 0.8;      // mean of A_i as a fraction of A_m
+  double area_sigma = 0.5;      // std of A_i, as a fraction of A_m
+  double depth_mean = 2.0, depth_sigma = 1.0;    // p(face|D) [m]
+  double height_mean = 1.55, height_sigma = 0.3; // p(face|h) above the floor [m] (with a pose)
   double min_score = 0.5;       // report components scoring above this
   double min_depth = 0.2, max_depth = 10.0;      // valid stereo depth range [m]
   // Throws std::runtime_error naming the bad parameter.
@@ -45,7 +54,8 @@ struct FaceCandidate {
   int depth_pixels = 0;         // pixels with valid depth
   double depth = 0;             // mean depth D_i [m] (0 when no pixel had depth)
   double model_area = 0;        // A_m at D_i [px]
-  double p_area = 0, p_depth = 0, score = 0;
+  double p_area = 0, p_depth = 0, p_height = 1, score = 0;
+  double height = 0;            // above the floor [m] (0 without a camera pose)
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // centroid at D_i, camera optical frame
 };
 
@@ -69,8 +79,11 @@ cv::Mat majorityFilter(const cv::Mat& mask, int k);
 std::vector<FaceCandidate> components(const cv::Mat& mask, const cv::Mat& depth, int min_area,
                                       double min_depth = 0.2, double max_depth = 10.0);
 
-// Fills model_area, p_area, p_depth, score and position of a candidate (score 0 without depth).
-void scoreCandidate(const FaceDetectorParams& p, const Intrinsics& K, FaceCandidate* c);
+// Fills model_area, p_area, p_depth, p_height, score and position of a candidate (score 0
+// without depth). T_floor_cam: camera optical frame in a z-up frame whose z = 0 is the floor
+// (nullptr: no height prior, p_height = 1).
+void scoreCandidate(const FaceDetectorParams& p, const Intrinsics& K, FaceCandidate* c,
+                    const Eigen::Isometry3d* T_floor_cam = nullptr);
 
 class FaceDetector {
  public:
@@ -82,7 +95,8 @@ class FaceDetector {
   // size. Returns the candidates scoring above min_score, best first. Throws
   // std::runtime_error on a wrong image type or size mismatch.
   std::vector<FaceCandidate> detect(const cv::Mat& bgr, const cv::Mat& depth,
-                                    const Intrinsics& K, FaceDetectorDebug* debug = nullptr) const;
+                                    const Intrinsics& K, FaceDetectorDebug* debug = nullptr,
+                                    const Eigen::Isometry3d* T_floor_cam = nullptr) const;
 
  private:
   FaceDetectorParams p_;

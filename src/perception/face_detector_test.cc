@@ -118,7 +118,10 @@ TEST(Components, FourConnectivityAreaAndMeanDepth) {
 }
 
 TEST(Score, PriorsAgainstHandValues) {
-  FaceDetectorParams p;
+  FaceDetectorParams p;  // the thesis' literal priors: N(A_m, 0.35 A_m), N(2 m, 0.5 m)
+  p.area_ratio = 1.0;
+  p.area_sigma = 0.35;
+  p.depth_sigma = 0.5;
   const Intrinsics K{250, 250, 160, 120};
   FaceCandidate c;
   c.area = 300;
@@ -145,6 +148,28 @@ TEST(Score, PriorsAgainstHandValues) {
   EXPECT_EQ(c.score, 0.0);
 }
 
+TEST(Score, DefaultPriorsAndTheHeightPrior) {
+  const FaceDetectorParams p;  // area N(0.8 A_m, 0.5 A_m), depth N(2, 1), height N(1.55, 0.3)
+  const Intrinsics K{250, 250, 160, 120};
+  FaceCandidate c;
+  c.depth = 3.0;
+  c.area = 92;  // A_m(3 m) = 114.583; 0.8 A_m = 91.667
+  c.u = 160;
+  c.v = 120 - 250 * 0.3 / 3.0;  // 0.3 m above the optical axis
+  scoreCandidate(p, K, &c);
+  EXPECT_NEAR(c.p_area, std::exp(-0.5 * std::pow((92 - 91.6666667) / 57.2916667, 2)), 1e-6);
+  EXPECT_NEAR(c.p_depth, std::exp(-0.5), 1e-12);  // one sigma: 1-3 m pass at 0.607
+  EXPECT_DOUBLE_EQ(c.p_height, 1.0);             // no pose
+  // Camera 1.2 m above the floor looking horizontally: the face is at 1.5 m.
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() << 0, 0, 1, -1, 0, 0, 0, -1, 0;
+  T.translation() = Eigen::Vector3d(0, 0, 1.2);
+  scoreCandidate(p, K, &c, &T);
+  EXPECT_NEAR(c.height, 1.5, 1e-9);
+  EXPECT_NEAR(c.p_height, std::exp(-0.5 * std::pow(0.05 / 0.3, 2)), 1e-9);
+  EXPECT_NEAR(c.score, c.p_area * c.p_depth * c.p_height, 1e-12);
+}
+
 // A skin-coloured ellipse of the face model's area at 2 m, a skin-hued shirt far too big, a
 // small hand and grey noise: the face is the only detection, at the right place.
 TEST(FaceDetector, FindsTheFaceNotTheShirtOrTheHand) {
@@ -152,35 +177,42 @@ TEST(FaceDetector, FindsTheFaceNotTheShirtOrTheHand) {
   cv::Mat img(240, 320, CV_8UC3, cv::Scalar(90, 90, 90));
   cv::Mat depth(240, 320, CV_32FC1, cv::Scalar(4.0f));
   const cv::Vec3b skin(64, 76, 128);  // BGR of (11.25 deg, 0.5, 0.5)
-  // Face: ellipse with semi-axes 8 x 10 px (area ~251 ~ A_m(2 m) = 258) at (100, 60).
+  // Face: ellipse with semi-axes 8 x 10 px (area ~251 ~ A_m(2 m) = 258) at (100, 120).
   cv::Mat fm(240, 320, CV_8UC1, cv::Scalar(0));
-  cv::ellipse(fm, {100, 60}, {8, 10}, 0, 0, 360, cv::Scalar(255), cv::FILLED);
+  cv::ellipse(fm, {100, 120}, {8, 10}, 0, 0, 360, cv::Scalar(255), cv::FILLED);
   img.setTo(skin, fm);
   depth.setTo(2.0f, fm);
   // Shirt: 60 x 80 px at 2 m (19 x A_m).
   img(cv::Rect(200, 100, 60, 80)).setTo(skin);
   depth(cv::Rect(200, 100, 60, 80)).setTo(2.0f);
-  // Hand: 9 x 9 px at 2 m (81 px, a third of A_m).
-  img(cv::Rect(40, 150, 9, 9)).setTo(skin);
-  depth(cv::Rect(40, 150, 9, 9)).setTo(2.0f);
+  // Hand: 12 x 15 px at 2 m (180 px, 0.7 A_m), 0.66 m below the optical axis.
+  img(cv::Rect(40, 196, 12, 15)).setTo(skin);
+  depth(cv::Rect(40, 196, 12, 15)).setTo(2.0f);
   cv::Mat noise(img.size(), CV_8UC3);
   cv::randu(noise, 0, 3);
   img += noise;
   FaceDetector det;
   FaceDetectorDebug dbg;
-  const auto faces = det.detect(img, depth, K, &dbg);
+  // Without a camera pose the hand has a face's area and depth: both are reported.
+  EXPECT_EQ(det.detect(img, depth, K).size(), 2u);
+  // Camera 1.55 m above the floor, horizontal: the face at 1.55 m, the hand at 0.9 m.
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() << 0, 0, 1, -1, 0, 0, 0, -1, 0;
+  T.translation() = Eigen::Vector3d(0, 0, 1.55);
+  const auto faces = det.detect(img, depth, K, &dbg, &T);
   EXPECT_EQ(dbg.candidates.size(), 3u);
   ASSERT_EQ(faces.size(), 1u);
   EXPECT_NEAR(faces[0].u, 100, 1.0);
-  EXPECT_NEAR(faces[0].v, 60, 1.0);
+  EXPECT_NEAR(faces[0].v, 120, 1.0);
+  EXPECT_NEAR(faces[0].height, 1.55, 0.01);
   EXPECT_NEAR(faces[0].depth, 2.0, 1e-5);
   EXPECT_GT(faces[0].score, 0.9);
   EXPECT_NEAR(faces[0].position.x(), (100 - 160) * 2.0 / 250, 0.01);
   const cv::Mat dbgimg = drawFaces(img, dbg, faces);
   EXPECT_EQ(dbgimg.size(), img.size());
-  // The same face at 4 m would be rejected by the depth prior.
-  depth.setTo(4.0f, fm);
-  EXPECT_TRUE(det.detect(img, depth, K).empty());
+  // The same face at 4.5 m would be rejected by the depth prior.
+  depth.setTo(4.5f, fm);
+  EXPECT_TRUE(det.detect(img, depth, K, nullptr, &T).empty());
 }
 
 TEST(FaceDetector, BadInputIsNamed) {

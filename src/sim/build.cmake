@@ -2,11 +2,12 @@
 # waypoint driver), its ROS shells (SimNodelet, sim_node) and tools (sim_record, ...).
 add_library(sigma_sim
   src/sim/world.cc src/sim/stereo_renderer.cc src/sim/diff_drive.cc src/sim/sim_robot.cc
-  src/sim/waypoint_driver.cc src/sim/true_grid.cc)
+  src/sim/waypoint_driver.cc src/sim/true_grid.cc src/sim/people_truth.cc src/sim/tray_scene.cc)
 target_link_libraries(sigma_sim sigma_common ${OpenCV_LIBS} yaml-cpp)
 
 sigma_gtest(sim_world_test src/sim/world_test.cc LIBS sigma_sim)
 sigma_gtest(sim_stereo_renderer_test src/sim/stereo_renderer_test.cc LIBS sigma_sim)
+sigma_gtest(sim_people_truth_test src/sim/people_truth_test.cc LIBS sigma_sim)
 
 # ROS side: message builders + the nodelet (libsigma_sim_ros, see nodelet_plugins.xml).
 add_library(sigma_sim_ros src/sim/ros/sim_msgs.cc src/sim/ros/sim_nodelet.cc)

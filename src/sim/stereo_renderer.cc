@@ -71,6 +71,23 @@ inline float sampleBilinear(const Texture::Level& L, double s, double t, bool wr
   return top + wt * (bot - top);
 }
 
+// (B, G, R) / V of the HSV colour (hue [deg], saturation): multiply by the grey level.
+cv::Vec3f hsvFactors(double hue, double sat) {
+  double h = std::fmod(hue, 360.0);
+  if (h < 0) h += 360;
+  const double hp = h / 60.0;
+  const double x = 1.0 - std::abs(std::fmod(hp, 2.0) - 1.0);
+  double r = 0, g = 0, b = 0;  // chroma-normalised hexcone
+  if (hp < 1) { r = 1; g = x; }
+  else if (hp < 2) { r = x; g = 1; }
+  else if (hp < 3) { g = 1; b = x; }
+  else if (hp < 4) { g = x; b = 1; }
+  else if (hp < 5) { r = x; b = 1; }
+  else { r = 1; b = x; }
+  auto f = [&](double c) { return static_cast<float>(1.0 - sat + sat * c); };
+  return cv::Vec3f(f(b), f(g), f(r));
+}
+
 }  // namespace
 
 struct StereoRenderer::Impl {
@@ -79,12 +96,13 @@ struct StereoRenderer::Impl {
   RenderOptions opt;
   std::vector<Quad> dynamic_quads;
   std::vector<std::pair<double, const Quad*>> order;
+  std::vector<const Quad*> owner;  // colour view: the quad seen at each pixel
 
   Impl(const World& w, const StereoCamera& c, const RenderOptions& o)
       : world(w), cam(c), opt(o) {}
 
   void rasterize(const Quad& q, const Eigen::Isometry3d& T_cam_world, float* img,
-                 float* zbuf, float* skinbuf) const;
+                 float* zbuf, float* skinbuf, const Quad** ownbuf) const;
   void view(const Eigen::Isometry3d& T_world_cam, double t, cv::Mat* intensity,
             cv::Mat* depth, cv::Mat* skin = nullptr);
   // gain, blur, noise, 8 bits; `f` is CV_32FC1 or CV_32FC3.
@@ -92,7 +110,8 @@ struct StereoRenderer::Impl {
 };
 
 void StereoRenderer::Impl::rasterize(const Quad& q, const Eigen::Isometry3d& T_cam_world,
-                                     float* img, float* zbuf, float* skinbuf) const {
+                                     float* img, float* zbuf, float* skinbuf,
+                                     const Quad** ownbuf) const {
   const Eigen::Vector3d o = T_cam_world * q.origin;
   const Eigen::Vector3d u = T_cam_world.linear() * q.u;
   const Eigen::Vector3d v = T_cam_world.linear() * q.v;
@@ -173,6 +192,7 @@ void StereoRenderer::Impl::rasterize(const Quad& q, const Eigen::Isometry3d& T_c
     float* irow = img + static_cast<size_t>(j) * W;
     float* zrow = zbuf + static_cast<size_t>(j) * W;
     float* srow = skinbuf ? skinbuf + static_cast<size_t>(j) * W : nullptr;
+    const Quad** orow = ownbuf ? ownbuf + static_cast<size_t>(j) * W : nullptr;
     for (int i = i0; i <= i1; ++i) {
       const double denom = nd_c + nd_i * i;
       if (denom == 0) continue;
@@ -180,6 +200,7 @@ void StereoRenderer::Impl::rasterize(const Quad& q, const Eigen::Isometry3d& T_c
       if (!(z >= near) || z >= zrow[i]) continue;
       zrow[i] = static_cast<float>(z);
       if (srow) srow[i] = 0.f;
+      if (orow) orow[i] = &q;
       if (!tex) {
         irow[i] = flat;
         continue;
@@ -210,10 +231,13 @@ void StereoRenderer::Impl::view(const Eigen::Isometry3d& T_world_cam, double t,
                                 cv::Mat* intensity, cv::Mat* depth, cv::Mat* skin) {
   intensity->create(cam.height, cam.width, CV_32FC1);
   float* skinbuf = nullptr;
+  const Quad** ownbuf = nullptr;
   if (skin) {
     skin->create(cam.height, cam.width, CV_32FC1);
     skin->setTo(cv::Scalar(0));
     skinbuf = skin->ptr<float>();
+    owner.assign(static_cast<size_t>(cam.width) * cam.height, nullptr);
+    ownbuf = owner.data();
   }
   depth->create(cam.height, cam.width, CV_32FC1);
   intensity->setTo(cv::Scalar(opt.background));
@@ -240,7 +264,7 @@ void StereoRenderer::Impl::view(const Eigen::Isometry3d& T_world_cam, double t,
             [](const std::pair<double, const Quad*>& x, const std::pair<double, const Quad*>& y) {
               return x.first < y.first;
             });
-  for (const auto& e : order) rasterize(*e.second, T_cam_world, img, zbuf, skinbuf);
+  for (const auto& e : order) rasterize(*e.second, T_cam_world, img, zbuf, skinbuf, ownbuf);
   const size_t n = static_cast<size_t>(cam.width) * cam.height;
   for (size_t k = 0; k < n; ++k)
     if (std::isinf(zbuf[k])) zbuf[k] = 0.f;
@@ -297,16 +321,22 @@ void StereoRenderer::render(const Eigen::Isometry3d& T_world_cam, double t, cv::
     if (left) impl_->finish(i, splitmix(base ^ 1), left);
     if (left_depth) *left_depth = d;
     if (left_color) {
-      // Grey everywhere except skin: HSV hue 11 deg, saturation 0.5, value = the grey level,
-      // i.e. (R, G, B) = I * (1, 0.5 + 0.5 * 11/60, 0.5).
+      // Each surface in its HSV colour (hue, saturation; value = the grey level), its skin
+      // texels in its skin colour (default 11 deg, 0.5), blended by the skin mask.
       cv::Mat bgr(i.size(), CV_32FC3);
       for (int y = 0; y < i.rows; ++y) {
         const float* ip = i.ptr<float>(y);
         const float* sp = skin.ptr<float>(y);
+        const Quad* const* qp = impl_->owner.data() + static_cast<size_t>(y) * i.cols;
         cv::Vec3f* op = bgr.ptr<cv::Vec3f>(y);
         for (int x = 0; x < i.cols; ++x) {
+          const Quad* q = qp[x];
           const float m = sp[x];
-          op[x] = cv::Vec3f(ip[x] * (1.f - 0.5f * m), ip[x] * (1.f - 0.40833f * m), ip[x]);
+          cv::Vec3f c = q && q->saturation > 0 ? hsvFactors(q->hue, q->saturation)
+                                               : cv::Vec3f(1, 1, 1);
+          if (q && m > 0)
+            c = (1.f - m) * c + m * hsvFactors(q->skin_hue, q->skin_saturation);
+          op[x] = ip[x] * c;
         }
       }
       impl_->finish(bgr, splitmix(base ^ 3), left_color);

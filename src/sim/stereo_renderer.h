@@ -34,8 +34,9 @@ class StereoRenderer {
   // T_world_cam = pose of the LEFT camera optical frame (x right, y down, z forward) in the
   // world frame (z up). Outputs 8-bit grey rectified images (CV_8UC1) and optionally the true
   // left depth (CV_32FC1, metres along optical z, 0 where nothing is hit). t = sim time
-  // (people move). Optionally also the left view in colour (CV_8UC3 BGR): grey surfaces, skin
-  // (faces) in skin colour. Any output pointer may be null.
+  // (people move). Optionally also the left view in colour (CV_8UC3 BGR): each surface in its
+  // Quad hue/saturation (grey by default; clothing), skin texels (faces, hands) in the quad's
+  // skin colour. Any output pointer may be null.
   void render(const Eigen::Isometry3d& T_world_cam, double t, cv::Mat* left, cv::Mat* right,
               cv::Mat* left_depth = nullptr, cv::Mat* left_color = nullptr);
 

@@ -179,17 +179,40 @@ void boxQuads(const Eigen::Vector2d& c, double hx, double hy, double yaw, double
 }
 
 // Procedural face texture: dark hair, a skin-toned ellipse, eyes and a mouth; `skin` gets the
-// mask of the skin-coloured ellipse.
+// mask of the skin-coloured ellipse. On the 0.18 x 0.26 m head front the ellipse (centre
+// texel (32, 36), half axes 23 x 21 texels) is 13 x 17 cm (World::faceEllipse).
+constexpr double kFaceCu = 32, kFaceCv = 36, kFaceAu = 23, kFaceAv = 21, kFaceTex = 64;
+constexpr double kHeadHeight = 0.26, kHeadHalfWidth = 0.09, kHeadHalfDepth = 0.1;
 cv::Mat faceImage(cv::Mat* skin) {
   cv::Mat img(64, 64, CV_8UC1, cv::Scalar(45));
   *skin = cv::Mat(64, 64, CV_8UC1, cv::Scalar(0));
-  cv::ellipse(*skin, {32, 36}, {22, 27}, 0, 0, 360, cv::Scalar(255), cv::FILLED, cv::LINE_AA);
-  cv::ellipse(img, {32, 36}, {22, 27}, 0, 0, 360, cv::Scalar(185), cv::FILLED, cv::LINE_AA);
+  const cv::Point c(static_cast<int>(kFaceCu), static_cast<int>(kFaceCv));
+  const cv::Size ax(static_cast<int>(kFaceAu), static_cast<int>(kFaceAv));
+  cv::ellipse(*skin, c, ax, 0, 0, 360, cv::Scalar(255), cv::FILLED, cv::LINE_AA);
+  cv::ellipse(img, c, ax, 0, 0, 360, cv::Scalar(170), cv::FILLED, cv::LINE_AA);
   cv::circle(img, {23, 30}, 4, cv::Scalar(40), cv::FILLED, cv::LINE_AA);
   cv::circle(img, {41, 30}, 4, cv::Scalar(40), cv::FILLED, cv::LINE_AA);
-  cv::ellipse(img, {32, 50}, {9, 4}, 0, 0, 180, cv::Scalar(90), 2, cv::LINE_AA);
-  cv::line(img, {32, 34}, {30, 43}, cv::Scalar(140), 2, cv::LINE_AA);
+  cv::ellipse(img, {32, 47}, {9, 4}, 0, 0, 180, cv::Scalar(90), 2, cv::LINE_AA);
+  cv::line(img, {32, 34}, {30, 42}, cv::Scalar(130), 2, cv::LINE_AA);
   return img;
+}
+
+// Hands: plain skin (grey 160 with a full skin mask).
+cv::Mat handImage(cv::Mat* skin) {
+  *skin = cv::Mat(8, 8, CV_8UC1, cv::Scalar(255));
+  return cv::Mat(8, 8, CV_8UC1, cv::Scalar(160));
+}
+
+// Default colours by person index: clothing (hue, saturation) including near-skin hues (coral,
+// brown, beige), skin tones around the thesis' (11 deg, 0.5).
+Eigen::Vector2d defaultClothing(size_t i) {
+  static const double c[8][2] = {{0, 0},    {225, 0.6}, {8, 0.45},  {130, 0.45},
+                                 {35, 0.3}, {18, 0.5},  {355, 0.6}, {210, 0.4}};
+  return {c[i % 8][0], c[i % 8][1]};
+}
+Eigen::Vector2d defaultSkin(size_t i) {
+  static const double s[6][2] = {{11, 0.5}, {9, 0.45}, {13, 0.55}, {10, 0.52}, {12, 0.47}, {14, 0.5}};
+  return {s[i % 6][0], s[i % 6][1]};
 }
 
 Eigen::Vector2d vec2(const std::vector<double>& v) { return {v[0], v[1]}; }
@@ -259,16 +282,53 @@ void World::peopleQuads(double t, std::vector<Quad>* out) const {
     Eigen::Vector2d xy;
     double yaw;
     p.poseAt(t, &xy, &yaw);
-    const double head = 0.26;
-    const double body_top = p.height - head;
+    const double body_top = p.height - kHeadHeight;
     // Legs and torso: a box 0.46 wide and 0.26 deep (x = facing direction).
+    size_t first = out->size();
     boxQuads(xy, 0.13, 0.23, yaw, 0.0, body_top, p.body_texture, 0, false, 1.0, out);
+    for (size_t k = first; k < out->size(); ++k) {
+      (*out)[k].hue = p.clothing.x();
+      (*out)[k].saturation = p.clothing.y();
+    }
+    // Hands: 6 x 8 x 10 cm at the sides of the torso, 0.45 of the height up.
+    if (p.hand_texture >= 0) {
+      const Eigen::Vector2d ey(-std::sin(yaw), std::cos(yaw)), ex(std::cos(yaw), std::sin(yaw));
+      const double zh = 0.45 * p.height;
+      for (const double side : {-1.0, 1.0}) {
+        first = out->size();
+        boxQuads(xy + side * 0.27 * ey + 0.03 * ex, 0.04, 0.03, yaw, zh, zh + 0.1,
+                 p.hand_texture, 0, true, 1.0, out);
+        for (size_t k = first; k < out->size(); ++k) {
+          (*out)[k].skin_hue = p.skin.x();
+          (*out)[k].skin_saturation = p.skin.y();
+        }
+      }
+    }
     // Head: flat-shaded box with the face picture on the front.
-    const size_t first = out->size();
-    boxQuads(xy, 0.1, 0.09, yaw, body_top, p.height, -1, 0, true, 0.45, out);
+    first = out->size();
+    boxQuads(xy, kHeadHalfDepth, kHeadHalfWidth, yaw, body_top, p.height, -1, 0, true, 0.45, out);
     (*out)[first].texture = p.face_texture;
     (*out)[first].shade = 1.0;
+    (*out)[first].skin_hue = p.skin.x();
+    (*out)[first].skin_saturation = p.skin.y();
   }
+}
+
+void World::faceEllipse(size_t i, double t, Eigen::Vector3d* center, Eigen::Vector3d* right,
+                        Eigen::Vector3d* up, Eigen::Vector3d* normal) const {
+  const Person& p = people.at(i);
+  Eigen::Vector2d xy;
+  double yaw;
+  p.poseAt(t, &xy, &yaw);
+  const Eigen::Vector3d ex(std::cos(yaw), std::sin(yaw), 0), ey(-std::sin(yaw), std::cos(yaw), 0);
+  const double body_top = p.height - kHeadHeight;
+  // The front quad spans right = ey (texture column 0 at -hy), up = z (texture row 0 at the top).
+  const double a = kFaceCu / kFaceTex, b = 1.0 - kFaceCv / kFaceTex;
+  *center = Eigen::Vector3d(xy.x(), xy.y(), body_top) + kHeadHalfDepth * ex +
+            (2 * a - 1) * kHeadHalfWidth * ey + b * kHeadHeight * Eigen::Vector3d::UnitZ();
+  *right = ey * (kFaceAu / kFaceTex * 2 * kHeadHalfWidth);
+  *up = Eigen::Vector3d::UnitZ() * (kFaceAv / kFaceTex * kHeadHeight);
+  *normal = ex;
 }
 
 bool World::collides(double x, double y, double radius, double z_max_robot) const {
@@ -453,13 +513,15 @@ World loadWorld(const std::string& yaml_path) {
 
     const YAML::Node people = root["people"];
     if (people && !people.IsSequence()) fail(yaml_path, people, "'people' must be a list");
-    int face = -1;
+    int face = -1, hand = -1;
     for (const YAML::Node& n : people ? people : YAML::Node(YAML::NodeType::Sequence)) {
       if (!n.IsMap()) fail(yaml_path, n, "each person must be a map");
       if (face < 0) {
         cv::Mat skin;
         const cv::Mat img = faceImage(&skin);
         face = L.addTexture("generated:face", img, skin);
+        const cv::Mat himg = handImage(&skin);
+        hand = L.addTexture("generated:hand", himg, skin);
       }
       Person p;
       p.position = vec2(L.vec(n, "at", 2, !n["path"], {0, 0}));
@@ -477,6 +539,12 @@ World loadWorld(const std::string& yaml_path) {
       }
       p.body_texture = L.texture(n, "body", false);
       p.face_texture = face;
+      p.hand_texture = hand;
+      const size_t idx = w.people.size();
+      p.clothing = vec2(L.vec(n, "clothing", 2, false, {defaultClothing(idx).x(), defaultClothing(idx).y()}));
+      p.skin = vec2(L.vec(n, "skin", 2, false, {defaultSkin(idx).x(), defaultSkin(idx).y()}));
+      if (p.clothing.y() < 0 || p.clothing.y() > 1 || p.skin.y() < 0 || p.skin.y() > 1)
+        fail(yaml_path, n, "person 'clothing'/'skin' saturation must be in [0, 1]");
       w.people.push_back(p);
     }
   } catch (const YAML::Exception& e) {

@@ -46,6 +46,10 @@ struct Quad {
   double repeat_u = 1, repeat_v = 1;
   double shade = 1.0;  // brightness factor applied to the texture (or grey 128 * shade)
   bool two_sided = false;
+  // Colour view only: HSV hue [deg] and saturation of the surface (0 = grey; value = the grey
+  // level) and of its texture's skin texels (people's faces and hands).
+  double hue = 0, saturation = 0;
+  double skin_hue = 11, skin_saturation = 0.5;
 };
 
 struct Door {
@@ -69,7 +73,8 @@ struct Box {
   double z_min = 0;
 };
 
-// An upright textured figure (body box + head box with a face on the front). Static at
+// An upright textured figure (body box, two skin-coloured hands at its sides, head box with a
+// face on the front: a skin ellipse of 13 x 17 cm, see faceEllipse()). Static at
 // `position` facing `yaw`, or walking along `path` (back and forth) at `speed`.
 struct Person {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();
@@ -77,7 +82,11 @@ struct Person {
   double height = 1.7;
   std::vector<Eigen::Vector2d> path;  // optional waypoints; position is ignored if set
   double speed = 0.5;                 // m/s along the path
-  int body_texture = -1, face_texture = -1;
+  int body_texture = -1, face_texture = -1, hand_texture = -1;
+  // Colour view: clothing and skin as (HSV hue [deg], saturation); YAML `clothing: [h, s]`,
+  // `skin: [h, s]`, by default from a palette by the person's index (docs/sim.md).
+  Eigen::Vector2d clothing = Eigen::Vector2d::Zero();
+  Eigen::Vector2d skin = Eigen::Vector2d(11, 0.5);
 
   // Position and facing direction at sim time t (path: ping-pong along the waypoints).
   void poseAt(double t, Eigen::Vector2d* xy, double* yaw_out) const;
@@ -109,6 +118,10 @@ struct World {
 
   // Appends the quads of all people at sim time t.
   void peopleQuads(double t, std::vector<Quad>* out) const;
+  // The skin ellipse of person i's face at time t: centre (world), half axes along the face's
+  // right and up directions [m], and the face's outward normal.
+  void faceEllipse(size_t i, double t, Eigen::Vector3d* center, Eigen::Vector3d* right,
+                   Eigen::Vector3d* up, Eigen::Vector3d* normal) const;
   // True if the disc of `radius` around (x, y) overlaps an obstacle footprint lower than
   // z_max_robot or leaves the floor.
   bool collides(double x, double y, double radius, double z_max_robot = 1.5) const;

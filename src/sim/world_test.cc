@@ -72,8 +72,8 @@ TEST(World, LoadsGeometry) {
   // floor + ceiling + 4 * 4 wall-piece sides + 5 box faces + 1 poster
   EXPECT_EQ(w.quads.size(), 2u + 16u + 5u + 1u);
   EXPECT_EQ(w.people.size(), 2u);
-  // Texture cache: t.png plain and t.png cropped+rotated, plus the generated face.
-  EXPECT_EQ(w.textures.size(), 3u);
+  // Texture cache: t.png plain and t.png cropped+rotated, plus the generated face and hand.
+  EXPECT_EQ(w.textures.size(), 4u);
   const Texture& crop = w.textures[w.quads.back().texture];
   EXPECT_EQ(crop.width(), 8);   // 4 x 8 crop rotated by 90 degrees
   EXPECT_EQ(crop.height(), 4);
@@ -85,7 +85,7 @@ TEST(World, LoadsGeometry) {
   EXPECT_TRUE(w.collides(9.9, 3.0, 0.3));   // leaves the floor
   std::vector<Quad> q;
   w.peopleQuads(0, &q);
-  EXPECT_EQ(q.size(), 2u * (4 + 5));
+  EXPECT_EQ(q.size(), 2u * (4 + 2 * 5 + 5));  // body, two hands, head
 }
 
 TEST(World, PeopleWalkBackAndForth) {

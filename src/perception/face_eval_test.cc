@@ -1,0 +1,39 @@
+// CI case of the face evaluation: a small seeded set of reception frames (SGBM stereo depth),
+// thresholds a little below the 500-frame numbers of docs/perception.md.
+#include "perception/face_eval.h"
+
+#include <gtest/gtest.h>
+
+namespace sigma {
+namespace perception {
+namespace {
+
+TEST(FaceEval, SkinDetectorOnSeededReceptionFrames) {
+  FaceEvalOptions o;
+  o.world = std::string(SIGMA_SOURCE_DIR) + "/worlds/reception.yaml";
+  o.frames = 60;
+  o.seed = 7;
+  o.min_distance = 1.0;
+  o.max_distance = 3.0;
+  const FaceEvalResult r = evaluateFaces(o);
+  std::cout << r.json(o) << std::endl;
+  EXPECT_EQ(r.frames, 60);
+  EXPECT_GT(r.targets, 30);
+  EXPECT_GE(r.precision, 0.9);
+  EXPECT_GE(r.recall_1_3m, 0.8);
+  EXPECT_LE(r.position_error_m, 0.15);
+}
+
+TEST(FaceEval, BadMethodAndWorld) {
+  FaceEvalOptions o;
+  o.world = std::string(SIGMA_SOURCE_DIR) + "/worlds/reception.yaml";
+  o.method = "eigenfaces";
+  EXPECT_THROW(evaluateFaces(o), std::runtime_error);
+  o.method = "skin";
+  o.world = "/nonexistent.yaml";
+  EXPECT_THROW(evaluateFaces(o), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace perception
+}  // namespace sigma
