@@ -33,4 +33,7 @@
   <class name="sigma_robot/FaceDetectorNodelet" type="sigma_robot::FaceDetectorNodelet" base_class_type="nodelet::Nodelet">
     <description>Skin-colour (Appendix A) or Haar/LBP cascade face detector with stereo depth: faces.</description>
   </class>
+  <class name="sigma_robot/TrayMonitorNodelet" type="sigma_robot::TrayMonitorNodelet" base_class_type="nodelet::Nodelet">
+    <description>Food-tray monitor: non-black share, 10 s minimum, tray/level and tray/event.</description>
+  </class>
 </library>

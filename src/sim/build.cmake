@@ -8,6 +8,10 @@ target_link_libraries(sigma_sim sigma_common ${OpenCV_LIBS} yaml-cpp)
 sigma_gtest(sim_world_test src/sim/world_test.cc LIBS sigma_sim)
 sigma_gtest(sim_stereo_renderer_test src/sim/stereo_renderer_test.cc LIBS sigma_sim)
 sigma_gtest(sim_people_truth_test src/sim/people_truth_test.cc LIBS sigma_sim)
+sigma_gtest(sim_tray_scene_test src/sim/tray_scene_test.cc LIBS sigma_sim)
+# rosrun sigma_robot sim_tray _scene:=thesis  (the food-tray camera, tray/image_raw)
+add_executable(sim_tray src/sim/ros/sim_tray_main.cc)
+target_link_libraries(sim_tray sigma_sim_ros sigma_sim ${catkin_LIBRARIES} roslib)
 
 # ROS side: message builders + the nodelet (libsigma_sim_ros, see nodelet_plugins.xml).
 add_library(sigma_sim_ros src/sim/ros/sim_msgs.cc src/sim/ros/sim_nodelet.cc)
@@ -34,7 +38,7 @@ sigma_gtest(sim_true_grid_test src/sim/true_grid_test.cc LIBS sigma_sim)
 add_executable(sim_export_grid src/sim/tools/sim_export_grid_main.cc)
 target_link_libraries(sim_export_grid sigma_sim)
 
-install(TARGETS sigma_sim sigma_sim_ros sim_node sim_record sim_export_grid sim_snapshot
+install(TARGETS sigma_sim sigma_sim_ros sim_node sim_record sim_export_grid sim_snapshot sim_tray
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

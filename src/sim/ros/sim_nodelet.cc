@@ -15,6 +15,11 @@
 //   /tf                     odom -> base_link, base_link -> camera_link (tilt)
 //   /tf_static              camera_link -> camera_{left,right}_optical_frame
 //   /clock                  rosgraph_msgs/Clock (only if ~publish_clock)
+//   /sim/people             sigma_robot/PersonClusters, world frame: every person's true floor
+//                           position (weight 1), each stereo frame
+//   /sim/faces              sigma_robot/FaceDetections, left optical frame: the true boxes and
+//                           centres of the faces >= 50 % visible in the left view (score =
+//                           visible fraction), each stereo frame while subscribed
 // Subscribes: cmd_vel (geometry_msgs/Twist), head/tilt (std_msgs/Float64, commanded [rad]).
 //
 // Parameters (private, defaults):
@@ -57,6 +62,10 @@
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
 
+#include <sigma_robot/FaceDetections.h>
+#include <sigma_robot/PersonClusters.h>
+
+#include "sim/people_truth.h"
 #include "sim/ros/sim_msgs.h"
 #include "sim/sim_robot.h"
 
@@ -81,7 +90,7 @@ class SimNodelet : public nodelet::Nodelet {
   std::unique_ptr<image_transport::ImageTransport> it_;
   image_transport::CameraPublisher left_pub_, right_pub_;
   image_transport::Publisher color_pub_;
-  ros::Publisher depth_pub_, odom_pub_, gt_pub_, tilt_pub_, clock_pub_;
+  ros::Publisher depth_pub_, odom_pub_, gt_pub_, tilt_pub_, clock_pub_, people_pub_, faces_pub_;
   ros::Subscriber cmd_sub_, tilt_sub_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf_;
   std::unique_ptr<tf2_ros::StaticTransformBroadcaster> tf_static_;
@@ -177,6 +186,8 @@ void SimNodelet::onInit() {
   odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 20);
   gt_pub_ = nh.advertise<nav_msgs::Odometry>("ground_truth/odom", 20);
   tilt_pub_ = nh.advertise<std_msgs::Float64>("head/tilt_state", 5);
+  people_pub_ = nh.advertise<sigma_robot::PersonClusters>("/sim/people", 5);
+  faces_pub_ = nh.advertise<sigma_robot::FaceDetections>("/sim/faces", 5);
   if (publish_clock_) clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
   tf_.reset(new tf2_ros::TransformBroadcaster());
   tf_static_.reset(new tf2_ros::StaticTransformBroadcaster());
@@ -229,8 +240,40 @@ void SimNodelet::publishFrame(const ros::Time& stamp) {
   using namespace sigma::sim;
   const bool want_depth = publish_depth_ && depth_pub_.getNumSubscribers() > 0;
   const bool want_color = publish_color_ && color_pub_.getNumSubscribers() > 0;
+  const bool want_faces = faces_pub_.getNumSubscribers() > 0;
   cv::Mat l, r, d, c;
-  robot_->render(&l, &r, want_depth ? &d : nullptr, want_color ? &c : nullptr);
+  robot_->render(&l, &r, want_depth || want_faces ? &d : nullptr, want_color ? &c : nullptr);
+  sigma_robot::PersonClusters people;
+  people.header.stamp = stamp;
+  people.header.frame_id = frames_.world;
+  for (const PersonTruth& p : peopleAt(*world_, robot_->time())) {
+    geometry_msgs::Point pt;
+    pt.x = p.position.x();
+    pt.y = p.position.y();
+    people.positions.push_back(pt);
+    people.weights.push_back(1.f);
+  }
+  people_pub_.publish(people);
+  if (want_faces) {
+    sigma_robot::FaceDetections faces;
+    faces.header.stamp = stamp;
+    faces.header.frame_id = frames_.left;
+    for (const FaceTruth& f : facesInView(*world_, robot_->time(), robot_->worldToLeftOptical(),
+                                          robot_->camera(), &d)) {
+      if (!f.visible()) continue;
+      sigma_robot::FaceDetection m;
+      m.box.x_offset = f.box.x;
+      m.box.y_offset = f.box.y;
+      m.box.width = f.box.width;
+      m.box.height = f.box.height;
+      m.position.x = f.center.x();
+      m.position.y = f.center.y();
+      m.position.z = f.center.z();
+      m.score = static_cast<float>(f.visible_fraction);
+      faces.faces.push_back(m);
+    }
+    faces_pub_.publish(faces);
+  }
   const sigma::StereoCamera& cam = robot_->camera();
   left_pub_.publish(imageMsg(l, stamp, frames_.left),
                     cameraInfoMsg(cam, false, stamp, frames_.left));
