@@ -2,19 +2,24 @@
 # (thesis §2.6) and the people map (§2.4); ROS-free core, nodelets in ros/, tools in tools/.
 add_library(sigma_perception
   src/perception/skin_model.cc src/perception/face_detector.cc
-  src/perception/cascade_face_detector.cc src/perception/tray_monitor.cc)
+  src/perception/cascade_face_detector.cc src/perception/tray_monitor.cc
+  src/perception/people_map.cc)
 target_link_libraries(sigma_perception sigma_common ${OpenCV_LIBS} opencv_objdetect yaml-cpp)
 
 sigma_gtest(perception_test src/perception/face_detector_test.cc
-  src/perception/tray_monitor_test.cc LIBS sigma_perception)
+  src/perception/tray_monitor_test.cc src/perception/people_map_test.cc LIBS sigma_perception)
 
 # Evaluation on simulator frames (depends on src/sim; kept out of the core library).
-add_library(sigma_perception_sim src/perception/stereo_depth.cc src/perception/face_eval.cc)
+add_library(sigma_perception_sim src/perception/stereo_depth.cc src/perception/face_eval.cc
+  src/perception/people_eval.cc)
 target_link_libraries(sigma_perception_sim sigma_perception sigma_sim ${OpenCV_LIBS})
 sigma_gtest(perception_sim_test src/perception/face_eval_test.cc LIBS sigma_perception_sim)
 # rosrun sigma_robot face_eval --world reception --frames 500 --seed 1 [--method cascade]
 add_executable(face_eval src/perception/tools/face_eval_main.cc)
 target_link_libraries(face_eval sigma_perception_sim ${catkin_LIBRARIES})
+# rosrun sigma_robot people_map_eval --world reception --seed 1
+add_executable(people_map_eval src/perception/tools/people_map_eval_main.cc)
+target_link_libraries(people_map_eval sigma_perception_sim ${catkin_LIBRARIES})
 
 # ROS bridge: sigma_robot/FaceDetectorNodelet (nodelet_plugins.xml) and face_detector_node.
 add_library(sigma_perception_ros src/perception/ros/image_inputs.cc
@@ -35,7 +40,7 @@ target_link_libraries(face_train sigma_perception)
 
 install(TARGETS sigma_perception sigma_perception_ros sigma_perception_sim face_detector_node
   tray_monitor_node
-  face_train face_eval
+  face_train face_eval people_map_eval
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
