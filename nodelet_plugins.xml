@@ -36,4 +36,7 @@
   <class name="sigma_robot/TrayMonitorNodelet" type="sigma_robot::TrayMonitorNodelet" base_class_type="nodelet::Nodelet">
     <description>Food-tray monitor: non-black share, 10 s minimum, tray/level and tray/event.</description>
   </class>
+  <class name="sigma_robot/PeopleMapNodelet" type="sigma_robot::PeopleMapNodelet" base_class_type="nodelet::Nodelet">
+    <description>People map P_p(x,t) from skin pixels, stereo depth and the static map: people_map, people.</description>
+  </class>
 </library>

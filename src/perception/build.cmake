@@ -23,7 +23,8 @@ target_link_libraries(people_map_eval sigma_perception_sim ${catkin_LIBRARIES})
 
 # ROS bridge: sigma_robot/FaceDetectorNodelet (nodelet_plugins.xml) and face_detector_node.
 add_library(sigma_perception_ros src/perception/ros/image_inputs.cc
-  src/perception/ros/face_detector_nodelet.cc src/perception/ros/tray_monitor_nodelet.cc)
+  src/perception/ros/face_detector_nodelet.cc src/perception/ros/tray_monitor_nodelet.cc
+  src/perception/ros/people_map_nodelet.cc)
 target_link_libraries(sigma_perception_ros sigma_perception ${catkin_LIBRARIES})
 add_dependencies(sigma_perception_ros ${SIGMA_GEN_DEPS})
 add_executable(face_detector_node src/perception/ros/face_detector_node_main.cc)
@@ -32,6 +33,9 @@ add_dependencies(face_detector_node sigma_perception_ros)
 add_executable(tray_monitor_node src/perception/ros/tray_monitor_node_main.cc)
 target_link_libraries(tray_monitor_node ${catkin_LIBRARIES})
 add_dependencies(tray_monitor_node sigma_perception_ros)
+add_executable(people_map_node src/perception/ros/people_map_node_main.cc)
+target_link_libraries(people_map_node ${catkin_LIBRARIES})
+add_dependencies(people_map_node sigma_perception_ros)
 sigma_gtest(perception_ros_test src/perception/ros/image_inputs_test.cc LIBS sigma_perception_ros)
 
 # rosrun sigma_robot face_train --image IMG --mask MASK --out skin.yaml
@@ -39,7 +43,7 @@ add_executable(face_train src/perception/tools/face_train_main.cc)
 target_link_libraries(face_train sigma_perception)
 
 install(TARGETS sigma_perception sigma_perception_ros sigma_perception_sim face_detector_node
-  tray_monitor_node
+  tray_monitor_node people_map_node
   face_train face_eval people_map_eval
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

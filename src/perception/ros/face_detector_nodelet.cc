@@ -25,7 +25,6 @@
 //   ~cascade_min_neighbors 3 ~cascade_min_size 12
 // Bad input (wrong encoding, no depth for the images, no camera_info) -> a throttled error
 // naming the topic; the frame is skipped.
-#include <deque>
 #include <memory>
 #include <mutex>
 
@@ -45,6 +44,7 @@
 #include "perception/cascade_face_detector.h"
 #include "perception/face_detector.h"
 #include "perception/ros/image_inputs.h"
+#include "perception/ros/stamp_pairer.h"
 
 namespace sigma_robot {
 
@@ -88,6 +88,14 @@ class FaceDetectorNodelet : public nodelet::Nodelet {
       throw std::runtime_error("face_detector: cannot load the cascade ~cascade_file '" +
                                cascade_.file + "'");
 
+    pairer_ = std::make_unique<sp::StampPairer>(
+        sync_tolerance_,
+        [this](const sensor_msgs::ImageConstPtr& i, const sensor_msgs::ImageConstPtr& d) { process(*i, *d); },
+        [this](const sensor_msgs::ImageConstPtr& i) {
+          NODELET_ERROR_THROTTLE(5.0, "face_detector: no depth on %s for the image at %.3f on "
+                                 "%s; skipping it", depth_sub_.getTopic().c_str(),
+                                 i->header.stamp.toSec(), image_sub_.getTopic().c_str());
+        });
     faces_pub_ = nh.advertise<FaceDetections>("faces", 10);
     debug_pub_ = pnh.advertise<sensor_msgs::Image>("debug_image", 2);
     info_sub_ = nh.subscribe<sensor_msgs::CameraInfo>(
@@ -98,16 +106,12 @@ class FaceDetectorNodelet : public nodelet::Nodelet {
     image_sub_ = nh.subscribe<sensor_msgs::Image>(
         "stereo/left/image_color", 5, [this](const sensor_msgs::ImageConstPtr& m) {
           std::lock_guard<std::mutex> lock(mutex_);
-          images_.push_back(m);
-          if (images_.size() > 5) images_.pop_front();
-          pair();
+          pairer_->addImage(m);
         });
     depth_sub_ = nh.subscribe<sensor_msgs::Image>(
         "stereo/left/depth", 5, [this](const sensor_msgs::ImageConstPtr& m) {
           std::lock_guard<std::mutex> lock(mutex_);
-          depths_.push_back(m);
-          if (depths_.size() > 5) depths_.pop_front();
-          pair();
+          pairer_->addDepth(m);
         });
     NODELET_INFO("face_detector: method %s; %s + %s + %s -> %s", method_.c_str(),
                  image_sub_.getTopic().c_str(), depth_sub_.getTopic().c_str(),
@@ -152,32 +156,6 @@ class FaceDetectorNodelet : public nodelet::Nodelet {
       }
     } catch (const std::exception& e) {
       NODELET_ERROR("face_detector: parameters not applied: %s", e.what());
-    }
-  }
-
-  // Pairs buffered images and depths by stamp (both arrive in any order), processes each pair.
-  void pair() {
-    while (!images_.empty()) {
-      const sensor_msgs::ImageConstPtr img = images_.front();
-      sensor_msgs::ImageConstPtr depth;
-      for (const auto& d : depths_)
-        if (std::abs((d->header.stamp - img->header.stamp).toSec()) <= sync_tolerance_) depth = d;
-      if (!depth) {
-        const bool newer_depth = !depths_.empty() &&
-            depths_.back()->header.stamp > img->header.stamp + ros::Duration(sync_tolerance_);
-        if (newer_depth || images_.size() >= 5) {
-          NODELET_ERROR_THROTTLE(5.0, "face_detector: no depth on %s for the image at %.3f on "
-                                 "%s; skipping it", depth_sub_.getTopic().c_str(),
-                                 img->header.stamp.toSec(), image_sub_.getTopic().c_str());
-          images_.pop_front();
-          continue;
-        }
-        return;  // wait for its depth
-      }
-      images_.pop_front();
-      while (!depths_.empty() && depths_.front()->header.stamp <= depth->header.stamp)
-        depths_.pop_front();
-      process(*img, *depth);
     }
   }
 
@@ -256,7 +234,7 @@ class FaceDetectorNodelet : public nodelet::Nodelet {
   boost::recursive_mutex reconfigure_mutex_;
   std::unique_ptr<dynamic_reconfigure::Server<FaceDetectorConfig>> reconfigure_;
   sensor_msgs::CameraInfoConstPtr info_;
-  std::deque<sensor_msgs::ImageConstPtr> images_, depths_;
+  std::unique_ptr<sp::StampPairer> pairer_;
   ros::Publisher faces_pub_, debug_pub_;
   ros::Subscriber info_sub_, image_sub_, depth_sub_;
 };
