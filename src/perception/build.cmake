@@ -48,3 +48,8 @@ install(TARGETS sigma_perception sigma_perception_ros sigma_perception_sim face_
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+# bench/perception_bench: face detection per 320x240 frame, people-map update (JSON lines).
+add_executable(perception_bench bench/perception_bench.cc)
+target_link_libraries(perception_bench sigma_perception_sim)
+target_compile_definitions(perception_bench PRIVATE SIGMA_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

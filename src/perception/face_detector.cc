@@ -30,6 +30,7 @@ cv::Mat skinProbability(const cv::Mat& bgr, const SkinModel& m) {
   float lut_v[256];
   for (int i = 0; i < 256; ++i) lut_v[i] = static_cast<float>(peakGaussian(i / 255.0, m.v_mean, m.v_sigma));
   const double inv_hs = 1.0 / m.h_sigma;
+  const float inv_ss = static_cast<float>(1.0 / m.s_sigma);
   for (int y = 0; y < bgr.rows; ++y) {
     const uchar* s = bgr.ptr<uchar>(y);
     float* o = p.ptr<float>(y);
@@ -55,8 +56,9 @@ cv::Mat skinProbability(const cv::Mat& bgr, const SkinModel& m) {
       float dh = std::abs(h - static_cast<float>(m.h_mean));
       if (dh > 180.f) dh = 360.f - dh;
       const float zh = dh * static_cast<float>(inv_hs);
-      const float zs = (sat - static_cast<float>(m.s_mean)) / static_cast<float>(m.s_sigma);
-      o[x] = pv * std::exp(-0.5f * (zh * zh + zs * zs));
+      const float zs = (sat - static_cast<float>(m.s_mean)) * inv_ss;
+      const float z2 = zh * zh + zs * zs;
+      o[x] = z2 > 36.f ? 0.f : pv * std::exp(-0.5f * z2);  // beyond 6 sigma: < 1.6e-8
     }
   }
   return p;
