@@ -20,6 +20,7 @@ void FaceDetectorParams::validate() const {
     bad("area_sigma, depth_sigma and height_sigma must be > 0");
   if (!(area_ratio > 0)) bad("area_ratio must be > 0");
   if (!(min_depth >= 0) || !(max_depth > min_depth)) bad("need 0 <= min_depth < max_depth");
+  if (!(depth_trim >= 0 && depth_trim < 0.5)) bad("depth_trim must be in [0, 0.5)");
 }
 
 cv::Mat skinProbability(const cv::Mat& bgr, const SkinModel& m) {
@@ -78,26 +79,23 @@ cv::Mat majorityFilter(const cv::Mat& mask, int k) {
 }
 
 std::vector<FaceCandidate> components(const cv::Mat& mask, const cv::Mat& depth, int min_area,
-                                      double min_depth, double max_depth) {
+                                      double min_depth, double max_depth, double trim) {
   if (mask.type() != CV_8UC1) throw std::runtime_error("components: mask must be CV_8UC1");
   const bool has_depth = !depth.empty();
   if (has_depth && (depth.type() != CV_32FC1 || depth.size() != mask.size()))
     throw std::runtime_error("components: depth must be CV_32FC1 of the mask's size");
+  if (!(trim >= 0 && trim < 0.5)) throw std::runtime_error("components: trim must be in [0, 0.5)");
   cv::Mat labels, stats, centroids;
   const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 4, CV_32S);
-  std::vector<double> dsum(n, 0.0);
-  std::vector<int> dcount(n, 0);
+  std::vector<std::vector<float>> z(n);
   if (has_depth) {
     for (int y = 0; y < mask.rows; ++y) {
       const int* l = labels.ptr<int>(y);
       const float* d = depth.ptr<float>(y);
       for (int x = 0; x < mask.cols; ++x) {
-        if (l[x] == 0) continue;
-        const float z = d[x];
-        if (std::isfinite(z) && z >= min_depth && z <= max_depth) {
-          dsum[l[x]] += z;
-          ++dcount[l[x]];
-        }
+        if (l[x] == 0 || stats.at<int>(l[x], cv::CC_STAT_AREA) < min_area) continue;
+        const float v = d[x];
+        if (std::isfinite(v) && v >= min_depth && v <= max_depth) z[l[x]].push_back(v);
       }
     }
   }
@@ -111,8 +109,20 @@ std::vector<FaceCandidate> components(const cv::Mat& mask, const cv::Mat& depth,
     c.u = centroids.at<double>(i, 0);
     c.v = centroids.at<double>(i, 1);
     c.area = area;
-    c.depth_pixels = dcount[i];
-    c.depth = dcount[i] > 0 ? dsum[i] / dcount[i] : 0.0;
+    std::vector<float>& zi = z[i];
+    c.depth_pixels = static_cast<int>(zi.size());
+    if (!zi.empty()) {
+      // Mean of the depths between the trim and 1 - trim quantiles (trim 0: the plain mean).
+      size_t lo = 0, hi = zi.size();
+      if (trim > 0) {
+        std::sort(zi.begin(), zi.end());
+        lo = static_cast<size_t>(trim * zi.size());
+        hi = std::max(lo + 1, zi.size() - lo);
+      }
+      double sum = 0;
+      for (size_t k = lo; k < hi; ++k) sum += zi[k];
+      c.depth = sum / (hi - lo);
+    }
     out.push_back(c);
   }
   return out;
@@ -158,7 +168,7 @@ std::vector<FaceCandidate> FaceDetector::detect(const cv::Mat& bgr, const cv::Ma
   cv::Mat mask = prob > p_.skin_threshold;
   cv::Mat filtered = majorityFilter(mask, p_.majority_window);
   std::vector<FaceCandidate> cands =
-      components(filtered, depth, p_.min_area, p_.min_depth, p_.max_depth);
+      components(filtered, depth, p_.min_area, p_.min_depth, p_.max_depth, p_.depth_trim);
   for (FaceCandidate& c : cands) scoreCandidate(p_, K, &c, T_floor_cam);
   std::sort(cands.begin(), cands.end(),
             [](const FaceCandidate& a, const FaceCandidate& b) { return a.score > b.score; });

@@ -42,6 +42,8 @@ struct FaceDetectorParams {
   double height_mean = 1.55, height_sigma = 0.3; // p(face|h) above the floor [m] (with a pose)
   double min_score = 0.5;       // report components scoring above this
   double min_depth = 0.2, max_depth = 10.0;      // valid stereo depth range [m]
+  double depth_trim = 0.0;      // D_i = mean of the depths between the trim and 1 - trim
+                                // quantiles (0 = the thesis' plain mean; 0.25 = interquartile)
   // Throws std::runtime_error naming the bad parameter.
   void validate() const;
 };
@@ -75,9 +77,10 @@ cv::Mat majorityFilter(const cv::Mat& mask, int k);
 
 // 4-connected components of a 0/non-0 mask with at least min_area pixels: box, centroid,
 // area, and the mean of the valid (finite, in [min_depth, max_depth]) pixels of `depth`
-// (CV_32FC1 metres, may be empty). Scores are left at 0.
+// (CV_32FC1 metres, may be empty) between the trim and 1 - trim quantiles. Scores are left at 0.
 std::vector<FaceCandidate> components(const cv::Mat& mask, const cv::Mat& depth, int min_area,
-                                      double min_depth = 0.2, double max_depth = 10.0);
+                                      double min_depth = 0.2, double max_depth = 10.0,
+                                      double trim = 0.0);
 
 // Fills model_area, p_area, p_depth, p_height, score and position of a candidate (score 0
 // without depth). T_floor_cam: camera optical frame in a z-up frame whose z = 0 is the floor

@@ -113,6 +113,9 @@ TEST(Components, FourConnectivityAreaAndMeanDepth) {
   EXPECT_EQ(c[1].area, 49);
   EXPECT_EQ(c[1].depth_pixels, 35);
   EXPECT_NEAR(c[1].depth, (21 * 3.0 + 14 * 2.0) / 35, 1e-6);
+  // Interquartile mean of 14 x 2 m and 21 x 3 m: dropping 8 at each end of the sorted 35
+  // leaves 6 x 2 m and 13 x 3 m.
+  EXPECT_NEAR(components(m, d, 49, 0.2, 10, 0.25)[1].depth, (6 * 2.0 + 13 * 3.0) / 19, 1e-6);
   EXPECT_EQ(components(m, d, 48).size(), 3u);
   EXPECT_EQ(components(m, cv::Mat(), 49)[0].depth, 0.0);  // no depth at all
 }
