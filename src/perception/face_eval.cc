@@ -174,9 +174,10 @@ FaceEvalResult evaluateFaces(const FaceEvalOptions& o) {
         res.band_detected[band] += target_found;
       }
     }
-    if (!o.dump_dir.empty() && f < 40) {
+    if (!o.dump_dir.empty() && (f < 40 || (target_visible && !target_found))) {
       char name[64];
-      std::snprintf(name, sizeof name, "/face_%03d.png", f);
+      std::snprintf(name, sizeof name, "/face_%03d%s.png", f,
+                    target_visible && !target_found ? "_miss" : "");
       if (cascade) dbg.candidates = dets;
       cv::Mat img = drawFaces(color, dbg, dets);
       for (const sim::FaceTruth& ft : truth)

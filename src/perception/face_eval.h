@@ -35,7 +35,7 @@ struct FaceEvalOptions {
   FaceDetectorParams skin;
   CascadeParams cascade;
   StereoDepthParams stereo_params;
-  std::string dump_dir;       // if set: write the first frames' debug images here
+  std::string dump_dir;       // if set: debug images of the first 40 frames and of every miss
 };
 
 struct FaceEvalResult {

@@ -6,7 +6,7 @@
 //   --area-ratio F --depth-sigma M  --min-score S  --no-height-prior  --thesis (literal
 //   Appendix A priors: area N(A_m, 0.35 A_m), depth N(2, 0.5), plain mean depth, no height
 //   prior)  --depth-trim Q  --cascade FILE  --min-neighbors N  --dump DIR (debug
-//   images of the first 40 frames: detections green, true faces cyan)
+//   images of the first 40 frames and of every missed target: detections green, true faces cyan)
 #include <cstdlib>
 #include <iostream>
 #include <string>
