@@ -40,3 +40,8 @@
     <description>People map P_p(x,t) from skin pixels, stereo depth and the static map: people_map, people.</description>
   </class>
 </library>
+<library path="lib/libsigma_nav_ros">
+  <class name="sigma_robot/NavigatorNodelet" type="sigma_robot::NavigatorNodelet" base_class_type="nodelet::Nodelet">
+    <description>Navigator with move_base's interface: costmap, bfs/astar/ompl planners, floor detection, path-following POMDP.</description>
+  </class>
+</library>

@@ -87,6 +87,11 @@ struct Person {
   // `skin: [h, s]`, by default from a palette by the person's index (docs/sim.md).
   Eigen::Vector2d clothing = Eigen::Vector2d::Zero();
   Eigen::Vector2d skin = Eigen::Vector2d(11, 0.5);
+  // Scripted walker: waits at path[0] until start_time [s], then walks; `once`: one pass,
+  // then stands at the last point (default: back and forth for ever).
+  double start_time = 0;
+  bool once = false;
+  static constexpr double kRadius = 0.25;  // collision disc of the body [m]
 
   // Position and facing direction at sim time t (path: ping-pong along the waypoints).
   void poseAt(double t, Eigen::Vector2d* xy, double* yaw_out) const;
@@ -125,6 +130,8 @@ struct World {
   // True if the disc of `radius` around (x, y) overlaps an obstacle footprint lower than
   // z_max_robot or leaves the floor.
   bool collides(double x, double y, double radius, double z_max_robot = 1.5) const;
+  // True if the disc overlaps a person's body disc (Person::kRadius) at sim time t.
+  bool collidesPerson(double x, double y, double radius, double t) const;
 };
 
 // Loads a world file. Textures are resolved relative to the file's directory. Throws
