@@ -12,7 +12,7 @@ set(SIGMA_CATKIN_COMPONENTS
   roscpp rospy nodelet pluginlib std_msgs std_srvs sensor_msgs geometry_msgs nav_msgs
   visualization_msgs tf2 tf2_ros tf2_geometry_msgs tf2_eigen image_transport
   camera_info_manager cv_bridge message_filters dynamic_reconfigure
-  rosbag actionlib move_base_msgs)
+  rosbag actionlib move_base_msgs diagnostic_msgs)
 find_package(catkin REQUIRED COMPONENTS ${SIGMA_CATKIN_COMPONENTS} message_generation)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs features2d flann calib3d video videoio highgui)
 find_package(Eigen3 REQUIRED)

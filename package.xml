@@ -37,6 +37,7 @@
   <depend>rosbag</depend>
   <depend>actionlib</depend>
   <depend>move_base_msgs</depend>
+  <depend>diagnostic_msgs</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <depend>octomap</depend>

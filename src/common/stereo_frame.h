@@ -40,6 +40,12 @@ struct MotionEstimate {
   // Covariance of delta's [roll, pitch, yaw, x, y, z] (see common/pose.h), (J^T J)^-1 scaled.
   Matrix6d covariance = Matrix6d::Identity();
   int matches = 0, inliers = 0;
+  // Stamp of the frame `delta` is relative to: the previous frame, or (VisualOdometry::process
+  // after a gap) the last good keyframe; odometry/motion_source.h turns it into a per-frame step.
+  double reference_stamp = 0;
+  // Which motion this is once odometry/motion_source.h chose: "visual", "wheel", "fused",
+  // "none" (empty: straight from visual odometry).
+  std::string source;
   bool ok() const { return status == Status::kOk; }
 };
 

@@ -1,12 +1,18 @@
 # odometry: stereo SIFT visual odometry (thesis §5.4): E-RANSAC + Ceres LM + covariance.
 add_library(sigma_odometry
   src/odometry/essential_ransac.cc src/odometry/pose_refiner.cc src/odometry/visual_odometry.cc
-  src/odometry/trajectory_covariance.cc)
+  src/odometry/trajectory_covariance.cc src/odometry/motion_source.cc
+  src/odometry/vo_front_end.cc src/odometry/filter_front_end.cc)
 target_link_libraries(sigma_odometry sigma_common Ceres::ceres)
 
 sigma_gtest(odometry_core_test src/odometry/essential_ransac_test.cc
   src/odometry/pose_refiner_test.cc src/odometry/visual_odometry_test.cc
-  src/odometry/trajectory_covariance_test.cc LIBS sigma_odometry)
+  src/odometry/trajectory_covariance_test.cc src/odometry/motion_source_test.cc
+  src/odometry/filter_front_end_test.cc LIBS sigma_odometry)
+
+# vo/odom -> VoSample for the filters' nodelets (odometry/ros/vo_odom_msgs.h).
+add_library(sigma_odometry_msgs src/odometry/ros/vo_odom_msgs.cc)
+target_link_libraries(sigma_odometry_msgs sigma_odometry ${catkin_LIBRARIES})
 
 # ROS bridge: sigma_robot/VisualOdometryNodelet (nodelet_plugins.xml) and visual_odometry_node.
 add_library(sigma_odometry_ros src/odometry/ros/visual_odometry_nodelet.cc)
@@ -21,7 +27,7 @@ add_executable(vo_offline src/odometry/tools/vo_offline_main.cc)
 target_link_libraries(vo_offline sigma_odometry sigma_features_info sigma_common_ros)
 add_dependencies(vo_offline ${SIGMA_GEN_DEPS})
 
-install(TARGETS sigma_odometry sigma_odometry_ros visual_odometry_node vo_offline
+install(TARGETS sigma_odometry sigma_odometry_msgs sigma_odometry_ros visual_odometry_node vo_offline
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

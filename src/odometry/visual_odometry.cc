@@ -66,6 +66,7 @@ VisualOdometry::VisualOdometry(const StereoCamera& cam, const VisualOdometryPara
 MotionEstimate VisualOdometry::estimate(const StereoFrame& prev, const StereoFrame& cur) const {
   const VisualOdometryParams& p = params_;
   MotionEstimate m;
+  m.reference_stamp = prev.stamp;
   const std::vector<int> ip = usable(prev, p.max_depth, R1_), ic = usable(cur, p.max_depth, R1_);
   if (static_cast<int>(ip.size()) < p.min_matches || static_cast<int>(ic.size()) < p.min_matches)
     return failure(m, MotionEstimate::Status::kTooFewMatches,
@@ -196,22 +197,44 @@ MotionEstimate VisualOdometry::process(const StereoFrame& frame) {
     MotionEstimate m;
     m.status = MotionEstimate::Status::kNoPrevious;
     m.message = "first frame";
+    m.reference_stamp = frame.stamp;
     return m;
   }
   MotionEstimate m = estimate(prev_, frame);
+  if (!m.ok() && has_recent_) {  // gap: the keyframe does not match; try the latest frame
+    MotionEstimate r = estimate(recent_, frame);
+    if (r.ok()) {
+      m = r;
+      m.message = "chain restarted at the frame of t=" + std::to_string(recent_.stamp) +
+                  " (the keyframe of t=" + std::to_string(prev_.stamp) + " no longer matches)";
+    }
+  }
+  const bool enough = static_cast<int>(frame.features.size()) >= params_.min_matches;
   if (m.ok()) {
-    pose_ = pose_ * m.delta;
+    pose_ = pose_ * m.delta;  // a restart loses the gap's motion here (no wheels in this class)
     last_delta_ = m.delta;
     prev_ = frame;
-  } else if (static_cast<int>(frame.features.size()) >= params_.min_matches) {
-    prev_ = frame;
+    has_recent_ = false;
+    gap_ = 0;
+  } else {
+    ++gap_;
+    if (enough) {
+      recent_ = frame;
+      has_recent_ = true;
+    }
+    if (gap_ > params_.max_gap_frames && has_recent_) {  // give the keyframe up
+      prev_ = recent_;
+      has_recent_ = false;
+    }
   }
   return m;
 }
 
 void VisualOdometry::reset() {
-  has_prev_ = false;
+  has_prev_ = has_recent_ = false;
+  gap_ = 0;
   prev_ = StereoFrame();
+  recent_ = StereoFrame();
   pose_ = Eigen::Isometry3d::Identity();
   last_delta_ = Eigen::Isometry3d::Identity();
 }

@@ -32,6 +32,12 @@ struct VisualOdometryParams {
   int min_inliers = 10;        // fewer final inliers -> kTooFewInliers
   double max_translation = 1.0;  // |t| per frame above this -> kDiverged [m]
   double max_rotation = 0.6;     // rotation per frame above this -> kDiverged [rad]
+  // --- gaps (process()) ---
+  // After a failure the last good frame stays the keyframe for up to this many failed frames:
+  // each new frame is matched against it first (a short gap costs no drift), then against the
+  // latest frame with features (the chain restarts there). 0 = the previous behaviour (the
+  // keyframe is replaced by the first failed frame with enough features).
+  int max_gap_frames = 30;
 };
 
 class VisualOdometry {
@@ -54,11 +60,14 @@ class VisualOdometry {
   // frame). Stateless.
   MotionEstimate estimate(const StereoFrame& prev, const StereoFrame& cur) const;
 
-  // Stateful use: the motion since the last accepted frame; the first call returns
-  // kNoPrevious. After a failure the older frame is kept as reference if the new frame has
-  // fewer than min_matches features (black, saturated, blurred), else the new frame replaces
-  // it (the trajectory then has a gap of unknown motion, reported by the status).
+  // Stateful use: the motion since the reference frame (MotionEstimate::reference_stamp): the
+  // last accepted frame (keyframe) or, when that no longer matches during a gap, the latest
+  // failed frame with >= min_matches features (the chain restarts; pose() then loses the
+  // motion of the gap, which odometry/motion_source.h bridges with wheel odometry). The first
+  // call returns kNoPrevious. After max_gap_frames failures the keyframe is given up.
   MotionEstimate process(const StereoFrame& frame);
+  // Failed frames since the last accepted one.
+  int gapFrames() const { return gap_; }
   // Accumulated pose of the current camera in the first camera's frame.
   const Eigen::Isometry3d& pose() const { return pose_; }
   void reset();
@@ -67,8 +76,10 @@ class VisualOdometry {
   StereoCamera cam_;
   Eigen::Matrix3d R1_ = Eigen::Matrix3d::Identity();
   VisualOdometryParams params_;
-  bool has_prev_ = false;
-  StereoFrame prev_;
+  bool has_prev_ = false, has_recent_ = false;
+  StereoFrame prev_;    // keyframe: the last accepted frame
+  StereoFrame recent_;  // during a gap: the latest failed frame with enough features
+  int gap_ = 0;
   Eigen::Isometry3d pose_ = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d last_delta_ = Eigen::Isometry3d::Identity();
 };

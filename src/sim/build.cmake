@@ -2,7 +2,7 @@
 # waypoint driver), its ROS shells (SimNodelet, sim_node) and tools (sim_record, ...).
 add_library(sigma_sim
   src/sim/world.cc src/sim/stereo_renderer.cc src/sim/diff_drive.cc src/sim/sim_robot.cc
-  src/sim/waypoint_driver.cc src/sim/true_grid.cc)
+  src/sim/waypoint_driver.cc src/sim/true_grid.cc src/sim/random_path.cc)
 target_link_libraries(sigma_sim sigma_common ${OpenCV_LIBS} yaml-cpp)
 
 sigma_gtest(sim_world_test src/sim/world_test.cc LIBS sigma_sim)
@@ -19,6 +19,12 @@ add_dependencies(sim_node sigma_sim_ros)
 
 add_executable(sim_record src/sim/tools/sim_record_main.cc)
 target_link_libraries(sim_record sigma_sim_ros sigma_sim ${catkin_LIBRARIES} roslib)
+
+# rosrun sigma_robot random_path --world office --seed 3 --length 50 --out path.csv
+add_executable(random_path src/sim/tools/random_path_main.cc)
+target_link_libraries(random_path sigma_sim ${catkin_LIBRARIES} roslib)
+install(TARGETS random_path RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+sigma_gtest(sim_random_path_test src/sim/random_path_test.cc LIBS sigma_sim)
 
 add_executable(sim_render_bench bench/sim_render_bench.cc)
 target_link_libraries(sim_render_bench sigma_sim)

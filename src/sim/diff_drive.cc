@@ -54,8 +54,8 @@ void DiffDriveBase::step(double dt) {
   const double sd = p_.odom_noise_lin * std::sqrt(std::abs(d));
   const double sth = std::sqrt(p_.odom_noise_ang * p_.odom_noise_ang * std::abs(dth) +
                                p_.odom_noise_drift * p_.odom_noise_drift * std::abs(d));
-  const double d_o = d + sd * normal_(rng_);
-  const double dth_o = dth + sth * normal_(rng_);
+  const double d_o = d * (1 + p_.odom_scale_error) + sd * normal_(rng_);
+  const double dth_o = dth * (1 + p_.odom_turn_error) + sth * normal_(rng_);
   odom_.x() += d_o * std::cos(odom_.z() + 0.5 * dth_o);
   odom_.y() += d_o * std::sin(odom_.z() + 0.5 * dth_o);
   odom_.z() = wrapAngle(odom_.z() + dth_o);

@@ -6,7 +6,8 @@
 //   dth_odom = dth + N(0, ang^2 * |dth| + drift^2 * |d|)
 // so that the errors grow as random walks: after driving D metres straight the distance
 // error has std lin * sqrt(D) and the heading error drift * sqrt(D); after turning A rad in
-// place the heading error has std ang * sqrt(A).
+// place the heading error has std ang * sqrt(A). Systematic errors on top (a real base's wheel
+// radius and wheelbase calibration): d_odom *= 1 + scale_error, dth_odom *= 1 + turn_error.
 #pragma once
 #include <random>
 
@@ -19,6 +20,8 @@ struct DiffDriveParams {
   double odom_noise_lin = 0.02;    // [m / sqrt(m)]
   double odom_noise_ang = 0.02;    // [rad / sqrt(rad)]
   double odom_noise_drift = 0.01;  // [rad / sqrt(m)]
+  double odom_scale_error = 0.0;   // systematic distance error (0.01 = odometry reads 1 % long)
+  double odom_turn_error = 0.0;    // systematic rotation error (0.02 = turns read 2 % large)
   double max_lin_vel = 1.0;        // command limits [m/s], [rad/s]
   double max_ang_vel = 1.5;
   double max_lin_acc = 0.8;        // acceleration limits [m/s^2], [rad/s^2]; 0 = none

@@ -111,6 +111,21 @@ TEST(DiffDrive, OdometryNoiseGrowsAsDocumented) {
   EXPECT_EQ(a.truePose(), c.truePose());
 }
 
+TEST(DiffDrive, SystematicOdometryErrorsScaleDistanceAndTurns) {
+  DiffDriveParams p = noiseless();
+  p.odom_scale_error = 0.01;
+  p.odom_turn_error = 0.02;
+  DiffDriveBase b(Eigen::Vector3d::Zero(), p);
+  b.setCommand(1.0, 0);  // 4 m straight: odometry reads 4.04 m
+  for (int k = 0; k < 400; ++k) b.step(0.01);
+  EXPECT_NEAR(b.odomPose().x(), 4.04, 1e-9);
+  EXPECT_NEAR(b.truePose().x(), 4.0, 1e-9);
+  DiffDriveBase t(Eigen::Vector3d::Zero(), p);
+  t.setCommand(0, M_PI / 4);  // a quarter turn... reads 2 % more
+  for (int k = 0; k < 200; ++k) t.step(0.01);
+  EXPECT_NEAR(t.odomPose().z(), M_PI / 2 * 1.02, 1e-9);
+}
+
 }  // namespace
 }  // namespace sim
 }  // namespace sigma

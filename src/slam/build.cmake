@@ -24,7 +24,7 @@ add_dependencies(slam_offline ${SIGMA_GEN_DEPS})
 
 # ROS bridge: sigma_robot/SigmaSlamNodelet (nodelet_plugins.xml) and sigma_slam_node.
 add_library(sigma_slam_ros src/slam/ros/sigma_slam_nodelet.cc src/slam/ros/slam_messages.cc)
-target_link_libraries(sigma_slam_ros sigma_slam sigma_features_info sigma_common_ros ${catkin_LIBRARIES})
+target_link_libraries(sigma_slam_ros sigma_slam sigma_odometry_msgs sigma_features_info sigma_common_ros ${catkin_LIBRARIES})
 add_dependencies(sigma_slam_ros ${SIGMA_GEN_DEPS})
 add_executable(sigma_slam_node src/slam/ros/sigma_slam_node_main.cc)
 target_link_libraries(sigma_slam_node ${catkin_LIBRARIES})

@@ -78,7 +78,7 @@ StepReport SigmaSlam::process(const StereoFrame& frame, const MotionEstimate& vo
     if (vo.ok()) {
       delta = vo.delta;
       cov = params_.motion_cov_scale * vo.covariance;
-      r.motion_source = "vo";
+      r.motion_source = vo.source.empty() ? "vo" : vo.source;  // odometry/motion_source.h
     } else if (has_odom && have_prev_odom_) {
       const MotionEstimate m = motionFromWheelOdometry(prev_odom_.inverse() * odom_base,
                                                        params_.base_to_cam, params_.odom_noise);

@@ -74,7 +74,8 @@ struct StepReport {
   double global_inlier_share = 0;  // at q_global's mean (when the mixture is used)
   bool mixture_used = false, resampled = false;
   double n_eff = 0;
-  std::string motion_source;  // "vo", "odom", "none", "first"
+  std::string motion_source;  // "vo" (or MotionEstimate::source: "visual", "fused", "wheel"),
+                              // "odom", "none", "first"
 };
 
 class SigmaSlam {

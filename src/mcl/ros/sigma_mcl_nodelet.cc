@@ -20,6 +20,10 @@
 // Parameters  ~map_dir (required) ~particles (500) ~mixing_ratio (0.8) ~seed (0)
 //             ~update_min_d (0.0 m) ~update_min_a (0.0 rad): filter updates wait until the
 //                   camera moved this far (0 = every frame)
+//             Pairing, motion (vo/odom, else wheels, else none), accumulation and gating live
+//             in sigma::FilterFrontEnd (odometry/filter_front_end.h), driven the same way by
+//             mcl_offline. ~dropped_frames (std_msgs/UInt32, latched): frames missing from
+//             stereo/features by the frame period (each loss also a warning).
 //             ~global_frame_id (map) ~odom_frame_id (odom) ~base_frame_id (base_link)
 //             ~transform_tolerance (0.1 s) ~vo_timeout (0.5 s: features without a vo/odom of
 //                   the same stamp by then use wheel odometry) ~dual_candidates (100)
@@ -28,6 +32,7 @@
 //             ~kd_checks (16: leaves visited per query in the map's kd-trees)
 //             ~threads (0 = all cores: map search, candidate fits, particle weights)
 #include <deque>
+#include <map>
 #include <memory>
 #include <mutex>
 
@@ -41,6 +46,7 @@
 #include <sensor_msgs/point_cloud2_iterator.h>
 #include <sigma_robot/LocalizeOnce.h>
 #include <sigma_robot/StereoFeatures.h>
+#include <std_msgs/UInt32.h>
 #include <std_srvs/Empty.h>
 #include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/buffer.h>
@@ -50,6 +56,8 @@
 #include "common/ros/conversions.h"
 #include "mcl/ros/mcl_ros_params.h"
 #include "mcl/sigma_mcl.h"
+#include "odometry/filter_front_end.h"
+#include "odometry/ros/vo_odom_msgs.h"
 
 namespace sigma_robot {
 
@@ -74,6 +82,15 @@ class SigmaMclNodelet : public nodelet::Nodelet {
     pnh.param("update_min_a", update_min_a_, 0.0);
     pnh.param("vo_timeout", vo_timeout_, 0.5);
     const mcl::MclParams params = sigma::mclParamsFromRos(pnh);
+    sigma::FilterFrontEndParams fp;
+    fp.vo_wait = vo_timeout_;
+    fp.update_min_d = update_min_d_;
+    fp.update_min_a = update_min_a_;
+    fp.source.wheel.alpha1 = params.motion.alpha1;  // amcl's odom_alpha1..4 for the fallback
+    fp.source.wheel.alpha2 = params.motion.alpha2;
+    fp.source.wheel.alpha3 = params.motion.alpha3;
+    fp.source.wheel.alpha4 = params.motion.alpha4;
+    front_.setParams(fp);
     sigma::DescriptorIndexParams index;
     pnh.param("kd_checks", index.checks, 16);
     try {
@@ -90,8 +107,9 @@ class SigmaMclNodelet : public nodelet::Nodelet {
     pose_pub_ = pnh.advertise<geometry_msgs::PoseWithCovarianceStamped>("pose", 5, true);
     cloud_pub_ = nh.advertise<geometry_msgs::PoseArray>("particlecloud", 2, true);
     landmarks_pub_ = pnh.advertise<sensor_msgs::PointCloud2>("landmarks", 1, true);
+    dropped_pub_ = pnh.advertise<std_msgs::UInt32>("dropped_frames", 1, true);
     publishLandmarks();
-    features_sub_ = nh.subscribe("stereo/features", 5, &SigmaMclNodelet::onFeatures, this);
+    features_sub_ = nh.subscribe("stereo/features", 50, &SigmaMclNodelet::onFeatures, this);
     vo_sub_ = nh.subscribe("vo/odom", 20, &SigmaMclNodelet::onVo, this);
     init_sub_ = nh.subscribe("initialpose", 2, &SigmaMclNodelet::onInitialPose, this);
     global_srv_ = nh.advertiseService("global_localization", &SigmaMclNodelet::onGlobal, this);
@@ -99,42 +117,63 @@ class SigmaMclNodelet : public nodelet::Nodelet {
     // Frames whose vo/odom never comes are processed with wheel odometry after vo_timeout.
     drain_timer_ = nh.createTimer(ros::Duration(0.1), [this](const ros::TimerEvent&) {
       std::lock_guard<std::mutex> lock(mutex_);
-      drain(ros::Time::now());
+      drain(ros::Time::now().toSec());
     });
   }
 
  private:
-  struct Pending {
-    StereoFeaturesConstPtr features;
-    nav_msgs::OdometryConstPtr vo;  // null: no VO for this frame (yet)
-  };
-
   void onFeatures(const StereoFeaturesConstPtr& msg) {
     std::lock_guard<std::mutex> lock(mutex_);
-    pending_.push_back({msg, nullptr});
-    for (auto& p : pending_)
-      for (const auto& v : vo_buffer_)
-        if (!p.vo && v->header.stamp == p.features->header.stamp) p.vo = v;
-    drain(msg->header.stamp);
+    const ros::Time stamp = msg->header.stamp;
+    const std::string& cam_frame = msg->header.frame_id;
+    std::string err;
+    Eigen::Isometry3d T_base_cam;
+    if (!lookup(base_frame_, cam_frame, stamp, &T_base_cam, &err)) {
+      NODELET_ERROR_THROTTLE(5.0, "sigma_mcl: stereo/features are in frame '%s' but there is no "
+                             "tf %s -> %s (%s); expected the left camera optical frame",
+                             cam_frame.c_str(), base_frame_.c_str(), cam_frame.c_str(), err.c_str());
+      return;
+    }
+    Eigen::Isometry3d T_odom_base;
+    const bool have_odom = lookup(odom_frame_, base_frame_, stamp, &T_odom_base, nullptr);
+    sigma::StereoFrame frame = sigma::fromMsg(*msg);
+    frame.stamp = stamp.toSec();
+    if (!front_.addFrame(frame, have_odom ? &T_odom_base : nullptr, T_base_cam)) {
+      NODELET_WARN("sigma_mcl: stereo/features stamp %.3f not after the previous one; dropped",
+                   stamp.toSec());
+      publishDropped();
+      return;
+    }
+    base_cams_[stamp] = {cam_frame, T_base_cam};
+    drain(stamp.toSec());
   }
 
   void onVo(const nav_msgs::OdometryConstPtr& msg) {
     std::lock_guard<std::mutex> lock(mutex_);
-    vo_buffer_.push_back(msg);
-    while (vo_buffer_.size() > 30) vo_buffer_.pop_front();
-    for (auto& p : pending_)
-      if (!p.vo && p.features->header.stamp == msg->header.stamp) p.vo = msg;
-    drain(msg->header.stamp);
+    front_.addVo(sigma::voSampleFromMsg(*msg));
+    drain(msg->header.stamp.toSec());
   }
 
-  // Processes pending frames in order: those with their vo/odom, or older than vo_timeout.
-  void drain(const ros::Time& now) {
-    while (!pending_.empty()) {
-      Pending& p = pending_.front();
-      if (!p.vo && (now - p.features->header.stamp).toSec() < vo_timeout_) break;
-      process(p);
-      pending_.pop_front();
+  // Processes the frames FilterFrontEnd releases: with their vo/odom, or older than vo_timeout.
+  void drain(double now) {
+    front_.setAlwaysUpdate(!mcl_->initialized());
+    for (sigma::FilterStep& s : front_.poll(now)) {
+      if (s.dropped_before > 0) {
+        NODELET_WARN("sigma_mcl: %d stereo/features frames missing before t=%.3f (%d of %d so "
+                     "far): the pipeline cannot keep up at this rate", s.dropped_before,
+                     s.frame.stamp, front_.droppedFrames(),
+                     front_.droppedFrames() + front_.framesIn());
+        publishDropped();
+      }
+      process(s);
+      front_.setAlwaysUpdate(!mcl_->initialized());
     }
+  }
+
+  void publishDropped() {
+    std_msgs::UInt32 d;
+    d.data = static_cast<uint32_t>(front_.droppedFrames());
+    dropped_pub_.publish(d);
   }
 
   bool lookup(const std::string& target, const std::string& source, const ros::Time& t,
@@ -148,88 +187,39 @@ class SigmaMclNodelet : public nodelet::Nodelet {
     }
   }
 
-  void process(const Pending& p) {
-    const auto& msg = p.features;
-    const ros::Time stamp = msg->header.stamp;
-    const std::string& cam_frame = msg->header.frame_id;
-    std::string err;
-    Eigen::Isometry3d T_base_cam;
-    if (!lookup(base_frame_, cam_frame, stamp, &T_base_cam, &err)) {
-      NODELET_ERROR_THROTTLE(5.0, "sigma_mcl: stereo/features are in frame '%s' but there is no "
-                             "tf %s -> %s (%s); expected the left camera optical frame",
-                             cam_frame.c_str(), base_frame_.c_str(), cam_frame.c_str(), err.c_str());
-      return;
-    }
-    T_base_cam_ = T_base_cam;
+  void process(sigma::FilterStep& s) {
+    const ros::Time stamp(s.frame.stamp);
+    const auto bc = base_cams_.find(stamp);
+    if (bc == base_cams_.end()) return;
+    const std::string cam_frame = bc->second.first;
+    T_base_cam_ = bc->second.second;
     have_base_cam_ = true;
-    Eigen::Isometry3d T_odom_base;
-    const bool have_odom = lookup(odom_frame_, base_frame_, stamp, &T_odom_base, nullptr);
-
-    // Motion since the last frame: VO (consecutive vo/odom), else wheel odometry, else unknown.
+    base_cams_.erase(base_cams_.begin(), std::next(bc));
+    // Motion since the last update (FilterFrontEnd: vo/odom, else wheels, else unknown).
     mcl::MotionInput u = mcl::unknownMotion(mcl_->params().motion);
-    if (p.vo && last_vo_ && last_vo_->header.frame_id == p.vo->header.frame_id) {
-      const Eigen::Isometry3d a = poseOf(*last_vo_), b = poseOf(*p.vo);
-      u.source = mcl::MotionInput::Source::kVisual;
-      u.delta = a.inverse() * b;
-      const double dt = (p.vo->header.stamp - last_vo_->header.stamp).toSec();
-      sigma::Matrix6d c;  // twist covariance (x,y,z,rx,ry,rz)/dt^2 -> [r,p,y,x,y,z] of delta
-      for (int r = 0; r < 6; ++r)
-        for (int k = 0; k < 6; ++k) c(r, k) = p.vo->twist.covariance[6 * r + k] * dt * dt;
-      sigma::Matrix6d P = sigma::Matrix6d::Zero();
-      P.block<3, 3>(0, 3).setIdentity();
-      P.block<3, 3>(3, 0).setIdentity();
-      u.covariance = P * c * P.transpose();
-      if (!u.covariance.allFinite() || u.covariance.isZero()) u.covariance = mcl::unknownMotion(mcl_->params().motion).covariance * 0.01;
-    } else if (have_odom && have_last_odom_) {
-      u = mcl::motionFromWheel(last_odom_base_, T_odom_base, T_base_cam, mcl_->params().motion);
+    if (s.motion.ok()) {
+      u.source = s.motion.source == "wheel" ? mcl::MotionInput::Source::kWheel
+                                            : mcl::MotionInput::Source::kVisual;
+      u.delta = s.motion.delta;
+      u.covariance = s.motion.covariance;
     }
-    last_vo_ = p.vo;  // a frame without VO breaks the chain (VO re-references after a gap)
-    if (have_odom) {
-      last_odom_base_ = T_odom_base;
-      have_last_odom_ = true;
-    }
-    accumulate(u);
-    last_frame_ = sigma::fromMsg(*msg);
+    last_frame_ = s.frame;
     last_cam_frame_ = cam_frame;
-    const Eigen::Vector3d dt = acc_.delta.translation();
-    const double da = Eigen::AngleAxisd(acc_.delta.linear()).angle();
-    // amcl's rule: update when the motion exceeds either threshold (both 0: every frame).
-    const bool moved = (update_min_d_ <= 0 && update_min_a_ <= 0) || dt.norm() > update_min_d_ ||
-                       da > update_min_a_;
-    if (mcl_->initialized() && !moved) {
+    if (!s.update) {  // gated (amcl's update_min_d / update_min_a)
       republishTf(stamp);
       return;
     }
     try {
-      const auto rep = mcl_->update(last_frame_, acc_);
+      const auto rep = mcl_->update(last_frame_, u);
       if (rep.reseeded) NODELET_WARN("sigma_mcl: lost track (weight collapse), re-seeded from the dual proposal");
       if (rep.initialized_now) NODELET_INFO("sigma_mcl: global localization from %d correspondences", rep.correspondences);
     } catch (const std::exception& e) {
       NODELET_ERROR_THROTTLE(5.0, "sigma_mcl: stereo/features (frame '%s'): %s", cam_frame.c_str(), e.what());
       return;
     }
-    acc_ = mcl::MotionInput();
-    acc_.source = mcl::MotionInput::Source::kVisual;
     if (!mcl_->initialized()) return;
     publishEstimate(stamp);
-    publishTf(stamp, have_odom, T_odom_base);
-  }
-
-  static Eigen::Isometry3d poseOf(const nav_msgs::Odometry& o) {
-    Eigen::Isometry3d T;
-    tf2::fromMsg(o.pose.pose, T);
-    return T;
-  }
-
-  // Composes per-frame motions between filter updates (covariances add, first order).
-  void accumulate(const mcl::MotionInput& u) {
-    if (acc_.covariance.isZero() && acc_.delta.isApprox(Eigen::Isometry3d::Identity())) {
-      acc_ = u;
-      return;
-    }
-    acc_.delta = acc_.delta * u.delta;
-    acc_.covariance += u.covariance;
-    if (u.source == mcl::MotionInput::Source::kNone) acc_.source = u.source;
+    publishTf(stamp, s.has_odom, s.odom_base);
   }
 
   void publishLandmarks() {
@@ -350,21 +340,18 @@ class SigmaMclNodelet : public nodelet::Nodelet {
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   tf2_ros::TransformBroadcaster tf_pub_;
-  ros::Publisher pose_pub_, cloud_pub_, landmarks_pub_;
+  ros::Publisher pose_pub_, cloud_pub_, landmarks_pub_, dropped_pub_;
   ros::Subscriber features_sub_, vo_sub_, init_sub_;
   ros::ServiceServer global_srv_, once_srv_;
   ros::Timer drain_timer_;
   std::string global_frame_, odom_frame_, base_frame_, last_cam_frame_;
   double transform_tolerance_ = 0.1, update_min_d_ = 0, update_min_a_ = 0, vo_timeout_ = 0.5;
-  std::deque<Pending> pending_;
-  std::deque<nav_msgs::OdometryConstPtr> vo_buffer_;
-  nav_msgs::OdometryConstPtr last_vo_;
-  Eigen::Isometry3d last_odom_base_ = Eigen::Isometry3d::Identity();
-  bool have_last_odom_ = false, have_base_cam_ = false;
+  sigma::FilterFrontEnd front_;
+  std::map<ros::Time, std::pair<std::string, Eigen::Isometry3d>> base_cams_;  // queued frames
+  bool have_base_cam_ = false;
   Eigen::Isometry3d T_base_cam_ = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d T_map_odom_ = Eigen::Isometry3d::Identity();
   bool have_map_odom_ = false;
-  mcl::MotionInput acc_;
   sigma::StereoFrame last_frame_;
 };
 

@@ -18,6 +18,10 @@
 //   {"frames":..,"ms_per_update_mean":..,"ms_per_update_p95":..,"features_ms":..,"vo_ms":..,
 //    "initialized_frame":..,"reseeds":..,"vo_failures":..,"kidnap_frame":..}
 // ms_per_update excludes SIFT extraction/stereo matching and VO.
+// The bag's messages go through the nodelets' own front-end classes: VoFrontEnd (vo/odom: VO
+// bridged and fused with the wheel odometry; --no-wheel: VO alone) and FilterFrontEnd (what
+// the sigma_mcl nodelet does with vo/odom, odom and stereo/features: pairing, fallback,
+// --update-min-d / --update-min-a gating).
 #include <algorithm>
 #include <cstdio>
 #include <sstream>
@@ -31,14 +35,16 @@
 #include "mcl/sigma_mcl.h"
 #include "common/cli_args.h"
 #include "common/offline_tools.h"
-#include "odometry/visual_odometry.h"
+#include "odometry/filter_front_end.h"
+#include "odometry/vo_front_end.h"
 
 namespace {
 const char* kUsage =
     "usage: mcl_offline --bag BAG --map DIR --out-traj mcl.tum [--particles 500]\n"
     "       [--init global|x,y,yaw] [--kidnap-at FRAME] [--kidnap-skip N] [--seed N]\n"
     "       [--mixing-ratio 0.8] [--every N] [--max-frames N] [--gt-out gt.tum]\n"
-    "       [--kd-checks 16] [--threads 0 (all cores)]\n";
+    "       [--kd-checks 16] [--threads 0 (all cores)] [--no-wheel] [--no-fuse]\n"
+    "       [--update-min-d M] [--update-min-a RAD]\n";
 constexpr int kDefaultMapChecks = 16;
 }
 
@@ -49,6 +55,8 @@ int main(int argc, char** argv) {
   DescriptorIndexParams index;
   index.checks = kDefaultMapChecks;
   mcl::MclParams params;
+  MotionSourceParams msp;
+  FilterFrontEndParams ffp;
   try {
     for (sigma::ArgCursor args(argc, argv); args.next();) {
       const std::string a = args.flag();
@@ -67,6 +75,10 @@ int main(int argc, char** argv) {
       else if (a == "--threads")
         params.threads = params.correspondences.threads = params.dual.threads = std::stoi(value());
       else if (a == "--every") every = std::max(1, std::stoi(value()));
+      else if (a == "--no-wheel") msp.use_wheel = false;
+      else if (a == "--no-fuse") msp.fuse = false;
+      else if (a == "--update-min-d") ffp.update_min_d = std::stod(value());
+      else if (a == "--update-min-a") ffp.update_min_a = std::stod(value());
       else if (a == "--max-frames") max_frames = std::stoi(value());
       else if (a == "-h" || a == "--help") { std::fputs(kUsage, stdout); return 0; }
       else throw std::invalid_argument("unknown argument " + a);
@@ -90,8 +102,14 @@ int main(int argc, char** argv) {
     const SiftStereoMatcher matcher;
     VisualOdometryParams vp;
     vp.essential.seed = static_cast<unsigned>(params.seed);
-    VisualOdometry vo(cam, vp);
-    vo.setRectification(geo.R1);  // motion in the raw left optical frame
+    VoFrontEnd vo(cam, vp, msp);
+    vo.visualOdometry().setRectification(geo.R1);  // motion in the raw left optical frame
+    ffp.source.use_wheel = msp.use_wheel;
+    ffp.source.wheel.alpha1 = params.motion.alpha1;  // as the nodelet
+    ffp.source.wheel.alpha2 = params.motion.alpha2;
+    ffp.source.wheel.alpha3 = params.motion.alpha3;
+    ffp.source.wheel.alpha4 = params.motion.alpha4;
+    FilterFrontEnd front(ffp);
     mcl::SigmaMcl filter(map, params);
     if (init != "global") {
       double x, y, yaw;
@@ -110,16 +128,16 @@ int main(int argc, char** argv) {
     std::vector<double> update_ms;
     double features_ms = 0, vo_ms = 0, corr_ms = 0, dual_ms = 0, filter_ms = 0;
     int frames = 0, initialized_frame = -1, reseeds = 0, vo_failures = 0, kidnap_frame = -1;
-    bool have_prev_odom = false;
-    Eigen::Isometry3d prev_odom = Eigen::Isometry3d::Identity();
+    std::string last_extra;
+    bool kidnapped_now = false;
     for (size_t i = 0; i < n; i += every) {
-      bool kidnapped_now = false;
       if (kidnap_at >= 0 && frames == kidnap_at && kidnap_frame < 0) {
         i += static_cast<size_t>(kidnap_skip) * every;
         if (i >= n) break;
         kidnap_frame = frames;
         kidnapped_now = true;
         vo.reset();
+        front.reset();
       }
       const BagStereoPair pair = reader.pair(i);
       auto t0 = std::chrono::steady_clock::now();
@@ -127,47 +145,59 @@ int main(int argc, char** argv) {
       frame.stamp = pair.stamp;
       features_ms += msSince(t0);
       t0 = std::chrono::steady_clock::now();
-      const MotionEstimate m = vo.process(frame);
+      const Eigen::Isometry3d* odom = pair.has_odom ? &pair.odom_base : nullptr;
+      const VoFrameResult v = vo.process(frame, odom, T_base_cam);
       vo_ms += msSince(t0);
-      mcl::MotionInput u = mcl::motionFromVo(m);
-      if (!m.ok() && m.status != MotionEstimate::Status::kNoPrevious) ++vo_failures;
-      if (!m.ok()) {
-        if (pair.has_odom && have_prev_odom && !kidnapped_now)
-          u = mcl::motionFromWheel(prev_odom, pair.odom_base, T_base_cam, params.motion);
-        else
-          u = mcl::unknownMotion(params.motion);
+      if (!v.vo.ok() && v.vo.status != MotionEstimate::Status::kNoPrevious) ++vo_failures;
+      if (v.sample.published) front.addVo(v.sample);
+      front.addFrame(frame, odom, T_base_cam);
+      const bool last = i + every >= n;
+      front.setAlwaysUpdate(!filter.initialized());
+      for (FilterStep& st : front.poll(last ? -1.0 : pair.stamp)) {
+        mcl::MotionInput u = mcl::unknownMotion(params.motion);
+        if (st.motion.ok()) {
+          u.source = st.motion.source == "wheel" ? mcl::MotionInput::Source::kWheel
+                                                 : mcl::MotionInput::Source::kVisual;
+          u.delta = st.motion.delta;
+          u.covariance = st.motion.covariance;
+        }
+        if (kidnapped_now) {  // the filter is told nothing happened
+          u = mcl::MotionInput();
+          u.source = mcl::MotionInput::Source::kVisual;
+          u.covariance = Matrix6d::Identity() * 1e-6;
+          kidnapped_now = false;
+        }
+        ++frames;
+        if (!st.update) continue;
+        t0 = std::chrono::steady_clock::now();
+        const auto rep = filter.update(st.frame, u);
+        front.setAlwaysUpdate(!filter.initialized());
+        update_ms.push_back(msSince(t0));
+        corr_ms += rep.ms_correspondences;
+        dual_ms += rep.ms_dual;
+        filter_ms += rep.ms_filter;
+        reseeds += rep.reseeded;
+        if (rep.initialized_now && initialized_frame < 0) initialized_frame = frames - 1;
+        const double stamp = st.frame.stamp;
+        if (filter.initialized()) {
+          traj.push_back({stamp, filter.meanPose()});
+          if (const StampedPose* g = poseAt(gt, stamp)) gt_traj.push_back(*g);
+        }
+        last_extra = std::to_string(rep.correspondences) + " matches";
+        if (const StampedPose* g = poseAt(gt, stamp); g && filter.initialized()) {
+          char buf[64];
+          std::snprintf(buf, sizeof buf, ", err %.2f m", (filter.meanPose().translation() - g->pose.translation()).norm());
+          last_extra += buf;
+        }
       }
-      if (kidnapped_now) {  // the filter is told nothing happened
-        u = mcl::MotionInput();
-        u.source = mcl::MotionInput::Source::kVisual;
-        u.covariance = Matrix6d::Identity() * 1e-6;
-      }
-      have_prev_odom = pair.has_odom;
-      prev_odom = pair.odom_base;
-      t0 = std::chrono::steady_clock::now();
-      const auto rep = filter.update(frame, u);
-      update_ms.push_back(msSince(t0));
-      corr_ms += rep.ms_correspondences;
-      dual_ms += rep.ms_dual;
-      filter_ms += rep.ms_filter;
-      reseeds += rep.reseeded;
-      if (rep.initialized_now && initialized_frame < 0) initialized_frame = frames;
-      if (filter.initialized()) {
-        traj.push_back({pair.stamp, filter.meanPose()});
-        if (const StampedPose* g = poseAt(gt, pair.stamp)) gt_traj.push_back(*g);
-      }
-      ++frames;
-      std::string extra = std::to_string(rep.correspondences) + " matches";
-      if (const StampedPose* g = poseAt(gt, pair.stamp); g && filter.initialized()) {
-        char buf[64];
-        std::snprintf(buf, sizeof buf, ", err %.2f m", (filter.meanPose().translation() - g->pose.translation()).norm());
-        extra += buf;
-      }
-      progressBar("mcl_offline", std::min(i + every, n), n, extra + "     ");
+      progressBar("mcl_offline", std::min(i + every, n), n, last_extra + "     ");
     }
     std::fprintf(stderr, "\n");
     writeTum(out, traj);
     if (!gt_out.empty() && !gt_traj.empty()) writeTum(gt_out, gt_traj);
+    std::string sources;
+    for (const auto& [k, c] : front.sources())
+      if (k != "first") sources += (sources.empty() ? "\"" : ",\"") + k + "\":" + std::to_string(c);
     std::vector<double> sorted = update_ms;
     std::sort(sorted.begin(), sorted.end());
     double mean = 0;
@@ -176,11 +206,12 @@ int main(int argc, char** argv) {
     std::printf("{\"frames\":%d,\"ms_per_update_mean\":%.3f,\"ms_per_update_p95\":%.3f,"
                 "\"features_ms\":%.2f,\"vo_ms\":%.2f,\"initialized_frame\":%d,\"reseeds\":%d,"
                 "\"vo_failures\":%d,\"kidnap_frame\":%d,\"particles\":%d,"
-                "\"ms_correspondences\":%.3f,\"ms_dual_proposal\":%.3f,\"ms_filter\":%.3f}\n",
+                "\"ms_correspondences\":%.3f,\"ms_dual_proposal\":%.3f,\"ms_filter\":%.3f,"
+                "\"sources\":{%s},\"dropped\":%d}\n",
                 frames, mean, p95, features_ms / std::max(1, frames), vo_ms / std::max(1, frames),
                 initialized_frame, reseeds, vo_failures, kidnap_frame, params.particles,
                 corr_ms / std::max(1, frames), dual_ms / std::max(1, frames),
-                filter_ms / std::max(1, frames));
+                filter_ms / std::max(1, frames), sources.c_str(), front.droppedFrames());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "\nmcl_offline: %s\n", e.what());
     return 1;

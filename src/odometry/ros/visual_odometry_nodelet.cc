@@ -11,9 +11,16 @@
 //             frame, i.e. the left camera optical frame now). pose = accumulated camera pose
 //             with its first-order covariance (x, y, z, rx, ry, rz, parent axes); twist =
 //             frame-to-frame motion / dt in the child frame with its covariance.
-//             Nothing is published for a frame whose motion could not be estimated (black,
-//             blurred, too few inliers): a throttled warning gives the reason.
+//             When VO fails or is weak the wheel odometry (tf ~wheel_odom_frame ->
+//             ~base_frame at the frame's stamp) bridges the gap, and the two are fused when
+//             both exist (odometry/motion_source.h); a short gap is then closed by matching
+//             the last good keyframe. Nothing is published for a frame with no motion at all
+//             (VO failed and no wheel odometry: the behaviour of a robot without wheels).
 //             tf ~odom_frame -> ~child_frame when ~publish_tf.
+//             vo/status (diagnostic_msgs/DiagnosticArray, one per frame, header = the frame's):
+//             status[0].message = the source of the motion ("visual", "fused", "wheel",
+//             "none", "first"); values: source, vo_status, matches, inliers, note, and the
+//             frame counts per source so far.
 // Parameters (private, docs/odometry.md):
 //   ~odom_frame (vo_odom) ~child_frame ("") ~publish_tf (false)   read once
 //   ~rectified ("auto")  as sift_stereo's: "auto" decides from camera_info, "true" = the images
@@ -25,10 +32,16 @@
 //   ~ransac_confidence (0.999) ~seed (0) ~pixel_sigma (0.5) ~huber_sigmas (3.0)
 //   ~max_iterations (30) ~use_right_image (true) ~symmetric (true) ~scale_covariance (true)
 //   ~inlier_px (2.0) ~min_matches (12) ~min_inliers (10) ~max_translation (1.0)
-//   ~max_rotation (0.6)
+//   ~max_rotation (0.6) ~max_gap_frames (30)
+//   wheel odometry (read once): ~use_wheel_odometry (true) ~wheel_odom_frame (odom)
+//   ~base_frame (base_link) ~fuse_wheel_odometry (true) ~wheel_gate_chi2 (35: VO disagreeing
+//   more is rejected, 0 = off) ~vo_covariance_scale (1) ~odom_alpha1 (0.2) ~odom_alpha2 (0.05)
+//   ~odom_alpha3 (0.2) ~odom_alpha4 (0.01) ~odom_min_rot_sigma (0.002 rad)
+//   ~odom_min_trans_sigma (0.002 m) ~wheel_wait (0.05 s: tf wait per frame)
 #include <memory>
 #include <mutex>
 
+#include <diagnostic_msgs/DiagnosticArray.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <dynamic_reconfigure/server.h>
 #include <nav_msgs/Odometry.h>
@@ -38,12 +51,13 @@
 #include <sensor_msgs/CameraInfo.h>
 #include <sigma_robot/StereoFeatures.h>
 #include <sigma_robot/VisualOdometryConfig.h>
+#include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/transform_broadcaster.h>
+#include <tf2_ros/transform_listener.h>
 
 #include "common/ros/conversions.h"
 #include "features/ros/stereo_info_geometry.h"
-#include "odometry/trajectory_covariance.h"
-#include "odometry/visual_odometry.h"
+#include "odometry/vo_front_end.h"
 
 namespace sigma_robot {
 
@@ -58,7 +72,22 @@ class VisualOdometryNodelet : public nodelet::Nodelet {
     std::string mode_error;
     mode_ = sigma::rectifiedModeParam(pnh, &mode_error);
     if (!mode_error.empty()) NODELET_ERROR("visual_odometry: %s", mode_error.c_str());
-    vo_ = std::make_unique<sigma::VisualOdometry>(sigma::StereoCamera());
+    sigma::MotionSourceParams sp;
+    pnh.param("use_wheel_odometry", sp.use_wheel, true);
+    pnh.param("fuse_wheel_odometry", sp.fuse, true);
+    pnh.param("wheel_gate_chi2", sp.gate_chi2, sp.gate_chi2);
+    pnh.param("vo_covariance_scale", sp.vo_covariance_scale, sp.vo_covariance_scale);
+    pnh.param("odom_alpha1", sp.wheel.alpha1, sp.wheel.alpha1);
+    pnh.param("odom_alpha2", sp.wheel.alpha2, sp.wheel.alpha2);
+    pnh.param("odom_alpha3", sp.wheel.alpha3, sp.wheel.alpha3);
+    pnh.param("odom_alpha4", sp.wheel.alpha4, sp.wheel.alpha4);
+    pnh.param("odom_min_rot_sigma", sp.wheel.min_rot_sigma, sp.wheel.min_rot_sigma);
+    pnh.param("odom_min_trans_sigma", sp.wheel.min_trans_sigma, sp.wheel.min_trans_sigma);
+    pnh.param<std::string>("wheel_odom_frame", wheel_odom_frame_, "odom");
+    pnh.param<std::string>("base_frame", base_frame_, "base_link");
+    pnh.param("wheel_wait", wheel_wait_, 0.05);
+    if (sp.use_wheel) tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_);
+    vo_ = std::make_unique<sigma::VoFrontEnd>(sigma::StereoCamera(), sigma::VisualOdometryParams(), sp);
     // VO parameters -> dynamic_reconfigure server (it reads the ~params as initial values and
     // calls configure() once now).
     reconfigure_ = std::make_unique<dynamic_reconfigure::Server<VisualOdometryConfig>>(
@@ -66,6 +95,7 @@ class VisualOdometryNodelet : public nodelet::Nodelet {
     reconfigure_->setCallback([this](VisualOdometryConfig& c, uint32_t) { configure(c); });
 
     odom_pub_ = nh.advertise<nav_msgs::Odometry>("vo/odom", 20);
+    status_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("vo/status", 20);
     left_info_sub_ = nh.subscribe<sensor_msgs::CameraInfo>(
         "stereo/left/camera_info", 2, [this](const sensor_msgs::CameraInfoConstPtr& m) {
           std::lock_guard<std::mutex> lock(mutex_);
@@ -104,8 +134,9 @@ class VisualOdometryNodelet : public nodelet::Nodelet {
     p.min_inliers = c.min_inliers;
     p.max_translation = c.max_translation;
     p.max_rotation = c.max_rotation;
+    p.max_gap_frames = c.max_gap_frames;
     std::lock_guard<std::mutex> lock(mutex_);
-    vo_->setParams(p);
+    vo_->visualOdometry().setParams(p);
     NODELET_DEBUG("visual_odometry: parameters updated (min_matches %d, min_inliers %d)",
                   p.min_matches, p.min_inliers);
   }
@@ -125,8 +156,8 @@ class VisualOdometryNodelet : public nodelet::Nodelet {
       try {
         const sigma::StereoInfoGeometry g =
             sigma::stereoGeometryFromInfo(*left_info_, *right_info_, mode_);
-        vo_->setCamera(g.camera);
-        vo_->setRectification(g.R1);
+        vo_->visualOdometry().setCamera(g.camera);
+        vo_->visualOdometry().setRectification(g.R1);
         info_ok_ = true;
         info_error_.clear();
         NODELET_INFO("visual_odometry: %s camera: fx %.2f, baseline %.4f m%s",
@@ -146,31 +177,70 @@ class VisualOdometryNodelet : public nodelet::Nodelet {
     if (!last_stamp_.isZero() && msg->header.stamp < last_stamp_) {
       NODELET_WARN("visual_odometry: time went backwards (bag loop?); resetting");
       vo_->reset();
-      trajectory_cov_.reset();
     }
-    const sigma::StereoFrame frame = sigma::fromMsg(*msg);
-    const sigma::MotionEstimate m = vo_->process(frame);
-    const ros::Time prev_stamp = last_stamp_;
-    if (m.status == sigma::MotionEstimate::Status::kNoPrevious) {
-      last_stamp_ = msg->header.stamp;
-      publish(msg, nullptr, 0);
-      return;
-    }
-    if (!m.ok()) {
-      NODELET_WARN_THROTTLE(2.0, "visual_odometry: no motion estimate at %.3f (%s): %s",
-                            msg->header.stamp.toSec(), sigma::statusName(m.status),
-                            m.message.c_str());
-      if (static_cast<int>(frame.features.size()) >= vo_->params().min_matches)
-        last_stamp_ = msg->header.stamp;
-      return;
-    }
-    trajectory_cov_.add(m.delta, m.covariance);
+    sigma::StereoFrame frame = sigma::fromMsg(*msg);
+    Eigen::Isometry3d odom_base, base_cam;
+    const bool wheel = vo_->motionSource().params().use_wheel &&
+                       lookup(wheel_odom_frame_, base_frame_, msg->header.stamp, &odom_base) &&
+                       lookup(base_frame_, msg->header.frame_id, msg->header.stamp, &base_cam);
+    const sigma::VoFrameResult r = vo_->process(frame, wheel ? &odom_base : nullptr,
+                                                wheel ? base_cam : Eigen::Isometry3d::Identity());
     last_stamp_ = msg->header.stamp;
-    publish(msg, &m, (msg->header.stamp - prev_stamp).toSec());
+    if (!r.vo.ok() && r.vo.status != sigma::MotionEstimate::Status::kNoPrevious)
+      NODELET_WARN_THROTTLE(2.0, "visual_odometry: no VO motion at %.3f (%s): %s; %s",
+                            msg->header.stamp.toSec(), sigma::statusName(r.vo.status),
+                            r.vo.message.c_str(),
+                            r.motion.ok() ? ("bridged by " + r.motion.motion.source).c_str()
+                                          : "motion lost (no wheel odometry)");
+    if (!wheel && vo_->motionSource().params().use_wheel && !warned_no_wheel_) {
+      warned_no_wheel_ = true;
+      NODELET_WARN("visual_odometry: no wheel odometry (tf %s -> %s at the frames' stamps): "
+                   "VO alone, failures leave gaps", wheel_odom_frame_.c_str(), base_frame_.c_str());
+    }
+    publishStatus(msg->header.stamp, r);
+    if (r.sample.published) publish(msg, r.sample);
   }
 
-  void publish(const StereoFeaturesConstPtr& msg, const sigma::MotionEstimate* m, double dt) {
-    const Eigen::Isometry3d& T = vo_->pose();
+  bool lookup(const std::string& target, const std::string& source, const ros::Time& t,
+              Eigen::Isometry3d* T) {
+    try {
+      *T = tf2::transformToEigen(tf_buffer_.lookupTransform(target, source, t, ros::Duration(wheel_wait_)));
+      return true;
+    } catch (const tf2::TransformException& e) {
+      NODELET_DEBUG_THROTTLE(5.0, "visual_odometry: no tf %s -> %s at %.3f: %s", target.c_str(),
+                             source.c_str(), t.toSec(), e.what());
+      return false;
+    }
+  }
+
+  void publishStatus(const ros::Time& stamp, const sigma::VoFrameResult& r) {
+    diagnostic_msgs::DiagnosticArray a;
+    a.header.stamp = stamp;
+    diagnostic_msgs::DiagnosticStatus st;
+    st.name = "visual_odometry";
+    st.hardware_id = "vo";
+    st.level = r.motion.source == sigma::MotionSourceKind::kNone ? diagnostic_msgs::DiagnosticStatus::ERROR
+               : r.motion.source == sigma::MotionSourceKind::kWheel ? diagnostic_msgs::DiagnosticStatus::WARN
+                                                                   : diagnostic_msgs::DiagnosticStatus::OK;
+    st.message = r.motion.motion.source;
+    auto kv = [&](const std::string& k, const std::string& v) {
+      diagnostic_msgs::KeyValue x;
+      x.key = k;
+      x.value = v;
+      st.values.push_back(x);
+    };
+    kv("source", r.motion.motion.source);
+    kv("vo_status", sigma::statusName(r.vo.status));
+    kv("matches", std::to_string(r.vo.matches));
+    kv("inliers", std::to_string(r.vo.inliers));
+    kv("note", r.motion.note);
+    for (const auto& [k, v] : vo_->motionSource().counts()) kv("frames_" + k, std::to_string(v));
+    a.status.push_back(st);
+    status_pub_.publish(a);
+  }
+
+  void publish(const StereoFeaturesConstPtr& msg, const sigma::VoSample& v) {
+    const Eigen::Isometry3d& T = v.pose;
     nav_msgs::Odometry odom;
     odom.header.stamp = msg->header.stamp;
     odom.header.frame_id = odom_frame_;
@@ -183,21 +253,20 @@ class VisualOdometryNodelet : public nodelet::Nodelet {
     odom.pose.pose.orientation.y = q.y();
     odom.pose.pose.orientation.z = q.z();
     odom.pose.pose.orientation.w = q.w();
-    const sigma::Matrix6d pc = trajectory_cov_.inParent(T);
     for (int r = 0; r < 6; ++r)
-      for (int c = 0; c < 6; ++c) odom.pose.covariance[6 * r + c] = pc(r, c);
-    if (m && dt > 0) {
-      const Eigen::AngleAxisd aa(m->delta.linear());
-      const Eigen::Vector3d w = aa.axis() * aa.angle() / dt, v = m->delta.translation() / dt;
-      odom.twist.twist.linear.x = v.x();
-      odom.twist.twist.linear.y = v.y();
-      odom.twist.twist.linear.z = v.z();
+      for (int c = 0; c < 6; ++c) odom.pose.covariance[6 * r + c] = v.pose_covariance(r, c);
+    const double dt = v.dt;
+    if (!v.first && dt > 0) {
+      const Eigen::AngleAxisd aa(v.step.linear());
+      const Eigen::Vector3d w = aa.axis() * aa.angle() / dt, vel = v.step.translation() / dt;
+      odom.twist.twist.linear.x = vel.x();
+      odom.twist.twist.linear.y = vel.y();
+      odom.twist.twist.linear.z = vel.z();
       odom.twist.twist.angular.x = w.x();
       odom.twist.twist.angular.y = w.y();
       odom.twist.twist.angular.z = w.z();
-      const sigma::Matrix6d tc = sigma::xyzFirst(m->covariance) / (dt * dt);
       for (int r = 0; r < 6; ++r)
-        for (int c = 0; c < 6; ++c) odom.twist.covariance[6 * r + c] = tc(r, c);
+        for (int c = 0; c < 6; ++c) odom.twist.covariance[6 * r + c] = v.twist_covariance(r, c);
     }
     odom_pub_.publish(odom);
     if (publish_tf_) {
@@ -213,10 +282,15 @@ class VisualOdometryNodelet : public nodelet::Nodelet {
   }
 
   std::mutex mutex_;  // guards vo_ (frames and parameter updates), the camera_info and stamps
-  std::unique_ptr<sigma::VisualOdometry> vo_;
+  std::unique_ptr<sigma::VoFrontEnd> vo_;
   boost::recursive_mutex reconfigure_mutex_;
   std::unique_ptr<dynamic_reconfigure::Server<VisualOdometryConfig>> reconfigure_;
-  sigma::TrajectoryCovariance trajectory_cov_;
+  tf2_ros::Buffer tf_buffer_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  std::string wheel_odom_frame_, base_frame_;
+  double wheel_wait_ = 0.05;
+  bool warned_no_wheel_ = false;
+  ros::Publisher status_pub_;
   sensor_msgs::CameraInfoConstPtr left_info_, right_info_;
   sensor_msgs::CameraInfo built_left_, built_right_;  // the camera of vo_ is built from these
   bool info_ok_ = false;

@@ -3,7 +3,12 @@
 //   rosrun sigma_robot vo_offline --bag BAG --out vo.tum [--gt-out gt.tum] [--every N]
 //       [--max-frames N] [--max-keypoints N] [--seed N] [--no-anchor] [--essential-init 0|1]
 //       [--left-topic T] [--right-topic T] [--left-info T] [--right-info T]
-//       [--rectified auto|true|false]
+//       [--rectified auto|true|false] [--no-wheel] [--no-fuse] [--max-gap-frames N]
+//
+// The same front end as the visual_odometry nodelet (odometry/vo_front_end.h): with wheel
+// odometry in the bag (/odom) VO failures are bridged by the wheels and the two are fused
+// (--no-wheel: VO alone, as a robot without wheel odometry; --no-fuse: wheels only when VO
+// fails); after a gap VO re-matches the last good keyframe.
 //
 // Raw (distorted, unrectified) cameras work as in the nodelets (features/ros/
 // stereo_info_geometry.h): --rectified auto (default) decides from the camera_info pair; raw
@@ -11,11 +16,13 @@
 // camera and its motion is expressed in the raw left optical frame (the camera_info's frame).
 //
 // Writes a TUM trajectory of the left camera optical frame (one row for the first frame and
-// for every frame whose motion was estimated; frames with a failure status are left out).
+// for every frame with a motion from any source; frames with no motion at all are left out).
 // With ground truth in the bag (simulator) the trajectory starts at the ground-truth pose of
 // the first frame (--no-anchor: at the identity); --gt-out writes the ground-truth camera
 // poses of the same frames. A progress bar goes to stderr; one JSON summary line to stdout:
-//   {"frames":..,"ok":..,"failed":..,"features_ms":..,"vo_ms":..,"statuses":{..}}
+//   {"frames":..,"ok":..,"failed":..,"features_ms":..,"vo_ms":..,"statuses":{..},
+//    "sources":{"visual":..,"fused":..,"wheel":..,"none":..},"wheel":true|false}
+// ("ok"/"failed"/"statuses": visual odometry alone; "sources": what the trajectory used.)
 #include <chrono>
 #include <cstdio>
 #include <map>
@@ -28,7 +35,7 @@
 #include "common/tum_io.h"
 #include "features/ros/stereo_info_geometry.h"
 #include "features/sift_stereo_matcher.h"
-#include "odometry/visual_odometry.h"
+#include "odometry/vo_front_end.h"
 
 namespace {
 
@@ -36,7 +43,7 @@ const char* kUsage =
     "usage: vo_offline --bag BAG --out vo.tum [--gt-out gt.tum] [--every N] [--max-frames N]\n"
     "       [--max-keypoints N] [--seed N] [--no-anchor] [--essential-init 0|1]\n"
     "       [--left-topic T] [--right-topic T] [--left-info T] [--right-info T]\n"
-    "       [--rectified auto|true|false]\n";
+    "       [--rectified auto|true|false] [--no-wheel] [--no-fuse] [--max-gap-frames N]\n";
 
 }  // namespace
 
@@ -47,6 +54,7 @@ int main(int argc, char** argv) {
   sigma::BagStereoTopics topics;
   sigma::SiftStereoParams fp;
   sigma::VisualOdometryParams vp;
+  sigma::MotionSourceParams msp;
   sigma::RectifiedMode mode = sigma::RectifiedMode::kAuto;
   try {
     for (sigma::ArgCursor args(argc, argv); args.next();) {
@@ -66,6 +74,9 @@ int main(int argc, char** argv) {
       else if (a == "--left-info") topics.left_info = value();
       else if (a == "--right-info") topics.right_info = value();
       else if (a == "--rectified") mode = sigma::parseRectifiedMode(value());
+      else if (a == "--no-wheel") msp.use_wheel = false;
+      else if (a == "--no-fuse") msp.fuse = false;
+      else if (a == "--max-gap-frames") vp.max_gap_frames = std::stoi(value());
       else if (a == "-h" || a == "--help") { std::fputs(kUsage, stdout); return 0; }
       else throw std::invalid_argument("unknown argument " + a);
     }
@@ -85,8 +96,9 @@ int main(int argc, char** argv) {
     const sigma::StereoCamera cam = geo.camera;
     const std::vector<sigma::StampedPose> gt = reader.groundTruthCamera();
     const sigma::SiftStereoMatcher matcher(fp);
-    sigma::VisualOdometry vo(cam, vp);
-    vo.setRectification(geo.R1);  // motion in the raw left optical frame
+    sigma::VoFrontEnd front(cam, vp, msp);
+    front.visualOdometry().setRectification(geo.R1);  // motion in the raw left optical frame
+    const Eigen::Isometry3d base_cam = reader.baseToCamera();
     size_t n = reader.size();
     if (max_frames > 0) n = std::min(n, static_cast<size_t>(max_frames) * every);
     if (n == 0) throw std::runtime_error(bag + ": no synchronized stereo pairs on " +
@@ -103,21 +115,27 @@ int main(int argc, char** argv) {
       frame.stamp = pair.stamp;
       features_ms += sigma::msSince(t0);
       t0 = std::chrono::steady_clock::now();
-      const sigma::MotionEstimate m = vo.process(frame);
+      const sigma::VoFrameResult r = front.process(frame, pair.has_odom ? &pair.odom_base : nullptr,
+                                                   base_cam);
+      const sigma::MotionEstimate& m = r.vo;
       vo_ms += sigma::msSince(t0);
       ++frames;
       ++statuses[sigma::statusName(m.status)];
       const sigma::StampedPose* g = sigma::poseAt(gt, pair.stamp);
-      if (m.status == sigma::MotionEstimate::Status::kNoPrevious && traj.empty()) {
+      if (r.sample.first && traj.empty()) {
         if (anchor && g) origin = g->pose;
       }
-      if (m.ok() || (m.status == sigma::MotionEstimate::Status::kNoPrevious && traj.empty())) {
-        ok += m.ok();
-        traj.push_back({pair.stamp, origin * vo.pose()});
+      ok += m.ok();
+      if (r.sample.published) {
+        traj.push_back({pair.stamp, origin * r.sample.pose});
         if (g) gt_traj.push_back(*g);
-      } else if (m.status != sigma::MotionEstimate::Status::kNoPrevious) {
-        std::fprintf(stderr, "\nvo_offline: frame %zu (t=%.3f): %s: %s\n", i, pair.stamp,
-                     sigma::statusName(m.status), m.message.c_str());
+      }
+      if (!m.ok() && m.status != sigma::MotionEstimate::Status::kNoPrevious) {
+        std::fprintf(stderr, "\nvo_offline: frame %zu (t=%.3f): %s: %s -> %s\n", i, pair.stamp,
+                     sigma::statusName(m.status), m.message.c_str(), r.motion.motion.source.c_str());
+      } else if (!r.motion.note.empty() && r.motion.source != sigma::MotionSourceKind::kFirst) {
+        std::fprintf(stderr, "\nvo_offline: frame %zu (t=%.3f): %s\n", i, pair.stamp,
+                     r.motion.note.c_str());
       }
       sigma::progressBar("vo_offline", std::min(i + every, n), n, std::to_string(ok) + " ok");
     }
@@ -131,9 +149,13 @@ int main(int argc, char** argv) {
     }
     std::string st;
     for (const auto& [k, v] : statuses) st += (st.empty() ? "\"" : ",\"") + k + "\":" + std::to_string(v);
+    std::string so;
+    for (const auto& [k, v] : front.motionSource().counts())
+      if (k != "first") so += (so.empty() ? "\"" : ",\"") + k + "\":" + std::to_string(v);
     std::printf("{\"frames\":%d,\"ok\":%d,\"failed\":%d,\"features_ms\":%.2f,\"vo_ms\":%.2f,"
-                "\"statuses\":{%s}}\n", frames, ok, frames - 1 - ok, features_ms / frames,
-                vo_ms / frames, st.c_str());
+                "\"statuses\":{%s},\"sources\":{%s},\"wheel\":%s}\n", frames, ok, frames - 1 - ok,
+                features_ms / frames, vo_ms / frames, st.c_str(), so.c_str(),
+                front.motionSource().wheelSeen() ? "true" : "false");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "\nvo_offline: %s\n", e.what());
     return 1;

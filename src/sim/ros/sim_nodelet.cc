@@ -30,6 +30,8 @@
 //   ~illumination_amplitude 0.0 ~illumination_period 20.0  gain * (1 + A sin(2 pi t / P))
 //   ~odom_noise_lin 0.02   [m/sqrt(m)]    ~odom_noise_ang 0.02 [rad/sqrt(rad)]
 //   ~odom_noise_drift 0.01 [rad/sqrt(m)]
+//   ~odom_scale_error 0.0  systematic distance error (0.01: odometry reads 1 % long)
+//   ~odom_turn_error 0.0   systematic rotation error (0.02: turns read 2 % large)
 //   ~physics_rate 100.0    minimum integration rate [Hz] (rounded up to a multiple of ~rate)
 //   ~odom_rate 50.0        odom/tf publishing rate [Hz]
 //   ~cmd_timeout 0.5       stop when no cmd_vel for this long [s] (0 = never)
@@ -128,6 +130,8 @@ void SimNodelet::onInit() {
   pnh.param("odom_noise_lin", rp.base.odom_noise_lin, 0.02);
   pnh.param("odom_noise_ang", rp.base.odom_noise_ang, 0.02);
   pnh.param("odom_noise_drift", rp.base.odom_noise_drift, 0.01);
+  pnh.param("odom_scale_error", rp.base.odom_scale_error, 0.0);
+  pnh.param("odom_turn_error", rp.base.odom_turn_error, 0.0);
   pnh.param("max_lin_vel", rp.base.max_lin_vel, 1.0);
   pnh.param("max_ang_vel", rp.base.max_ang_vel, 1.5);
   pnh.param("camera_x", rp.camera_x, 0.1);

@@ -39,6 +39,8 @@ const char* kUsage =
     "  --gain G            illumination gain [1]\n"
     "  --illumination A,P  gain changes: gain * (1 + A sin(2 pi t / P)) [0,20 = off]\n"
     "  --odom-noise L,A,D  odometry noise: m/sqrt(m), rad/sqrt(rad), rad/sqrt(m) [0.02,0.02,0.01]\n"
+    "  --odom-bias S,T     systematic odometry errors: distance, rotation scale [0,0]\n"
+    "                      (e.g. 0.01,0.02: reads 1 % long, turns 2 % large)\n"
     "  --odom-rate HZ      odom/tf rate, >= 50 recommended [50]\n"
     "  --depth             also write the true left depth (/stereo/left/depth, 32FC1, metres)\n"
     "  --color             also write the left view in colour (/stereo/left/image_color, bgr8;\n"
@@ -118,7 +120,11 @@ int main(int argc, char** argv) {
         usage("--illumination expects A,P with P > 0, got '" + s + "'");
     }
     else if (a == "--odom-rate") odom_rate = toNum(a, val());
-    else if (a == "--odom-noise") {
+    else if (a == "--odom-bias") {
+      const std::string s = val();
+      if (std::sscanf(s.c_str(), "%lf,%lf", &rp.base.odom_scale_error, &rp.base.odom_turn_error) != 2)
+        usage("--odom-bias expects S,T, got '" + s + "'");
+    } else if (a == "--odom-noise") {
       const std::string s = val();
       if (std::sscanf(s.c_str(), "%lf,%lf,%lf", &rp.base.odom_noise_lin, &rp.base.odom_noise_ang,
                       &rp.base.odom_noise_drift) != 3)

@@ -2,8 +2,10 @@
 // with gmapping's interface.
 //
 // Subscribes  stereo/features (sigma_robot/StereoFeatures), vo/odom (nav_msgs/Odometry from the
-//             visual_odometry nodelet), tf odom -> base_link (wheel odometry, the fallback when
-//             no vo/odom arrives for a frame), and for the grid the stereo pair
+//             visual_odometry nodelet: already bridged/fused with the wheels), tf odom ->
+//             base_link (wheel odometry, the fallback when no vo/odom arrives for a frame);
+//             pairing, motion and fallback live in sigma::FilterFrontEnd (odometry/
+//             filter_front_end.h), which slam_offline drives the same way; and for the grid the stereo pair
 //             stereo/left/image_raw + stereo/right/image_raw (exact stamps) + both camera_infos
 //             (rectified or raw: raw images are rectified with the camera_info's K, D, R, P and
 //             the grid points rotated into the raw left optical frame of tf; ~rectified as
@@ -11,7 +13,9 @@
 // Publishes   tf map -> odom (post-dated by ~transform_tolerance, so that map -> odom ->
 //             base_link gives the most likely particle's pose), map + map_metadata (latched),
 //             ~landmarks (PointCloud2, most likely particle's map), ~particles (PoseArray of
-//             base_link), ~trajectory (nav_msgs/Path, base_link), ~entropy (std_msgs/Float64).
+//             base_link), ~trajectory (nav_msgs/Path, base_link), ~entropy (std_msgs/Float64),
+//             ~dropped_frames (std_msgs/UInt32, latched: frames missing from stereo/features by
+//             the frame period, cumulative; each loss is also a warning: never silent).
 // Services    dynamic_map (nav_msgs/GetMap), ~save_map (sigma_robot/SaveMap) -> <~maps_root>/<name>/.
 // Parameters  (defaults)  ~particles (500) ~proposal ("mixture"|"standard") ~seed (0)
 //   ~map_frame (map) ~odom_frame (odom) ~base_frame (base_link) ~transform_tolerance (0.1 s)
@@ -36,6 +40,7 @@
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
 #include <std_msgs/Float64.h>
+#include <std_msgs/UInt32.h>
 #include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/transform_broadcaster.h>
 #include <tf2_ros/transform_listener.h>
@@ -46,6 +51,8 @@
 
 #include "common/ros/conversions.h"
 #include "features/ros/stereo_info_geometry.h"
+#include "odometry/filter_front_end.h"
+#include "odometry/ros/vo_odom_msgs.h"
 #include "slam/dense_mapper.h"
 #include "slam/map_io.h"
 #include "slam/ros/slam_messages.h"
@@ -80,7 +87,9 @@ class SigmaSlamNodelet : public nodelet::Nodelet {
     pnh.param<std::string>("maps_root", maps_root_, "maps");
     pnh.param<std::string>("map_name", map_name_, "map");
     pnh.param<std::string>("map_dir", map_dir_, "");  // set: ~save_map with no name writes here
-    pnh.param("vo_wait", vo_wait_, 0.5);
+    sigma::FilterFrontEndParams fp;
+    pnh.param("vo_wait", fp.vo_wait, 0.5);
+    front_.setParams(fp);
     pnh.param("map_update_interval", map_update_interval_, 5.0);
     pnh.param("dense_grid", dense_grid_, true);
     std::string mode_error;
@@ -104,7 +113,8 @@ class SigmaSlamNodelet : public nodelet::Nodelet {
     particles_pub_ = pnh.advertise<geometry_msgs::PoseArray>("particles", 1);
     traj_pub_ = pnh.advertise<nav_msgs::Path>("trajectory", 1, true);
     entropy_pub_ = pnh.advertise<std_msgs::Float64>("entropy", 10);
-    features_sub_ = nh.subscribe("stereo/features", 20, &SigmaSlamNodelet::onFeatures, this);
+    dropped_pub_ = pnh.advertise<std_msgs::UInt32>("dropped_frames", 1, true);
+    features_sub_ = nh.subscribe("stereo/features", 50, &SigmaSlamNodelet::onFeatures, this);
     vo_sub_ = nh.subscribe("vo/odom", 50, &SigmaSlamNodelet::onVo, this);
     map_srv_ = nh.advertiseService("dynamic_map", &SigmaSlamNodelet::onGetMap, this);
     save_srv_ = pnh.advertiseService("save_map", &SigmaSlamNodelet::onSaveMap, this);
@@ -175,38 +185,52 @@ class SigmaSlamNodelet : public nodelet::Nodelet {
 
   void onVo(const nav_msgs::OdometryConstPtr& m) {
     std::lock_guard<std::mutex> lock(mutex_);
-    vo_[m->header.stamp] = m;
-    while (vo_.size() > 100) vo_.erase(vo_.begin());
-    drainLocked(false);
+    front_.addVo(sigma::voSampleFromMsg(*m));
+    drainLocked();
   }
 
   void onFeatures(const StereoFeaturesConstPtr& m) {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (!frames_.empty() && m->header.stamp <= frames_.back()->header.stamp) {
+    const ros::Time t = m->header.stamp;
+    sigma::StereoFrame frame = sigma::fromMsg(*m);
+    frame.stamp = t.toSec();
+    Eigen::Isometry3d odom_base, base_cam = Eigen::Isometry3d::Identity();
+    const bool has_odom = lookup(odom_frame_, base_frame_, t, &odom_base);
+    if (has_odom && !lookup(base_frame_, m->header.frame_id, t, &base_cam)) base_cam = params_.base_to_cam;
+    if (!front_.addFrame(frame, has_odom ? &odom_base : nullptr, base_cam)) {
       NODELET_WARN("sigma_slam: stereo/features stamp %.3f not after the previous one; dropped",
-                   m->header.stamp.toSec());
+                   t.toSec());
+      publishDropped();
       return;
     }
-    frames_.push_back(m);
-    drainLocked(false);
+    frame_ids_[t] = m->header.frame_id;
+    drainLocked();
   }
 
   void drain(bool) {
     std::lock_guard<std::mutex> lock(mutex_);
-    drainLocked(false);
+    drainLocked();
   }
 
-  // Processes queued frames in order: each once its vo/odom arrived, or after ~vo_wait.
-  void drainLocked(bool) {
-    while (!frames_.empty()) {
-      const StereoFeaturesConstPtr f = frames_.front();
-      auto vo = vo_.find(f->header.stamp);
-      const bool waited = (ros::Time::now() - f->header.stamp).toSec() > vo_wait_ ||
-                          (!vo_.empty() && vo_.rbegin()->first > f->header.stamp);
-      if (vo == vo_.end() && !waited) return;
-      frames_.pop_front();
-      processFrame(f, vo == vo_.end() ? nullptr : vo->second);
+  // Frames in order, each once its vo/odom arrived, or after ~vo_wait (FilterFrontEnd).
+  void drainLocked() {
+    for (sigma::FilterStep& s : front_.poll(ros::Time::now().toSec())) {
+      if (s.dropped_before > 0) {
+        NODELET_WARN("sigma_slam: %d stereo/features frames missing before t=%.3f (%d of %d so "
+                     "far): the pipeline cannot keep up at this rate (replay slower, e.g. "
+                     "rosbag play -r 0.5, or use slam_offline)", s.dropped_before,
+                     s.frame.stamp, front_.droppedFrames(),
+                     front_.droppedFrames() + front_.framesIn());
+        publishDropped();
+      }
+      processFrame(s);
     }
+  }
+
+  void publishDropped() {
+    std_msgs::UInt32 d;
+    d.data = static_cast<uint32_t>(front_.droppedFrames());
+    dropped_pub_.publish(d);
   }
 
   bool lookup(const std::string& target, const std::string& source, const ros::Time& t,
@@ -221,26 +245,23 @@ class SigmaSlamNodelet : public nodelet::Nodelet {
     }
   }
 
-  void processFrame(const StereoFeaturesConstPtr& f, const nav_msgs::OdometryConstPtr& vo) {
-    const ros::Time t = f->header.stamp;
-    Eigen::Isometry3d odom_base, base_cam;
-    const bool has_odom = lookup(odom_frame_, base_frame_, t, &odom_base);
+  void processFrame(sigma::FilterStep& s) {
+    const ros::Time t(s.frame.stamp);
+    const auto id = frame_ids_.find(t);
+    const std::string frame_id = id == frame_ids_.end() ? cam_frame_ : id->second;
+    frame_ids_.erase(frame_ids_.begin(), id == frame_ids_.end() ? id : std::next(id));
+    const bool has_odom = s.has_odom;
+    const Eigen::Isometry3d& odom_base = s.odom_base;
+    Eigen::Isometry3d base_cam;
     if (!slam_) {
-      if (!lookup(base_frame_, f->header.frame_id, t, &base_cam) || !has_odom) return;
+      if (!has_odom || !lookup(base_frame_, frame_id, t, &base_cam)) return;
       params_.base_to_cam = base_cam;
-      cam_frame_ = f->header.frame_id;
+      cam_frame_ = frame_id;
       slam_.reset(new SigmaSlam(params_, odom_base * base_cam));  // map = odom at the start
     }
-    sigma::StereoFrame frame = sigma::fromMsg(*f);
-    frame.stamp = t.toSec();
-    sigma::MotionEstimate m;
-    if (vo && last_vo_ && last_frame_stamp_ == last_vo_->header.stamp)
-      m = sigma::slam::motionFromVoOdom(*last_vo_, *vo);
-    else
-      m.status = sigma::MotionEstimate::Status::kTooFewMatches;  // -> wheel odometry
-    last_vo_ = vo;
-    last_frame_stamp_ = t;
-    const sigma::slam::StepReport r = slam_->process(frame, m, has_odom, odom_base);
+    const sigma::StereoFrame& frame = s.frame;
+    // The motion comes ready from the front end (vo/odom, else wheels, else none).
+    const sigma::slam::StepReport r = slam_->process(frame, s.motion, false, odom_base);
     if (r.features == 0) NODELET_WARN_THROTTLE(5, "sigma_slam: frames without features (t=%.3f)", t.toSec());
     const Eigen::Isometry3d best = slam_->bestPose();
     const Eigen::Isometry3d cam_to_base = params_.base_to_cam.inverse();
@@ -353,18 +374,17 @@ class SigmaSlamNodelet : public nodelet::Nodelet {
   sigma::StereoInfoGeometry geometry_;  // of the grid's images (built with dense_)
   sigma::RectifiedMode mode_ = sigma::RectifiedMode::kAuto;
   std::string map_frame_, odom_frame_, base_frame_, cam_frame_, maps_root_, map_name_, map_dir_;
-  double transform_tolerance_ = 0.1, vo_wait_ = 0.5, map_update_interval_ = 5.0;
+  double transform_tolerance_ = 0.1, map_update_interval_ = 5.0;
   bool dense_grid_ = true;
-  std::deque<StereoFeaturesConstPtr> frames_;
-  std::map<ros::Time, nav_msgs::OdometryConstPtr> vo_;
-  nav_msgs::OdometryConstPtr last_vo_;
-  ros::Time last_frame_stamp_;
+  sigma::FilterFrontEnd front_;
+  std::map<ros::Time, std::string> frame_ids_;  // frames queued in front_
   std::map<ros::Time, std::pair<cv::Mat, cv::Mat>> pairs_;
   sensor_msgs::CameraInfoConstPtr left_info_, right_info_;
   tf2_ros::Buffer tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   tf2_ros::TransformBroadcaster tf_broadcaster_;
-  ros::Publisher map_pub_, meta_pub_, landmarks_pub_, particles_pub_, traj_pub_, entropy_pub_;
+  ros::Publisher map_pub_, meta_pub_, landmarks_pub_, particles_pub_, traj_pub_, entropy_pub_,
+      dropped_pub_;
   ros::Subscriber features_sub_, vo_sub_, info_sub_, right_info_sub_;
   message_filters::Subscriber<sensor_msgs::Image> left_sub_, right_sub_;
   std::unique_ptr<message_filters::TimeSynchronizer<sensor_msgs::Image, sensor_msgs::Image>> sync_;

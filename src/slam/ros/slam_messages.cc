@@ -89,25 +89,5 @@ nav_msgs::Path pathMsg(const std::vector<StampedPose>& traj, const Eigen::Isomet
   return p;
 }
 
-MotionEstimate motionFromVoOdom(const nav_msgs::Odometry& prev, const nav_msgs::Odometry& cur) {
-  MotionEstimate m;
-  m.status = MotionEstimate::Status::kOk;
-  m.delta = poseFromMsg(prev.pose.pose).inverse() * poseFromMsg(cur.pose.pose);
-  const double dt = (cur.header.stamp - prev.header.stamp).toSec();
-  Matrix6d xyz_first;
-  for (int r = 0; r < 6; ++r)
-    for (int c = 0; c < 6; ++c) xyz_first(r, c) = cur.twist.covariance[6 * r + c] * dt * dt;
-  // [x y z rx ry rz] -> [roll pitch yaw x y z] (small rotations: rotation vector ~ rpy).
-  Eigen::Matrix<int, 6, 1> perm;
-  perm << 3, 4, 5, 0, 1, 2;
-  for (int r = 0; r < 6; ++r)
-    for (int c = 0; c < 6; ++c) m.covariance(r, c) = xyz_first(perm[r], perm[c]);
-  if (!(m.covariance.diagonal().minCoeff() > 0)) {
-    m.status = MotionEstimate::Status::kDiverged;
-    m.message = "vo/odom without a positive twist covariance";
-  }
-  return m;
-}
-
 }  // namespace slam
 }  // namespace sigma

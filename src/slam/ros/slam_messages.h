@@ -30,10 +30,7 @@ geometry_msgs::PoseArray poseArray(const std::vector<Eigen::Isometry3d>& poses,
                                    const ros::Time& stamp);
 nav_msgs::Path pathMsg(const std::vector<StampedPose>& traj, const Eigen::Isometry3d& cam_to_base,
                        const std::string& frame);
-// The camera motion between two consecutive vo/odom messages of the visual_odometry nodelet
-// (pose = accumulated camera pose, twist covariance = Cov(delta) / dt^2 in x,y,z,rx,ry,rz
-// order): delta = prev^-1 cur, covariance in [roll, pitch, yaw, x, y, z] order.
-MotionEstimate motionFromVoOdom(const nav_msgs::Odometry& prev, const nav_msgs::Odometry& cur);
+// (vo/odom -> motion: odometry/ros/vo_odom_msgs.h + odometry/filter_front_end.h, one place.)
 
 }  // namespace slam
 }  // namespace sigma

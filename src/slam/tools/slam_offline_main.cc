@@ -9,12 +9,18 @@
 // ground truth in the bag (simulator) the map frame is anchored at the ground-truth pose of
 // the first frame (so the grid is in the world frame); otherwise, and with --no-anchor, the
 // map frame is the odom frame at the first frame. Progress on stderr; one JSON line on stdout:
-//   {"frames","ms_per_frame_mean","ms_per_frame_p95","landmarks","peak_rss_mb",...}
+//   {"frames","ms_per_frame_mean","ms_per_frame_p95","landmarks","peak_rss_mb",...,
+//    "sources":{"fused":..,"wheel":..,...}}
+// The bag's messages go through the nodelets' own front-end classes: VoFrontEnd (what the
+// visual_odometry nodelet publishes on vo/odom: VO bridged and fused with the wheel odometry,
+// --no-wheel: VO alone, --no-fuse: wheels only when VO fails) and FilterFrontEnd (what the
+// sigma_slam nodelet does with vo/odom, odom and stereo/features).
 #include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -24,7 +30,8 @@
 #include "common/tum_io.h"
 #include "features/ros/stereo_info_geometry.h"
 #include "features/sift_stereo_matcher.h"
-#include "odometry/visual_odometry.h"
+#include "odometry/filter_front_end.h"
+#include "odometry/vo_front_end.h"
 #include "slam/dense_mapper.h"
 #include "slam/map_io.h"
 #include "slam/sigma_slam.h"
@@ -45,6 +52,7 @@ int main(int argc, char** argv) {
   sigma::slam::SlamParams sp;
   sigma::SiftStereoParams fp;
   sigma::VisualOdometryParams vp;
+  sigma::MotionSourceParams msp;
   try {
     for (sigma::ArgCursor args(argc, argv); args.next();) {
       const std::string a = args.flag();
@@ -68,6 +76,8 @@ int main(int argc, char** argv) {
       else if (a == "--obs-cov-scale") sp.observation_cov_scale = std::stod(value());
       else if (a == "--motion-cov-scale") sp.motion_cov_scale = std::stod(value());
       else if (a == "--no-anchor") anchor = false;
+      else if (a == "--no-wheel") msp.use_wheel = false;
+      else if (a == "--no-fuse") msp.fuse = false;
       else if (a == "--max-keypoints") fp.max_keypoints = std::stoi(value());
       else if (a == "-h" || a == "--help") { std::fputs(kUsage, stdout); return 0; }
       else throw std::invalid_argument("unknown argument " + a);
@@ -100,8 +110,11 @@ int main(int argc, char** argv) {
                                "equal stamps)");
     sp.base_to_cam = reader.baseToCamera();
     const sigma::SiftStereoMatcher matcher(fp);
-    sigma::VisualOdometry vo(cam, vp);
-    vo.setRectification(geo.R1);  // motion in the raw left optical frame
+    sigma::VoFrontEnd vo(cam, vp, msp);
+    vo.visualOdometry().setRectification(geo.R1);  // motion in the raw left optical frame
+    sigma::FilterFrontEndParams ffp;
+    ffp.source.use_wheel = msp.use_wheel;
+    sigma::FilterFrontEnd front(ffp);
 
     const sigma::BagStereoPair first = reader.pair(0);
     Eigen::Isometry3d T0 = (first.has_odom ? first.odom_base : Eigen::Isometry3d::Identity()) *
@@ -124,41 +137,56 @@ int main(int argc, char** argv) {
     }
     std::vector<double> ms;
     std::vector<sigma::StampedPose> gt_traj;
-    sigma::StereoFrame prev;
+    std::map<double, sigma::BagStereoPair> pending;  // images of the frames in `front`
+    std::map<double, double> pending_ms;
     double front_ms = 0, slam_ms = 0;
     int mixture = 0, vo_failed = 0, empty_frames = 0;
+    auto runSteps = [&](std::vector<sigma::FilterStep> steps) {
+      for (sigma::FilterStep& st : steps) {
+        const double stamp = st.frame.stamp;
+        const sigma::BagStereoPair& p = pending.at(stamp);
+        const auto t1 = std::chrono::steady_clock::now();
+        const sigma::slam::StepReport r = slam.process(st.frame, st.motion, false, st.odom_base);
+        if (dense) {
+          cv::Mat left_rect, right_rect;
+          sigma::rectifiedImages(geo, p.left, p.right, &left_rect, &right_rect);
+          dense->addFrame(stamp, left_rect, right_rect, slam.bestPose());
+        }
+        const double s_ms = sigma::msSince(t1);
+        slam_ms += s_ms;
+        ms.push_back(pending_ms[stamp] + s_ms);
+        mixture += r.mixture_used;
+        if (log)
+          std::fprintf(log, "%d,%.3f,%d,%d,%d,%d,%s,%.3f,%.3f,%.3f,%.3f,%.3f,%.1f,%d\n", r.frame,
+                       stamp, r.features, r.matches, r.new_landmarks, r.pruned,
+                       r.motion_source.c_str(), r.old_share, r.phi, r.inlier_share,
+                       r.best_inlier_share, r.global_inlier_share, r.n_eff, r.resampled ? 1 : 0);
+        if (const sigma::StampedPose* g = sigma::poseAt(gt, stamp)) gt_traj.push_back(*g);
+        pending.erase(stamp);
+        pending_ms.erase(stamp);
+      }
+    };
     for (size_t i = 0; i < n; i += every) {
       const sigma::BagStereoPair pair = i == 0 ? first : reader.pair(i);
       const auto t0 = std::chrono::steady_clock::now();
       sigma::StereoFrame frame = sigma::matchStereoPair(matcher, geo, pair.left, pair.right);
       frame.stamp = pair.stamp;
-      sigma::MotionEstimate m;
-      if (i > 0) m = vo.estimate(prev, frame);
+      const Eigen::Isometry3d* odom = pair.has_odom ? &pair.odom_base : nullptr;
+      const sigma::VoFrameResult v = vo.process(frame, odom, sp.base_to_cam);
       const double f_ms = sigma::msSince(t0);
-      if (i > 0 && !m.ok()) ++vo_failed;
+      if (i > 0 && !v.vo.ok()) ++vo_failed;
       if (frame.features.empty()) ++empty_frames;
-      const auto t1 = std::chrono::steady_clock::now();
-      const sigma::slam::StepReport r = slam.process(frame, m, pair.has_odom, pair.odom_base);
-      if (dense) {
-        cv::Mat left_rect, right_rect;
-        sigma::rectifiedImages(geo, pair.left, pair.right, &left_rect, &right_rect);
-        dense->addFrame(pair.stamp, left_rect, right_rect, slam.bestPose());
-      }
-      slam_ms += sigma::msSince(t1);
       front_ms += f_ms;
-      ms.push_back(sigma::msSince(t0));
-      mixture += r.mixture_used;
-      if (log)
-        std::fprintf(log, "%d,%.3f,%d,%d,%d,%d,%s,%.3f,%.3f,%.3f,%.3f,%.3f,%.1f,%d\n", r.frame,
-                     pair.stamp, r.features, r.matches, r.new_landmarks, r.pruned,
-                     r.motion_source.c_str(), r.old_share, r.phi, r.inlier_share,
-                     r.best_inlier_share, r.global_inlier_share, r.n_eff, r.resampled ? 1 : 0);
-      if (const sigma::StampedPose* g = sigma::poseAt(gt, pair.stamp)) gt_traj.push_back(*g);
-      prev = std::move(frame);
+      pending[pair.stamp] = pair;
+      pending_ms[pair.stamp] = f_ms;
+      if (v.sample.published) front.addVo(v.sample);
+      front.addFrame(frame, odom, sp.base_to_cam);
+      runSteps(front.poll(pair.stamp));
       sigma::progressBar("slam_offline", std::min(i + every, n), n,
                         std::to_string(slam.liveLandmarks()) + " landmarks, " +
                             std::to_string(mixture) + " mixture");
     }
+    runSteps(front.poll(-1));
     if (log) std::fclose(log);
     const std::vector<sigma::StampedPose> traj = slam.bestTrajectory();
     sigma::writeTum(out_traj, traj);
@@ -184,15 +212,18 @@ int main(int argc, char** argv) {
     for (double v : ms) mean += v;
     mean /= ms.size();
     const double p95 = sorted[std::min(sorted.size() - 1, static_cast<size_t>(0.95 * sorted.size()))];
+    std::string sources;
+    for (const auto& [k, c] : front.sources())
+      if (k != "first") sources += (sources.empty() ? "\"" : ",\"") + k + "\":" + std::to_string(c);
     rusage ru;
     getrusage(RUSAGE_SELF, &ru);
     std::printf("{\"frames\":%zu,\"ms_per_frame_mean\":%.2f,\"ms_per_frame_p95\":%.2f,"
                 "\"landmarks\":%zu,\"peak_rss_mb\":%.1f,\"particles\":%d,\"proposal\":\"%s\","
                 "\"front_end_ms_mean\":%.2f,\"slam_ms_mean\":%.2f,\"mixture_frames\":%d,"
-                "\"vo_failed\":%d,\"empty_frames\":%d}\n",
+                "\"vo_failed\":%d,\"empty_frames\":%d,\"sources\":{%s},\"dropped\":%d}\n",
                 ms.size(), mean, p95, lms.size(), ru.ru_maxrss / 1024.0, sp.particles,
                 sp.mixture ? "mixture" : "standard", front_ms / ms.size(), slam_ms / ms.size(),
-                mixture, vo_failed, empty_frames);
+                mixture, vo_failed, empty_frames, sources.c_str(), front.droppedFrames());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "\nslam_offline: %s\n", e.what());
     return 1;
