@@ -56,3 +56,9 @@ rviz-shot: build
 
 clean:
 	rm -rf $(WS) out
+
+# Random-path robustness (issue #10): 5 seeds x {office, office_sparse}, with and without the
+# wheel-odometry bridge -> out/robustness.{jsonl,md} and docs/robustness.md (resumable).
+.PHONY: eval-robustness
+eval-robustness: build venv
+	@source $(WS)/devel/setup.bash && nice -n 10 /usr/bin/python3 bench/eval_robustness.py

@@ -68,8 +68,9 @@ class FeaturesRawOnline(unittest.TestCase):
              '--left-rot', LEFT_ROT, '--right-rot', RIGHT_ROT])
         cls.offline = os.path.join(t, 'offline.tum')
         cls.gt = os.path.join(t, 'gt.tum')
+        # --no-wheel: the online nodes get no odom/tf here (VO alone on both sides).
         run([exe('vo_offline'), '--bag', raw, '--out', cls.offline, '--gt-out', cls.gt,
-             '--no-anchor'])
+             '--no-anchor', '--no-wheel'])
         # The raw bag's stereo pairs with their camera_infos, in stamp order.
         msgs = {}
         with rosbag.Bag(raw) as bag:

@@ -16,7 +16,7 @@ target_link_libraries(sigma_odometry_msgs sigma_odometry ${catkin_LIBRARIES})
 
 # ROS bridge: sigma_robot/VisualOdometryNodelet (nodelet_plugins.xml) and visual_odometry_node.
 add_library(sigma_odometry_ros src/odometry/ros/visual_odometry_nodelet.cc)
-target_link_libraries(sigma_odometry_ros sigma_odometry sigma_features_info sigma_common_ros ${catkin_LIBRARIES})
+target_link_libraries(sigma_odometry_ros sigma_odometry sigma_odometry_msgs sigma_features_info sigma_common_ros ${catkin_LIBRARIES})
 add_dependencies(sigma_odometry_ros ${SIGMA_GEN_DEPS})
 add_executable(visual_odometry_node src/odometry/ros/visual_odometry_node_main.cc)
 target_link_libraries(visual_odometry_node ${catkin_LIBRARIES})

@@ -19,7 +19,7 @@ sigma_gtest(slam_test
 
 # rosrun sigma_robot slam_offline --bag BAG --out-traj slam.tum [--out-map DIR] ...
 add_executable(slam_offline src/slam/tools/slam_offline_main.cc)
-target_link_libraries(slam_offline sigma_slam sigma_odometry sigma_features_info sigma_common_ros)
+target_link_libraries(slam_offline sigma_slam sigma_odometry sigma_odometry_msgs sigma_features_info sigma_common_ros)
 add_dependencies(slam_offline ${SIGMA_GEN_DEPS})
 
 # ROS bridge: sigma_robot/SigmaSlamNodelet (nodelet_plugins.xml) and sigma_slam_node.

@@ -118,7 +118,15 @@ StepReport SigmaSlam::process(const StereoFrame& frame, const MotionEstimate& vo
                                           particles_[best_].map.get(c.landmark)) <
                params_.max_innovation;
       r.global_inlier_share = double(inl) / z.size();
+      // Optional gate (issue #10): q_global only where it explains this frame's
+      // correspondences better than the motion prediction does (ambiguous or few
+      // correspondences on sparse / repetitive walls give confident wrong global poses).
+      if (params_.mixture_needs_better_fit && r.global_inlier_share <= r.inlier_share) {
+        phi = 0;
+        r.global_rejected = true;
+      }
     }
+    r.phi = phi;
     r.mixture_used = phi > 0;
 
     // Sampling is sequential (one seeded generator); the weights are computed in parallel.

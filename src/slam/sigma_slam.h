@@ -41,6 +41,9 @@ struct SlamParams {
   // this share of the correspondences are inliers (d^2 < T_l) at the most likely particle's
   // motion-predicted pose, i.e. when the motion model has lost the map (0 disables).
   double lost_inlier_share = 0.3;
+  // Use q_global only when its mean explains more correspondences (d^2 < T_l) than the most
+  // likely particle's motion-predicted pose (off: the thesis' rule alone; issue #10 item 6).
+  bool mixture_needs_better_fit = false;
   GlobalProposalParams global;        // 200 candidates etc.
   AssociationParams association;
   double resample_threshold = 0.5;    // resample when N_eff < this * N
@@ -73,6 +76,7 @@ struct StepReport {
   double best_inlier_share = 0;  // at the most likely particle's new pose
   double global_inlier_share = 0;  // at q_global's mean (when the mixture is used)
   bool mixture_used = false, resampled = false;
+  bool global_rejected = false;  // mixture_needs_better_fit turned q_global off
   double n_eff = 0;
   std::string motion_source;  // "vo" (or MotionEstimate::source: "visual", "fused", "wheel"),
                               // "odom", "none", "first"

@@ -13,7 +13,7 @@ install(TARGETS sigma_mcl sigma_mcl_ros sigma_mcl_node
 
 # Offline tools (bag -> trajectory; bag + ground truth -> truth landmark map).
 add_executable(mcl_offline src/mcl/tools/mcl_offline_main.cc)
-target_link_libraries(mcl_offline sigma_mcl sigma_features_info sigma_odometry sigma_common_ros)
+target_link_libraries(mcl_offline sigma_mcl sigma_features_info sigma_odometry sigma_odometry_msgs sigma_common_ros)
 add_executable(mcl_build_truth_map src/mcl/tools/mcl_build_truth_map_main.cc)
 target_link_libraries(mcl_build_truth_map sigma_features_info sigma_common_ros stdc++fs)
 install(TARGETS mcl_offline mcl_build_truth_map RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -108,6 +108,7 @@ class SigmaMclNodelet : public nodelet::Nodelet {
     cloud_pub_ = nh.advertise<geometry_msgs::PoseArray>("particlecloud", 2, true);
     landmarks_pub_ = pnh.advertise<sensor_msgs::PointCloud2>("landmarks", 1, true);
     dropped_pub_ = pnh.advertise<std_msgs::UInt32>("dropped_frames", 1, true);
+    publishDropped();  // 0 until a frame goes missing
     publishLandmarks();
     features_sub_ = nh.subscribe("stereo/features", 50, &SigmaMclNodelet::onFeatures, this);
     vo_sub_ = nh.subscribe("vo/odom", 20, &SigmaMclNodelet::onVo, this);
@@ -144,7 +145,7 @@ class SigmaMclNodelet : public nodelet::Nodelet {
       publishDropped();
       return;
     }
-    base_cams_[stamp] = {cam_frame, T_base_cam};
+    base_cams_[frame.stamp] = {stamp, {cam_frame, T_base_cam}};
     drain(stamp.toSec());
   }
 
@@ -188,11 +189,11 @@ class SigmaMclNodelet : public nodelet::Nodelet {
   }
 
   void process(sigma::FilterStep& s) {
-    const ros::Time stamp(s.frame.stamp);
-    const auto bc = base_cams_.find(stamp);
+    const auto bc = base_cams_.find(s.frame.stamp);  // keyed by toSec(): exact
     if (bc == base_cams_.end()) return;
-    const std::string cam_frame = bc->second.first;
-    T_base_cam_ = bc->second.second;
+    const ros::Time stamp = bc->second.first;
+    const std::string cam_frame = bc->second.second.first;
+    T_base_cam_ = bc->second.second.second;
     have_base_cam_ = true;
     base_cams_.erase(base_cams_.begin(), std::next(bc));
     // Motion since the last update (FilterFrontEnd: vo/odom, else wheels, else unknown).
@@ -347,7 +348,7 @@ class SigmaMclNodelet : public nodelet::Nodelet {
   std::string global_frame_, odom_frame_, base_frame_, last_cam_frame_;
   double transform_tolerance_ = 0.1, update_min_d_ = 0, update_min_a_ = 0, vo_timeout_ = 0.5;
   sigma::FilterFrontEnd front_;
-  std::map<ros::Time, std::pair<std::string, Eigen::Isometry3d>> base_cams_;  // queued frames
+  std::map<double, std::pair<ros::Time, std::pair<std::string, Eigen::Isometry3d>>> base_cams_;
   bool have_base_cam_ = false;
   Eigen::Isometry3d T_base_cam_ = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d T_map_odom_ = Eigen::Isometry3d::Identity();

@@ -36,6 +36,7 @@
 #include "common/cli_args.h"
 #include "common/offline_tools.h"
 #include "odometry/filter_front_end.h"
+#include "odometry/ros/vo_odom_msgs.h"
 #include "odometry/vo_front_end.h"
 
 namespace {
@@ -149,7 +150,7 @@ int main(int argc, char** argv) {
       const VoFrameResult v = vo.process(frame, odom, T_base_cam);
       vo_ms += msSince(t0);
       if (!v.vo.ok() && v.vo.status != MotionEstimate::Status::kNoPrevious) ++vo_failures;
-      if (v.sample.published) front.addVo(v.sample);
+      if (v.sample.published) front.addVo(sigma::asPublished(v.sample));  // as a subscriber sees it
       front.addFrame(frame, odom, T_base_cam);
       const bool last = i + every >= n;
       front.setAlwaysUpdate(!filter.initialized());

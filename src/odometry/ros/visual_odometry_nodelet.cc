@@ -57,6 +57,7 @@
 
 #include "common/ros/conversions.h"
 #include "features/ros/stereo_info_geometry.h"
+#include "odometry/ros/vo_odom_msgs.h"
 #include "odometry/vo_front_end.h"
 
 namespace sigma_robot {
@@ -192,11 +193,11 @@ class VisualOdometryNodelet : public nodelet::Nodelet {
                             r.vo.message.c_str(),
                             r.motion.ok() ? ("bridged by " + r.motion.motion.source).c_str()
                                           : "motion lost (no wheel odometry)");
-    if (!wheel && vo_->motionSource().params().use_wheel && !warned_no_wheel_) {
-      warned_no_wheel_ = true;
-      NODELET_WARN("visual_odometry: no wheel odometry (tf %s -> %s at the frames' stamps): "
-                   "VO alone, failures leave gaps", wheel_odom_frame_.c_str(), base_frame_.c_str());
-    }
+    no_wheel_frames_ = wheel ? 0 : no_wheel_frames_ + 1;
+    if (no_wheel_frames_ == 15 && vo_->motionSource().params().use_wheel)
+      NODELET_WARN("visual_odometry: no wheel odometry (tf %s -> %s at the frames' stamps) for "
+                   "15 frames: VO alone, VO failures leave gaps in vo/odom (vo/status: none)",
+                   wheel_odom_frame_.c_str(), base_frame_.c_str());
     publishStatus(msg->header.stamp, r);
     if (r.sample.published) publish(msg, r.sample);
   }
@@ -241,33 +242,9 @@ class VisualOdometryNodelet : public nodelet::Nodelet {
 
   void publish(const StereoFeaturesConstPtr& msg, const sigma::VoSample& v) {
     const Eigen::Isometry3d& T = v.pose;
-    nav_msgs::Odometry odom;
+    nav_msgs::Odometry odom = sigma::voOdomMsg(
+        v, odom_frame_, child_frame_.empty() ? msg->header.frame_id : child_frame_);
     odom.header.stamp = msg->header.stamp;
-    odom.header.frame_id = odom_frame_;
-    odom.child_frame_id = child_frame_.empty() ? msg->header.frame_id : child_frame_;
-    const Eigen::Quaterniond q(T.linear());
-    odom.pose.pose.position.x = T.translation().x();
-    odom.pose.pose.position.y = T.translation().y();
-    odom.pose.pose.position.z = T.translation().z();
-    odom.pose.pose.orientation.x = q.x();
-    odom.pose.pose.orientation.y = q.y();
-    odom.pose.pose.orientation.z = q.z();
-    odom.pose.pose.orientation.w = q.w();
-    for (int r = 0; r < 6; ++r)
-      for (int c = 0; c < 6; ++c) odom.pose.covariance[6 * r + c] = v.pose_covariance(r, c);
-    const double dt = v.dt;
-    if (!v.first && dt > 0) {
-      const Eigen::AngleAxisd aa(v.step.linear());
-      const Eigen::Vector3d w = aa.axis() * aa.angle() / dt, vel = v.step.translation() / dt;
-      odom.twist.twist.linear.x = vel.x();
-      odom.twist.twist.linear.y = vel.y();
-      odom.twist.twist.linear.z = vel.z();
-      odom.twist.twist.angular.x = w.x();
-      odom.twist.twist.angular.y = w.y();
-      odom.twist.twist.angular.z = w.z();
-      for (int r = 0; r < 6; ++r)
-        for (int c = 0; c < 6; ++c) odom.twist.covariance[6 * r + c] = v.twist_covariance(r, c);
-    }
     odom_pub_.publish(odom);
     if (publish_tf_) {
       geometry_msgs::TransformStamped t;
@@ -289,7 +266,7 @@ class VisualOdometryNodelet : public nodelet::Nodelet {
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   std::string wheel_odom_frame_, base_frame_;
   double wheel_wait_ = 0.05;
-  bool warned_no_wheel_ = false;
+  int no_wheel_frames_ = 0;
   ros::Publisher status_pub_;
   sensor_msgs::CameraInfoConstPtr left_info_, right_info_;
   sensor_msgs::CameraInfo built_left_, built_right_;  // the camera of vo_ is built from these

@@ -114,6 +114,7 @@ class SigmaSlamNodelet : public nodelet::Nodelet {
     traj_pub_ = pnh.advertise<nav_msgs::Path>("trajectory", 1, true);
     entropy_pub_ = pnh.advertise<std_msgs::Float64>("entropy", 10);
     dropped_pub_ = pnh.advertise<std_msgs::UInt32>("dropped_frames", 1, true);
+    publishDropped();  // 0 until a frame goes missing
     features_sub_ = nh.subscribe("stereo/features", 50, &SigmaSlamNodelet::onFeatures, this);
     vo_sub_ = nh.subscribe("vo/odom", 50, &SigmaSlamNodelet::onVo, this);
     map_srv_ = nh.advertiseService("dynamic_map", &SigmaSlamNodelet::onGetMap, this);
@@ -203,7 +204,7 @@ class SigmaSlamNodelet : public nodelet::Nodelet {
       publishDropped();
       return;
     }
-    frame_ids_[t] = m->header.frame_id;
+    frame_ids_[frame.stamp] = {t, m->header.frame_id};
     drainLocked();
   }
 
@@ -246,10 +247,11 @@ class SigmaSlamNodelet : public nodelet::Nodelet {
   }
 
   void processFrame(sigma::FilterStep& s) {
-    const ros::Time t(s.frame.stamp);
-    const auto id = frame_ids_.find(t);
-    const std::string frame_id = id == frame_ids_.end() ? cam_frame_ : id->second;
-    frame_ids_.erase(frame_ids_.begin(), id == frame_ids_.end() ? id : std::next(id));
+    const auto id = frame_ids_.find(s.frame.stamp);  // keyed by toSec(): exact
+    if (id == frame_ids_.end()) return;
+    const ros::Time t = id->second.first;
+    const std::string frame_id = id->second.second;
+    frame_ids_.erase(frame_ids_.begin(), std::next(id));
     const bool has_odom = s.has_odom;
     const Eigen::Isometry3d& odom_base = s.odom_base;
     Eigen::Isometry3d base_cam;
@@ -377,7 +379,7 @@ class SigmaSlamNodelet : public nodelet::Nodelet {
   double transform_tolerance_ = 0.1, map_update_interval_ = 5.0;
   bool dense_grid_ = true;
   sigma::FilterFrontEnd front_;
-  std::map<ros::Time, std::string> frame_ids_;  // frames queued in front_
+  std::map<double, std::pair<ros::Time, std::string>> frame_ids_;  // frames queued in front_
   std::map<ros::Time, std::pair<cv::Mat, cv::Mat>> pairs_;
   sensor_msgs::CameraInfoConstPtr left_info_, right_info_;
   tf2_ros::Buffer tf_buffer_;

@@ -31,6 +31,7 @@
 #include "features/ros/stereo_info_geometry.h"
 #include "features/sift_stereo_matcher.h"
 #include "odometry/filter_front_end.h"
+#include "odometry/ros/vo_odom_msgs.h"
 #include "odometry/vo_front_end.h"
 #include "slam/dense_mapper.h"
 #include "slam/map_io.h"
@@ -77,6 +78,7 @@ int main(int argc, char** argv) {
       else if (a == "--motion-cov-scale") sp.motion_cov_scale = std::stod(value());
       else if (a == "--no-anchor") anchor = false;
       else if (a == "--no-wheel") msp.use_wheel = false;
+      else if (a == "--mixture-gate") sp.mixture_needs_better_fit = true;
       else if (a == "--no-fuse") msp.fuse = false;
       else if (a == "--max-keypoints") fp.max_keypoints = std::stoi(value());
       else if (a == "-h" || a == "--help") { std::fputs(kUsage, stdout); return 0; }
@@ -179,7 +181,7 @@ int main(int argc, char** argv) {
       front_ms += f_ms;
       pending[pair.stamp] = pair;
       pending_ms[pair.stamp] = f_ms;
-      if (v.sample.published) front.addVo(v.sample);
+      if (v.sample.published) front.addVo(sigma::asPublished(v.sample));  // as a subscriber sees it
       front.addFrame(frame, odom, sp.base_to_cam);
       runSteps(front.poll(pair.stamp));
       sigma::progressBar("slam_offline", std::min(i + every, n), n,
