@@ -3,8 +3,8 @@
 slam_offline's trajectory (same FilterFrontEnd / VoFrontEnd classes), and dropped frames are
 counted on ~dropped_frames.
 
-Records 8 m of a seeded random office path (random_path + sim_record, 5 Hz), runs
-`slam_offline --no-anchor --particles 50 --seed 3`, then publishes the bag in lock step on sim
+Records a seeded random office path (random_path + sim_record, 5 Hz), runs
+`slam_offline --no-anchor --particles 50 --seed 3` on its first 80 frames, then publishes the bag in lock step on sim
 time: /clock, /tf_static, /tf and /odom up to 0.1 s past the frame, camera_infos, images;
 the next frame once sigma_slam's ~particles for this one arrived. Wall-clock waits only
 (rospy.sleep would wait on the paused sim clock)."""
@@ -31,6 +31,7 @@ from sigma_robot.srv import SaveMap
 from sigma_robot.testing import exe, last_json, run, sim_record
 
 SKIP = 4  # frames left out on purpose at the end
+FRAMES = 80  # the first FRAMES frames of the bag (online and offline)
 
 
 def wall_wait(cond, timeout):
@@ -64,9 +65,10 @@ class SlamOnlineOffline(unittest.TestCase):
         cls.offline = os.path.join(t, 'offline.tum')
         cls.summary = last_json(run([exe('slam_offline'), '--bag', cls.bag, '--out-traj',
                                      cls.offline, '--no-anchor', '--particles', '50',
-                                     '--seed', '3']).stdout)
+                                     '--seed', '3', '--max-frames', str(FRAMES)]).stdout)
         cls.vo_offline = os.path.join(t, 'vo_offline.tum')
-        run([exe('vo_offline'), '--bag', cls.bag, '--out', cls.vo_offline, '--no-anchor'])
+        run([exe('vo_offline'), '--bag', cls.bag, '--out', cls.vo_offline, '--no-anchor',
+             '--max-frames', str(FRAMES)])
         frames, tfs, odoms, static = {}, [], [], None
         with rosbag.Bag(cls.bag) as bag:
             for topic, m, _ in bag.read_messages():
@@ -78,7 +80,7 @@ class SlamOnlineOffline(unittest.TestCase):
                     odoms.append((m.header.stamp, m))
                 elif topic.startswith('/stereo/'):
                     frames.setdefault(m.header.stamp, {})[topic] = m
-        stamps = sorted(s for s in frames if len(frames[s]) == 4)
+        stamps = sorted(s for s in frames if len(frames[s]) == 4)[:FRAMES]
         cls.lock = threading.Lock()
         cls.particles, cls.dropped, cls.vo = set(), [], {}
         rospy.Subscriber('/vo/odom', Odometry, lambda m: cls._vo(m), queue_size=50)
@@ -154,7 +156,7 @@ class SlamOnlineOffline(unittest.TestCase):
             got = set(self.particles)
         missing = [s.to_sec() for s in self.sent if s not in got]
         self.assertEqual(missing, [], 'frames without a filter update')
-        self.assertGreaterEqual(len(self.sent), 40)
+        self.assertGreaterEqual(len(self.sent), FRAMES - SKIP)
 
     def test_2a_vo_online_equals_offline(self):
         off = read_tum(self.vo_offline)

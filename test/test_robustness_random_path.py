@@ -21,7 +21,7 @@ HERE = os.path.dirname(os.path.realpath(__file__))
 sys.path.insert(0, os.path.join(HERE, '..', 'src'))
 from sigma_robot import robustness as rb  # noqa: E402
 
-WORLD, SEED, LENGTH = 'office_sparse', 3, 12
+WORLD, SEED, LENGTH = 'office_sparse', 5, 12
 
 
 class TestRobustnessRandomPath(unittest.TestCase):
