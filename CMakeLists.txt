@@ -70,7 +70,8 @@ foreach(cap common sim camera features odometry slam mcl grid nav perception pom
 endforeach()
 
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-foreach(dir launch rviz worlds maps models cfg)
+# maps/ is not in the source tree (maps go to $ROS_HOME/maps); params/ holds the parameter files.
+foreach(dir launch rviz worlds models cfg params)
   install(DIRECTORY ${dir}/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/${dir})
 endforeach()
 

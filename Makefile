@@ -1,6 +1,8 @@
 # sigma_robot: two commands do all set-up on a fresh Debian 12 machine.
 #   make demo   install what is missing, build, run the simulator demo (out/)
 #   make test   install what is missing, build, run every gtest, rostest and Python test
+#               (warnings are errors: -DSIGMA_WERROR=ON)
+#   make test-fast  the same build, only the gtests and rostests (minutes; no Python evaluations)
 #   make build  build only (Release) into .ws/ ; then: source .ws/devel/setup.bash
 #   make bench  run the benchmarks (JSON lines into out/bench.jsonl)
 SHELL := /bin/bash
@@ -20,9 +22,9 @@ CMAKE_ARGS += -DCMAKE_CXX_COMPILER_LAUNCHER=$(CCACHE) -DCMAKE_C_COMPILER_LAUNCHE
 export CCACHE_BASEDIR := $(ROOT)
 export CCACHE_NOHASHDIR := 1
 endif
-CATKIN_MAKE := catkin_make -C $(WS) -j$(JOBS) $(CMAKE_ARGS)
+CATKIN_MAKE = catkin_make -C $(WS) -j$(JOBS) $(CMAKE_ARGS)
 
-.PHONY: deps venv build test demo bench clean rviz-shot
+.PHONY: deps venv build test test-fast demo bench clean rviz-shot
 
 deps:
 	@bash scripts/install_deps.sh
@@ -42,8 +44,13 @@ $(VENV)/.ok:
 build: deps $(WS)/src/sigma_robot
 	@$(CATKIN_MAKE)
 
+# Target-specific: the build these targets depend on gets the flag too (no second build).
+test test-fast: CMAKE_ARGS += -DSIGMA_WERROR=ON
 test: build venv
 	@bash scripts/run_tests.sh $(WS) "$(CMAKE_ARGS)" $(JOBS)
+
+test-fast: build
+	@bash scripts/run_tests.sh $(WS) "$(CMAKE_ARGS)" $(JOBS) -E nosetests
 
 demo: build venv
 	@source $(WS)/devel/setup.bash && bash scripts/demo.sh

@@ -19,6 +19,7 @@ run sim bash bench/sim_bench.sh
 run features rosrun sigma_robot features_bench
 run odometry rosrun sigma_robot odometry_bench
 run mcl rosrun sigma_robot mcl_bench 60 1
+run kitti bash bench/kitti_bench.sh
 run pomdp_speed /usr/bin/python3 bench/pomdp_speed.py --time-limit 60
 if [ "${BENCH_LONG:-0}" = 1 ]; then
   run slam /usr/bin/python3 bench/slam_bench.py --record --particles 100,500 --compare

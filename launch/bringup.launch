@@ -15,44 +15,42 @@
      (the workspace's devel/env.sh) at the same path. -->
 <launch>
   <!-- machines -->
-  <arg name="robot_address" default="localhost"/>
-  <arg name="supervisor_address" default="localhost"/>
-  <arg name="env_loader" default="$(find sigma_robot)/../../devel/env.sh"/>
-  <arg name="ssh_user" default="$(optenv USER root)"/>
-
-  <!-- capture (see docs/camera.md) -->
-  <arg name="folder" default=""/>                 <!-- image folder; empty = V4L2 devices -->
-  <arg name="device_left" default="/dev/video0"/>
-  <arg name="device_right" default="/dev/video1"/>
-  <arg name="side_by_side" default="false"/>
-  <arg name="width" default="0"/>
-  <arg name="height" default="0"/>
-  <arg name="rate" default="15.0"/>
-  <arg name="loop" default="false"/>
-  <arg name="left_camera_info_url" default="file://$(env HOME)/.ros/camera_info/left.yaml"/>
-  <arg name="right_camera_info_url" default="file://$(env HOME)/.ros/camera_info/right.yaml"/>
+  <arg name="robot_address" default="localhost" doc="host of the robot computer (capture + pipeline)"/>
+  <arg name="supervisor_address" default="localhost" doc="host of the supervisor group"/>
+  <arg name="env_loader" default="$(find sigma_robot)/../../devel/env.sh" doc="env loader script for remote machines (the workspace devel/env.sh)"/>
+  <arg name="ssh_user" default="$(optenv USER root)" doc="ssh user on remote machines"/>
+  <arg name="folder" default="" doc="image folder to replay (left_right, kitti, euroc layout); empty = V4L2 devices"/>
+  <arg name="device_left" default="/dev/video0" doc="left camera V4L2 device"/>
+  <arg name="device_right" default="/dev/video1" doc="right camera V4L2 device"/>
+  <arg name="side_by_side" default="false" doc="one device delivering both images side by side"/>
+  <arg name="width" default="0" doc="capture width [px] (0 = device default)"/>
+  <arg name="height" default="0" doc="capture height [px] (0 = device default)"/>
+  <arg name="rate" default="15.0" doc="capture / replay rate [Hz]"/>
+  <arg name="loop" default="false" doc="replay the folder in a loop"/>
+  <arg name="left_camera_info_url" default="file://$(env HOME)/.ros/camera_info/left.yaml" doc="left calibration YAML (camera_info_manager URL)"/>
+  <arg name="right_camera_info_url" default="file://$(env HOME)/.ros/camera_info/right.yaml" doc="right calibration YAML (camera_info_manager URL)"/>
 
   <!-- camera mount on the base (base_link -> camera_link, camera_link at the middle of the
        stereo head, as in the simulator), metres / radians -->
-  <arg name="camera_x" default="0.10"/>
-  <arg name="camera_y" default="0.0"/>
-  <arg name="camera_z" default="1.00"/>
-  <arg name="camera_tilt" default="0.0"/> <!-- pitch, positive looks down -->
-  <arg name="baseline" default="0.12"/>   <!-- left/right optical frames at +/- baseline/2 -->
+  <arg name="camera_x" default="0.10" doc="camera_link x on base_link [m]"/>
+  <arg name="camera_y" default="0.0" doc="camera_link y on base_link [m]"/>
+  <arg name="camera_z" default="1.00" doc="camera_link height on base_link [m]"/>
+  <arg name="camera_tilt" default="0.0" doc="camera pitch [rad], positive looks down"/>
+  <arg name="baseline" default="0.12" doc="stereo baseline [m]: optical frames at +/- baseline/2"/>
   <arg name="left_y" value="$(eval 0.5 * float(arg('baseline')))"/>
   <arg name="right_y" value="$(eval -0.5 * float(arg('baseline')))"/>
 
   <!-- pipeline stages (pipeline.launch) -->
-  <arg name="manager" default="sigma_manager"/>
-  <arg name="features" default="true"/>
-  <arg name="vo" default="true"/>
-  <arg name="slam" default="false"/>
-  <arg name="mcl" default="false"/>
-  <arg name="map_dir" default="$(find sigma_robot)/maps/office"/>
-
-  <!-- supervisor group on its own machine -->
-  <arg name="supervisor" default="false"/>
-  <arg name="supervisor_launch" default=""/>
+  <arg name="manager" default="sigma_manager" doc="nodelet manager name"/>
+  <arg name="features" default="true" doc="run sift_stereo"/>
+  <arg name="vo" default="true" doc="run visual_odometry"/>
+  <arg name="slam" default="false" doc="run sigma_slam (saves into map_dir)"/>
+  <arg name="mcl" default="false" doc="run sigma_mcl (loads map_dir)"/>
+  <arg name="map" default="office" doc="map name: the folder $ROS_HOME/maps/NAME"/>
+  <arg name="map_dir" default="$(eval optenv('ROS_HOME', env('HOME') + '/.ros') + '/maps/' + arg('map'))" doc="map folder (default $ROS_HOME/maps/MAP, never the source tree)"/>
+  <arg name="params" default="" doc="optional platform parameter file (e.g. params/kitti.yaml)"/>
+  <arg name="supervisor" default="false" doc="start the supervisor group on the supervisor machine"/>
+  <arg name="supervisor_launch" default="" doc="launch file of the supervisor group"/>
 
   <machine name="robot" address="$(arg robot_address)" user="$(arg ssh_user)"
            env-loader="$(arg env_loader)" default="true"/>
@@ -73,6 +71,7 @@
     <arg name="slam" value="$(arg slam)"/>
     <arg name="mcl" value="$(arg mcl)"/>
     <arg name="map_dir" value="$(arg map_dir)"/>
+    <arg name="params" value="$(arg params)"/>
   </include>
 
   <!-- stereo capture in the same manager -->

@@ -177,13 +177,24 @@ class TestMclNode(CollectingTest, unittest.TestCase):
             self.vo_pub.publish(o)
         return stamp
 
-    def run_frames(self, n, **kw):
+    def run_frames(self, n, wait=True, **kw):
+        """Publishes n frames; with `wait`, returns once ~pose for the last frame's stamp came
+        (frames without vo/odom are processed only after ~vo_timeout: no fixed sleep races
+        that), failing after 20 s."""
         stamps = []
         for _ in range(n):
             stamps.append(self.publish_frame(TestMclNode.k, **kw))
             TestMclNode.k += 1
             time.sleep(0.15)
-        time.sleep(0.5)
+        if wait:
+            deadline = time.time() + 20
+            while time.time() < deadline:
+                with self.lock:
+                    if any(p.header.stamp == stamps[-1] for p in self.poses[-5:]):
+                        break
+                time.sleep(0.05)
+            else:
+                self.fail('no ~pose for the frame stamped %.3f within 20 s' % stamps[-1].to_sec())
         return stamps
 
     def last_pose_error(self):
@@ -272,7 +283,7 @@ class TestMclNode(CollectingTest, unittest.TestCase):
         self.run_frames(4, vo=False)  # wheel odometry only (tf odom -> base_link)
         d, a, _ = self.last_pose_error()
         self.assertLess(d, 0.05)
-        self.run_frames(1, frame_id='wrong_frame', vo=False)
+        self.run_frames(1, wait=False, frame_id='wrong_frame', vo=False)
         self.assertTrue(self.wait_log("stereo/features are in frame 'wrong_frame'"))
 
     def test_5_missing_map_dir(self):

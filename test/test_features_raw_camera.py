@@ -111,7 +111,10 @@ class TestFeaturesRawCamera(unittest.TestCase):
         cls.tmp = t = tempfile.mkdtemp(prefix='features_raw_camera_')
         cls.rect_bag = os.path.join(t, 'rect.bag')
         cls.raw_bag = os.path.join(t, 'raw.bag')
-        sim_record(cls.rect_bag, PATH, seed=4, rate=3, speed=0.5, turn_rate=30)
+        # The frame count follows from the driven path and its pacing: every tool must use
+        # every recorded frame (sim_record's own count), whatever that count is.
+        cls.recorded = last_json(sim_record(cls.rect_bag, PATH, seed=4, rate=3, speed=0.5,
+                                            turn_rate=30).stdout)['frames']
         r = run([exe('stereo_raw_bag'), '--in', cls.rect_bag, '--out', cls.raw_bag,
                  '--k1', '-0.2', '--k2', '0.05', '--focal-scale', str(FOCAL_SCALE), '--left-rot', '%g,%g,%g' % LEFT_ROT,
                  '--right-rot', '%g,%g,%g' % RIGHT_ROT])
@@ -208,7 +211,10 @@ class TestFeaturesRawCamera(unittest.TestCase):
 
     def test_raw_bag_is_a_raw_camera(self):
         s = self.rawbag_summary
-        self.assertEqual(s['pairs'], 211)
+        # ~24 m at 0.5 m/s and 3 Hz plus the turns: about 211 frames (sanity, not pacing).
+        self.assertGreater(self.recorded, 140)
+        self.assertLess(self.recorded, 300)
+        self.assertEqual(s['pairs'], self.recorded)
         self.assertEqual(s['tf_changed'], 2)
         self.assertLess(s['max_model_error_px'], 1e-3)
         # The raw bag's camera frame (tf) is the rectified one turned by R1: T_rect^-1 T_raw = X.
@@ -222,7 +228,7 @@ class TestFeaturesRawCamera(unittest.TestCase):
 
     def test_vo_runs_on_every_frame(self):
         for s in self.vo_summary:
-            self.assertEqual(s['frames'], 211)
+            self.assertEqual(s['frames'], self.recorded)
             self.assertLessEqual(s['failed'], 2)
 
     def test_vo_raw_ate_close_to_rectified_and_below_2_percent(self):
@@ -237,7 +243,7 @@ class TestFeaturesRawCamera(unittest.TestCase):
 
     def test_slam_raw_ate_close_to_rectified(self):
         for s in self.slam_summary:
-            self.assertEqual(s['frames'], 211)
+            self.assertEqual(s['frames'], self.recorded)
         self.assertLessEqual(self.ate['slam_raw'], 2.0 * self.ate['slam_rect'])
         self.assertLessEqual(self.ate['slam_raw'], 0.02 * self.distance)
 

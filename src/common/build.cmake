@@ -3,11 +3,11 @@
 add_library(sigma_common
   src/common/stereo_camera.cc src/common/pose.cc src/common/tum_io.cc
   src/common/atomic_file.cc src/common/landmark.cc src/common/descriptor_index.cc
-  src/common/rigid_transform.cc)
-target_link_libraries(sigma_common stdc++fs opencv_core opencv_flann)
+  src/common/rigid_transform.cc src/common/param_file.cc)
+target_link_libraries(sigma_common stdc++fs opencv_core opencv_flann yaml-cpp)
 
 sigma_gtest(common_test src/common/common_test.cc src/common/descriptor_index_test.cc
-  src/common/rigid_transform_test.cc LIBS sigma_common)
+  src/common/rigid_transform_test.cc src/common/param_file_test.cc LIBS sigma_common)
 
 # common/ros: msg <-> core conversions and the bag reader of the offline runners.
 add_library(sigma_common_ros src/common/ros/conversions.cc src/common/ros/bag_stereo_reader.cc)

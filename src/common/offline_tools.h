@@ -36,4 +36,32 @@ inline const StampedPose* poseAt(const std::vector<StampedPose>& gt, double t) {
   return best;
 }
 
+// Ground-truth path length and the distance between the estimated and the true end pose (the
+// last estimate with a ground-truth pose at its stamp) of a trajectory: end drift.
+struct EndDrift {
+  double distance = 0;   // [m] along the ground truth, first to last matched stamp
+  double end_error = 0;  // [m]
+  int matched = 0;       // estimates with a ground-truth pose
+  double percent() const { return distance > 0 ? 100.0 * end_error / distance : 0; }
+};
+inline EndDrift endDrift(const std::vector<StampedPose>& est, const std::vector<StampedPose>& gt) {
+  EndDrift d;
+  const StampedPose* first = nullptr;
+  const StampedPose* last_est = nullptr;
+  const StampedPose* last_gt = nullptr;
+  for (const auto& e : est)
+    if (const StampedPose* g = poseAt(gt, e.t)) {
+      if (!first) first = g;
+      last_est = &e;
+      last_gt = g;
+      ++d.matched;
+    }
+  if (!first) return d;
+  for (size_t i = 1; i < gt.size(); ++i)
+    if (gt[i].t > first->t - 1e-9 && gt[i].t <= last_gt->t + 1e-9 && gt[i - 1].t >= first->t - 1e-9)
+      d.distance += (gt[i].pose.translation() - gt[i - 1].pose.translation()).norm();
+  d.end_error = (last_est->pose.translation() - last_gt->pose.translation()).norm();
+  return d;
+}
+
 }  // namespace sigma

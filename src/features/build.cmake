@@ -1,7 +1,8 @@
 # features: SIFT stereo matching -> 3D points with covariance (thesis §5.3).
 add_library(sigma_features
   src/features/sift_stereo_matcher.cc src/features/stereo_calibration.cc
-  src/features/match_refinement.cc src/features/view_matcher.cc)
+  src/features/match_refinement.cc src/features/view_matcher.cc
+  src/features/sift_stereo_param_table.cc)
 # opencv_video (findTransformECC) is an imported target of libopencv-dev's OpenCVConfig.
 target_link_libraries(sigma_features sigma_common ${OpenCV_LIBS} opencv_video)
 
@@ -31,11 +32,12 @@ target_link_libraries(features_bench sigma_features)
 # camera_info <-> stereo geometry (rectified or raw pair), shared by the nodelets and the
 # offline runners of every capability (features/ros/stereo_info_geometry.h).
 add_library(sigma_features_info src/features/ros/camera_info_calibration.cc
-  src/features/ros/stereo_info_geometry.cc)
-target_link_libraries(sigma_features_info sigma_features sigma_common_ros ${catkin_LIBRARIES})
+  src/features/ros/stereo_info_geometry.cc src/features/ros/stereo_input.cc)
+target_link_libraries(sigma_features_info sigma_features sigma_common_ros sigma_camera ${catkin_LIBRARIES})
 add_dependencies(sigma_features_info ${SIGMA_GEN_DEPS})
 sigma_gtest(features_camera_info_test src/features/ros/camera_info_calibration_test.cc
-  src/features/ros/stereo_info_geometry_test.cc LIBS sigma_features_info)
+  src/features/ros/stereo_info_geometry_test.cc src/features/ros/stereo_input_test.cc
+  LIBS sigma_features_info)
 
 # ROS bridge: sigma_robot/SiftStereoNodelet (nodelet_plugins.xml) and sift_stereo_node.
 add_library(sigma_features_ros src/features/ros/sift_stereo_nodelet.cc)

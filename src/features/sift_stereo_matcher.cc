@@ -220,11 +220,19 @@ void sortFeatures(std::vector<StereoFeature>* f) {
 
 }  // namespace
 
+int SiftStereoMatcher::keypointBudget(int width, int height) const {
+  const int base = std::max(0, params_.max_keypoints);
+  const double area = static_cast<double>(width) * height;
+  if (base == 0 || params_.keypoint_reference_area <= 0 || area <= params_.keypoint_reference_area)
+    return base;
+  return static_cast<int>(std::lround(base * area / params_.keypoint_reference_area));
+}
+
 void SiftStereoMatcher::extract(const cv::Mat& image, std::vector<cv::KeyPoint>* keypoints,
                                 cv::Mat* descriptors) const {
   const cv::Mat grey = toGrey(image, "SIFT input");
   cv::Ptr<cv::SIFT> sift =
-      cv::SIFT::create(std::max(0, params_.max_keypoints), params_.octave_layers,
+      cv::SIFT::create(keypointBudget(grey.cols, grey.rows), params_.octave_layers,
                        params_.contrast_threshold, params_.edge_threshold, params_.sift_sigma);
   keypoints->clear();
   sift->detectAndCompute(grey, cv::noArray(), *keypoints, *descriptors);

@@ -15,7 +15,10 @@ class StereoRectification;  // features/stereo_calibration.h
 
 struct SiftStereoParams {
   // --- SIFT (cv::SIFT::create) ---
-  int max_keypoints = 600;          // per image, strongest kept (0 = all)
+  int max_keypoints = 600;          // per image, strongest kept (0 = all), for an image of
+                                    // keypoint_reference_area pixels:
+  int keypoint_reference_area = 76800;  // larger images keep max_keypoints * area / this
+                                    // (the budget scales with the image; 0 = fixed budget)
   int octave_layers = 3;            // DoG layers per octave
   double contrast_threshold = 0.03; // DoG contrast threshold (lower = more keypoints)
   double edge_threshold = 10;       // principal-curvature ratio for edge rejection
@@ -73,6 +76,8 @@ class SiftStereoMatcher {
 
   // SIFT keypoints and 0..255 descriptors (CV_32F, one row per keypoint) of one image
   // (8-bit grey or BGR). Thread-safe (match() extracts the two images concurrently).
+  // The keypoint budget for an image of width x height pixels (0 = all).
+  int keypointBudget(int width, int height) const;
   void extract(const cv::Mat& image, std::vector<cv::KeyPoint>* keypoints,
                cv::Mat* descriptors) const;
   // extract() of both images of a pair, concurrently.

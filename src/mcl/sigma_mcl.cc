@@ -1,6 +1,7 @@
 #include "mcl/sigma_mcl.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -25,20 +26,75 @@ SigmaMcl::SigmaMcl(std::shared_ptr<const LandmarkMap> map, const MclParams& para
   if (params_.particles < 1) throw std::invalid_argument("sigma_mcl: particles must be >= 1");
   if (!(params_.mixing_ratio >= 0 && params_.mixing_ratio <= 1))
     throw std::invalid_argument("sigma_mcl: mixing_ratio must be in [0, 1]");
+  if (params_.min_particles < 0 || params_.max_particles < 0 ||
+      minParticles() > maxParticles())
+    throw std::invalid_argument("sigma_mcl: need 0 <= min_particles <= max_particles (" +
+                                std::to_string(params_.min_particles) + ", " +
+                                std::to_string(params_.max_particles) + ")");
+}
+
+void SigmaMcl::setParams(const MclParams& params) {
+  const MclParams old = params_;
+  params_ = params;
+  if (params_.particles < 1 || !(params_.mixing_ratio >= 0 && params_.mixing_ratio <= 1) ||
+      params_.min_particles < 0 || params_.max_particles < 0 || minParticles() > maxParticles()) {
+    params_ = old;
+    throw std::invalid_argument("sigma_mcl: invalid parameters (particles >= 1, mixing_ratio in "
+                                "[0, 1], 0 <= min_particles <= max_particles)");
+  }
+  obs_ = ObservationModel(params_.observation);
+  motion_ = MotionModel(params_.motion);
+}
+
+std::vector<int> SigmaMcl::kldResample(const std::vector<Eigen::Isometry3d>& next,
+                                       const std::vector<double>& w) {
+  const int lo = minParticles(), hi = maxParticles();
+  std::vector<int> idx = lowVarianceResample(w, hi, rng_);
+  if (lo == hi) return idx;
+  std::shuffle(idx.begin(), idx.end(), rng_);
+  // Bins (x, y, z, heading) of the samples drawn so far; required count for k bins (Fox 2003):
+  //   n = (k - 1) / (2 err) * (1 - 2 / (9 (k - 1)) + sqrt(2 / (9 (k - 1))) z)^3.
+  std::vector<std::array<long, 4>> bins;
+  auto binOf = [&](const Eigen::Isometry3d& T) {
+    const Eigen::Vector3d z = T.linear().col(2);  // optical axis in the map
+    return std::array<long, 4>{std::lround(std::floor(T.translation().x() / params_.kld_bin_xyz)),
+                               std::lround(std::floor(T.translation().y() / params_.kld_bin_xyz)),
+                               std::lround(std::floor(T.translation().z() / params_.kld_bin_xyz)),
+                               std::lround(std::floor(std::atan2(z.y(), z.x()) / params_.kld_bin_yaw))};
+  };
+  int n = 0;
+  for (; n < hi; ++n) {
+    const auto b = binOf(next[idx[n]]);
+    if (std::find(bins.begin(), bins.end(), b) == bins.end()) bins.push_back(b);
+    const double k = static_cast<double>(bins.size());
+    double need = lo;
+    if (k > 1) {
+      const double a = 2.0 / (9.0 * (k - 1));
+      need = std::max<double>(lo, (k - 1) / (2 * params_.kld_err) *
+                                      std::pow(1 - a + std::sqrt(a) * params_.kld_z, 3));
+    }
+    if (n + 1 >= need) {
+      ++n;
+      break;
+    }
+  }
+  idx.resize(std::min(std::max(n, lo), hi));
+  return idx;
 }
 
 void SigmaMcl::initializeAround(const Eigen::Isometry3d& pose, const Matrix6d& covariance) {
   particles_.clear();
-  for (int i = 0; i < params_.particles; ++i) particles_.push_back(perturbPose(pose, covariance, rng_));
+  for (int i = 0; i < maxParticles(); ++i) particles_.push_back(perturbPose(pose, covariance, rng_));
   weights_.assign(particles_.size(), 1.0 / particles_.size());
   initialized_ = true;
   lost_count_ = 0;
+  grace_left_ = params_.initial_pose_grace;
   estimate();
 }
 
 void SigmaMcl::seedFromDual(const DualProposal& dual) {
   particles_.clear();
-  for (int i = 0; i < params_.particles; ++i) particles_.push_back(dual.sample(rng_));
+  for (int i = 0; i < maxParticles(); ++i) particles_.push_back(dual.sample(rng_));
   // Drawn from q~ = p(y|s)/pi(y): already distributed as the observation says; equal weights.
   weights_.assign(particles_.size(), 1.0 / particles_.size());
   initialized_ = true;
@@ -75,13 +131,18 @@ MclUpdateReport SigmaMcl::update(const StereoFrame& frame, const MotionInput& u)
     if (dual.empty()) return rep;
     seedFromDual(dual);
     rep.initialized_now = true;
+    rep.particles = static_cast<int>(particles_.size());
     return rep;
   }
+  const bool in_grace = grace_left_ > 0;
+  if (grace_left_ > 0) --grace_left_;
   if (corr.size() < static_cast<size_t>(params_.dual.min_correspondences)) {
     predict(u);
+    rep.particles = static_cast<int>(particles_.size());
     return rep;
   }
-  const int N = params_.particles;
+  // As many new samples as the last resampling kept (KLD-sampling sizes each generation).
+  const int N = static_cast<int>(particles_.size());
   const int n_motion = dual.empty() ? N : static_cast<int>(std::lround(params_.mixing_ratio * N));
   const int n_dual = N - n_motion;
   const Matrix6d S = motion_.noiseCovariance(u);
@@ -139,18 +200,22 @@ MclUpdateReport SigmaMcl::update(const StereoFrame& frame, const MotionInput& u)
   rep.lost = !dual.empty() && dual.best().inliers >= params_.lost_min_inliers &&
              rep.best_particle_inliers < params_.lost_inlier_ratio * dual.best().inliers;
   lost_count_ = rep.lost ? lost_count_ + 1 : 0;
-  if (lost_count_ >= params_.lost_frames) {
+  if (lost_count_ >= params_.lost_frames && in_grace) {
+    rep.reseed_suppressed = true;
+  } else if (lost_count_ >= params_.lost_frames) {
     seedFromDual(dual);
     rep.reseeded = true;
+    rep.particles = static_cast<int>(particles_.size());
     return rep;
   }
 
   const auto w = normalizeLogWeights(lw);
   rep.ess = effectiveSampleSize(w);
-  const auto idx = lowVarianceResample(w, N, rng_);
+  const auto idx = kldResample(next, w);
   particles_.clear();
   for (int i : idx) particles_.push_back(next[i]);
-  weights_.assign(N, 1.0 / N);
+  weights_.assign(particles_.size(), 1.0 / particles_.size());
+  rep.particles = static_cast<int>(particles_.size());
   estimate();
   rep.ms_filter = msSince(t0);
   return rep;

@@ -37,7 +37,18 @@ namespace sigma {
 namespace mcl {
 
 struct MclParams {
-  int particles = 500;
+  int particles = 500;  // particles at the start (global localization, initial pose)
+  // KLD-sampling (Fox 2003, as amcl): after each update the particle count adapts within
+  // [min_particles, max_particles] to the spread of the belief, binned at kld_bin_xyz x
+  // kld_bin_yaw (yaw: heading of the camera's optical axis): the number of samples for which
+  // the KL divergence between the sample-based and the true posterior stays below kld_err with
+  // probability 1 - kld_delta (kld_z = its upper quantile). 0 = both `particles` (fixed count).
+  int min_particles = 0, max_particles = 0;
+  double kld_err = 0.01, kld_z = 0.99;
+  double kld_bin_xyz = 0.5, kld_bin_yaw = 10.0 * M_PI / 180.0;
+  // After initializeAround (initialpose, ~initial_pose_*), the lost-track re-seed waits this
+  // many updates: the given pose is honoured and the particles refine around it.
+  int initial_pose_grace = 10;
   double mixing_ratio = 0.8;  // phi, share of motion samples
   uint64_t seed = 0;
   CorrespondenceParams correspondences;
@@ -70,6 +81,8 @@ struct MclUpdateReport {
   bool initialized_now = false;  // this frame seeded the filter (global start)
   bool lost = false;             // weight collapse seen this frame
   bool reseeded = false;         // particles re-drawn from the dual proposal
+  bool reseed_suppressed = false;  // lost, but within initial_pose_grace of an initial pose
+  int particles = 0;             // particle count after the update (KLD-sampling)
   double log_pi = 0;             // log pi(y_t)
   double ess = 0;                // effective sample size before resampling
   // Wall time of the stages [ms]: map correspondences (kd-tree), dual proposal (k LM fits),
@@ -82,9 +95,15 @@ class SigmaMcl {
   SigmaMcl(std::shared_ptr<const LandmarkMap> map, const MclParams& params);
 
   const MclParams& params() const { return params_; }
+  // Changes the parameters between updates (dynamic_reconfigure): models, mixing ratio,
+  // KLD bounds, lost-track rule. Throws std::invalid_argument (as the constructor) and then
+  // keeps the old parameters. The seed is not re-applied.
+  void setParams(const MclParams& params);
   const LandmarkMap& map() const { return *map_; }
   bool initialized() const { return initialized_; }
 
+  // Updates left in which an initial pose is protected from the lost-track re-seed.
+  int initialPoseGraceLeft() const { return grace_left_; }
   // Global localization: the next update() seeds all particles from that frame's dual
   // proposal (and keeps trying on later frames until one has enough correspondences).
   void requestGlobalLocalization() { initialized_ = false; }
@@ -116,6 +135,12 @@ class SigmaMcl {
   std::mt19937_64 rng_;
   bool initialized_ = false;
   int lost_count_ = 0;
+  int grace_left_ = 0;  // updates in which the lost-track re-seed is suppressed
+  int minParticles() const { return params_.min_particles > 0 ? params_.min_particles : params_.particles; }
+  int maxParticles() const { return params_.max_particles > 0 ? params_.max_particles : params_.particles; }
+  // KLD-sampling: resampled indices of `next` by weights w, as many as the belief needs.
+  std::vector<int> kldResample(const std::vector<Eigen::Isometry3d>& next,
+                               const std::vector<double>& w);
   std::vector<Eigen::Isometry3d> particles_;
   std::vector<double> weights_;
   Eigen::Isometry3d mean_ = Eigen::Isometry3d::Identity();

@@ -82,7 +82,9 @@ FilterRun runFilter(const std::vector<StampedPose>& traj, uint64_t seed, int par
   return run;
 }
 
-// First frame from which the error stays below the bounds until `until` (exclusive).
+// First frame from which the error stays below the bounds until `until` (exclusive), or
+// kNever (larger than any frame: EXPECT_LE(convergedAt(..), N) fails when it never converges).
+constexpr int kNever = 1 << 30;
 int convergedAt(const FilterRun& r, double pos, double deg, size_t from = 0, size_t until = 0) {
   if (!until) until = r.pos_err.size();
   int first = -1;
@@ -91,7 +93,7 @@ int convergedAt(const FilterRun& r, double pos, double deg, size_t from = 0, siz
     if (ok && first < 0) first = static_cast<int>(k);
     if (!ok) first = -1;
   }
-  return first;
+  return first < 0 ? kNever : first;
 }
 
 }  // namespace
@@ -102,7 +104,7 @@ TEST(SigmaMcl, GlobalLocalizationConvergesAndStays) {
   for (uint64_t seed : {1, 2, 3}) {
     const FilterRun r = runFilter(traj, seed, 500);
     const int k = convergedAt(r, 0.10, 2.0);
-    EXPECT_GE(k, 0) << "seed " << seed;
+    ASSERT_LT(k, kNever) << "seed " << seed;
     EXPECT_LE(k, 15) << "seed " << seed << " (aim: 0.10 m / 2 deg within 15 frames)";
     EXPECT_EQ(r.reseeds, 0) << "seed " << seed;
     double mean = 0;
@@ -138,7 +140,7 @@ TEST(SigmaMcl, TracksHandHeld3dMotion) {
   ASSERT_GT(zmax - zmin, 0.8);
   const FilterRun r = runFilter(traj, 6, 500);
   const int k = convergedAt(r, 0.10, 2.0);
-  EXPECT_GE(k, 0);
+  ASSERT_LT(k, kNever);
   EXPECT_LE(k, 15);
 }
 
@@ -148,7 +150,7 @@ TEST(SigmaMcl, FallsBackToWheelOdometryWhenVoFails) {
   const FilterRun r =
       runFilter(traj, 7, 500, -1, 0, /*vo_fail_from=*/30, /*vo_fail_to=*/45, /*wheel=*/true);
   const int k = convergedAt(r, 0.10, 2.0);
-  EXPECT_GE(k, 0);
+  ASSERT_LT(k, kNever);
   EXPECT_LE(k, 15);
   EXPECT_EQ(r.reseeds, 0);
 }
@@ -160,7 +162,7 @@ TEST(SigmaMcl, HoldsOnWithoutAnyMotionInformation) {
   // Within the acceptance bounds throughout (lost-track re-seeding may kick in), back to
   // 0.10 m / 2 deg right after the outage.
   const int k = convergedAt(r, 0.20, 6.0);
-  EXPECT_GE(k, 0);
+  ASSERT_LT(k, kNever);
   EXPECT_LE(k, 15);
   EXPECT_LE(convergedAt(r, 0.10, 2.0, 40), 42);
 }
@@ -186,4 +188,80 @@ TEST(SigmaMcl, InitialPoseAndSingleFrameLocalization) {
   EXPECT_LT((r.pose.translation() - traj[5].pose.translation()).norm(), 0.10);
   EXPECT_LT(rotationAngle(r.pose, traj[5].pose) * 180 / M_PI, 2.0);
   EXPECT_GT(r.support, 50);
+}
+
+// KLD-sampling (amcl's ~min_particles / ~max_particles): the global start uses the largest
+// count, a converged belief needs few particles, accuracy unchanged.
+TEST(SigmaMcl, KldSamplingShrinksTheConvergedFilter) {
+  std::mt19937_64 rng(11);
+  SyntheticRoom room;
+  auto lms = makeRoomLandmarks(room, rng);
+  auto map = LandmarkMap::fromLandmarks(lms, "synthetic room");
+  MclParams p;
+  p.particles = 2000;
+  p.min_particles = 100;
+  p.max_particles = 2000;
+  p.seed = 11;
+  SigmaMcl mcl(map, p);
+  const auto traj = planarLoop(room, 40);
+  std::vector<int> counts;
+  double last_err = 1e9, last_deg = 1e9;
+  for (size_t k = 0; k < traj.size(); ++k) {
+    const StereoFrame f = renderSyntheticView(lms, traj[k].pose, SyntheticView{}, traj[k].t, rng);
+    const MotionInput u = k ? motionFromVo(noisyVo(traj[k - 1].pose, traj[k].pose, voCov(), rng))
+                            : unknownMotion(p.motion);
+    const auto rep = mcl.update(f, u);
+    counts.push_back(rep.particles);
+    EXPECT_EQ(rep.particles, static_cast<int>(mcl.particles().size()));
+    last_err = (mcl.meanPose().translation() - traj[k].pose.translation()).norm();
+    last_deg = rotationAngle(mcl.meanPose(), traj[k].pose) * 180 / M_PI;
+  }
+  EXPECT_EQ(counts.front(), 2000);  // global start: max_particles
+  int late_max = 0;
+  for (size_t k = 20; k < counts.size(); ++k) late_max = std::max(late_max, counts[k]);
+  std::printf("KLD: start %d, frames 20..%zu at most %d particles, end error %.3f m %.2f deg\n",
+              counts.front(), counts.size() - 1, late_max, last_err, last_deg);
+  EXPECT_GE(late_max, 100);
+  EXPECT_LE(late_max, 600);
+  EXPECT_LT(last_err, 0.10);
+  EXPECT_LT(last_deg, 2.0);
+  MclParams bad = p;
+  bad.min_particles = 3000;
+  EXPECT_THROW(SigmaMcl(map, bad), std::invalid_argument);
+}
+
+// An initial pose (initialpose / ~initial_pose_*) is honoured: the lost-track re-seed waits
+// initial_pose_grace updates even when the observations disagree, then recovers.
+TEST(SigmaMcl, InitialPoseIsHonouredForTheGraceWindow) {
+  std::mt19937_64 rng(12);
+  SyntheticRoom room;
+  auto lms = makeRoomLandmarks(room, rng);
+  auto map = LandmarkMap::fromLandmarks(lms, "synthetic room");
+  MclParams p;
+  p.particles = 300;
+  p.seed = 12;
+  p.initial_pose_grace = 6;
+  SigmaMcl mcl(map, p);
+  const auto traj = planarLoop(room, 30);
+  Eigen::Isometry3d wrong = traj[0].pose;
+  wrong.translation().x() += 1.5;
+  Matrix6d cov = Matrix6d::Zero();
+  cov.diagonal() << 0.01, 0.01, 0.001, 0.001, 0.001, 0.003;
+  mcl.initializeAround(wrong, cov);
+  EXPECT_EQ(mcl.initialPoseGraceLeft(), 6);
+  int suppressed = 0, reseeded_at = -1;
+  for (size_t k = 1; k < traj.size(); ++k) {
+    const StereoFrame f = renderSyntheticView(lms, traj[k].pose, SyntheticView{}, traj[k].t, rng);
+    const auto rep = mcl.update(f, motionFromVo(noisyVo(traj[k - 1].pose, traj[k].pose, voCov(), rng)));
+    suppressed += rep.reseed_suppressed;
+    if (rep.reseeded && reseeded_at < 0) reseeded_at = static_cast<int>(k);
+    if (k <= 6) {
+      EXPECT_FALSE(rep.reseeded) << "frame " << k << ": the initial pose was overridden";
+      // still where the user put it (moved along with the motion)
+      EXPECT_GT((mcl.meanPose().translation() - traj[k].pose.translation()).norm(), 0.8) << k;
+    }
+  }
+  EXPECT_GE(suppressed, 1);
+  ASSERT_GT(reseeded_at, 6);
+  EXPECT_LT((mcl.meanPose().translation() - traj.back().pose.translation()).norm(), 0.10);
 }

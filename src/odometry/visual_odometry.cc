@@ -49,6 +49,14 @@ void motionInOtherFrame(const Eigen::Matrix3d& R, Eigen::Isometry3d* delta, Matr
   *covariance = 0.5 * (C + C.transpose());
 }
 
+void plausibleMotionLimits(const VisualOdometryParams& p, double t_prev, double t_cur,
+                           double* max_translation, double* max_rotation) {
+  double dt = t_cur - t_prev;
+  if (!(dt > 0) || !std::isfinite(dt)) dt = p.frame_rate > 0 ? 1.0 / p.frame_rate : 1.0 / 15;
+  *max_translation = p.max_translation > 0 ? p.max_translation : p.max_speed * dt;
+  *max_rotation = p.max_rotation > 0 ? p.max_rotation : p.max_angular_speed * dt;
+}
+
 const char* statusName(MotionEstimate::Status s) {
   switch (s) {
     case MotionEstimate::Status::kOk: return "ok";
@@ -178,10 +186,16 @@ MotionEstimate VisualOdometry::estimate(const StereoFrame& prev, const StereoFra
                    "motion covariance is singular (degenerate point configuration)");
   const double dt = best.delta.translation().norm();
   const double da = Eigen::AngleAxisd(best.delta.linear()).angle();
-  if (dt > p.max_translation || da > p.max_rotation)
+  double max_t = 0, max_a = 0;
+  plausibleMotionLimits(p, prev.stamp, cur.stamp, &max_t, &max_a);
+  if (dt > max_t || da > max_a)
     return failure(m, MotionEstimate::Status::kDiverged,
                    "implausible motion: " + std::to_string(dt) + " m, " +
-                       std::to_string(da * 180.0 / M_PI) + " deg in one frame");
+                       std::to_string(da * 180.0 / M_PI) + " deg in one frame (limits " +
+                       std::to_string(max_t) + " m, " + std::to_string(max_a * 180.0 / M_PI) +
+                       " deg from max_speed " + std::to_string(p.max_speed) +
+                       " m/s, max_angular_speed " + std::to_string(p.max_angular_speed) +
+                       " rad/s over " + std::to_string(cur.stamp - prev.stamp) + " s)");
   m.status = MotionEstimate::Status::kOk;
   m.delta = best.delta;
   m.covariance = best.covariance;

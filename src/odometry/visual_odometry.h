@@ -30,9 +30,21 @@ struct VisualOdometryParams {
   // --- acceptance ---
   int min_matches = 12;        // fewer descriptor matches -> kTooFewMatches
   int min_inliers = 10;        // fewer final inliers -> kTooFewInliers
-  double max_translation = 1.0;  // |t| per frame above this -> kDiverged [m]
-  double max_rotation = 0.6;     // rotation per frame above this -> kDiverged [rad]
+  // Plausibility from the platform: a motion is implausible (kDiverged) when it is faster
+  // than the platform can move over the frames' interval dt (stamps; 1 / frame_rate when the
+  // stamps do not increase): |t| > max_speed * dt or rotation > max_angular_speed * dt.
+  // Defaults keep the historical 1 m / 0.6 rad per frame at 15 Hz; platform files set real
+  // values (params/visual_odometry.yaml, params/kitti.yaml).
+  double frame_rate = 15.0;        // nominal camera rate [Hz]
+  double max_speed = 15.0;         // fastest the camera moves [m/s]
+  double max_angular_speed = 9.0;  // fastest the camera turns [rad/s]
+  double max_translation = 0;      // > 0: fixed per-frame limit instead [m]
+  double max_rotation = 0;         // > 0: fixed per-frame limit instead [rad]
 };
+
+// The per-frame translation [m] and rotation [rad] limits between frames stamped t_prev, t_cur.
+void plausibleMotionLimits(const VisualOdometryParams& p, double t_prev, double t_cur,
+                           double* max_translation, double* max_rotation);
 
 class VisualOdometry {
  public:

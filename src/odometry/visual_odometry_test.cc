@@ -184,3 +184,44 @@ TEST(VisualOdometry, ChainAccumulatesAndBridgesAnEmptyFrame) {
 
 }  // namespace
 }  // namespace sigma
+
+namespace sigma {
+namespace {
+
+// Plausibility limits follow from the platform (max_speed, max_angular_speed) and the frames'
+// interval, not a fixed 1 m: a car's 1.24 m in 0.1 s is fine at 30 m/s, a robot's is not.
+TEST(VisualOdometry, PlausibilityLimitsFollowThePlatform) {
+  VisualOdometryParams p;
+  double t = 0, a = 0;
+  plausibleMotionLimits(p, 0.0, 1.0 / 15, &t, &a);  // defaults at 15 Hz: the historical limits
+  EXPECT_NEAR(t, 1.0, 1e-9);
+  EXPECT_NEAR(a, 0.6, 1e-9);
+  p.frame_rate = 10;
+  plausibleMotionLimits(p, 5.0, 5.0, &t, &a);  // stamps not increasing: 1 / frame_rate
+  EXPECT_NEAR(t, 1.5, 1e-9);
+  p.max_translation = 0.2;  // a fixed limit overrides
+  plausibleMotionLimits(p, 0.0, 1.0, &t, &a);
+  EXPECT_NEAR(t, 0.2, 1e-12);
+
+  const SyntheticWorld w = makeWorld(500, 7);
+  const Eigen::Isometry3d delta =
+      poseFromRpyXyz((Vector6d() << 0.0, 0.01, 0.0, 0.0, 0.0, 1.24).finished());
+  StereoFrame f0 = observe(w, kCam, Eigen::Isometry3d::Identity(), 0.2, 8);
+  StereoFrame f1 = observe(w, kCam, delta, 0.2, 9);
+  f0.stamp = 100.0;
+  f1.stamp = 100.1;
+  VisualOdometryParams car;
+  car.max_speed = 30;
+  car.frame_rate = 10;
+  const MotionEstimate ok = VisualOdometry(kCam, car).estimate(f0, f1);
+  ASSERT_TRUE(ok.ok()) << ok.message;
+  EXPECT_NEAR(ok.delta.translation().norm(), 1.24, 0.03);
+  VisualOdometryParams robot;
+  robot.max_speed = 1.0;  // 0.1 m in 0.1 s
+  const MotionEstimate bad = VisualOdometry(kCam, robot).estimate(f0, f1);
+  EXPECT_EQ(bad.status, MotionEstimate::Status::kDiverged);
+  EXPECT_NE(bad.message.find("max_speed 1.0"), std::string::npos) << bad.message;
+}
+
+}  // namespace
+}  // namespace sigma

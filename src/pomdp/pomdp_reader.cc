@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -105,9 +106,34 @@ class Parser {
     int line = at < toks_.size() ? toks_[at].line : (toks_.empty() ? 1 : toks_.back().line);
     failAt(what, line, tok);
   }
+  // The token as it may be printed: non-printable bytes as \xNN, at most 40 characters, and
+  // a hint when it is binary data (a file that is not a text .pomdp).
+  static std::string printable(const std::string& tok, bool* binary) {
+    std::string out;
+    int odd = 0;
+    for (unsigned char c : tok) {
+      if (c >= 0x20 && c < 0x7f) {
+        out += static_cast<char>(c);
+      } else {
+        ++odd;
+        char buf[8];
+        std::snprintf(buf, sizeof buf, "\\x%02x", c);
+        out += buf;
+      }
+      if (out.size() > 40) {
+        out += "...";
+        break;
+      }
+    }
+    *binary = odd > 0;
+    return out;
+  }
   [[noreturn]] void failAt(const std::string& what, int line, const std::string& tok) const {
     std::ostringstream os;
-    os << source_ << ":" << line << ": at token '" << tok << "': " << what;
+    bool binary = false;
+    const std::string shown = printable(tok, &binary);
+    os << source_ << ":" << line << ": at token '" << shown << "': " << what;
+    if (binary) os << " (binary bytes in the file: is it a text .pomdp file?)";
     throw ParseError(os.str(), line, tok);
   }
   bool atEnd(size_t k = 0) const { return pos_ + k >= toks_.size(); }

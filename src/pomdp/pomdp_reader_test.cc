@@ -194,3 +194,20 @@ TEST(PomdpReader, MissingFileIsAClearError) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/x.pomdp"), std::string::npos);
   }
 }
+
+// Binary garbage (e.g. a gzip or a policy file given as a .pomdp) is not echoed raw: the
+// message shows printable characters and \xNN escapes, at most ~40, and says why.
+TEST(PomdpReader, BinaryGarbageIsEscapedInTheMessage) {
+  std::string junk = "discount: 0.9\n";
+  junk += std::string("\x1f\x8b\x08\x00\xff\x01\x02", 7) + std::string(200, '\x9c') + "\n";
+  try {
+    parsePomdp(junk, "model.pomdp");
+    FAIL() << "expected a ParseError";
+  } catch (const ParseError& e) {
+    const std::string msg = e.what();
+    for (unsigned char c : msg) EXPECT_TRUE(c >= 0x20 && c < 0x7f) << "raw byte " << int(c) << " in: " << msg;
+    EXPECT_NE(msg.find("model.pomdp:2: at token '\\x1f\\x8b"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("binary bytes in the file"), std::string::npos) << msg;
+    EXPECT_LT(msg.size(), 300u) << msg;
+  }
+}

@@ -4,7 +4,7 @@ add_library(sigma_slam
   src/slam/shared_landmark_map.cc src/slam/observation_model.cc src/slam/motion_model.cc
   src/slam/landmark_catalog.cc src/slam/global_proposal.cc src/slam/sigma_slam.cc
   src/slam/synthetic_scenario.cc src/slam/occupancy_grid.cc src/slam/dense_mapper.cc
-  src/slam/map_io.cc)
+  src/slam/map_io.cc src/slam/slam_param_table.cc)
 find_package(OpenMP)
 target_link_libraries(sigma_slam sigma_common ${OpenCV_LIBS} ${OCTOMAP_LIBRARIES} yaml-cpp stdc++fs)
 if(OpenMP_CXX_FOUND)  # particles are weighted and updated in parallel (deterministically)

@@ -62,8 +62,10 @@ TEST(DenseMapper, WallAheadIsOccupiedAndSpaceBeforeItFree) {
   EXPECT_EQ(g.cell(cx, cy), OccupancyGrid::kFree);
   ASSERT_TRUE(g.cellOf(Eigen::Vector2d(1.5, 0.5), &cx, &cy));
   EXPECT_EQ(g.cell(cx, cy), OccupancyGrid::kFree);
-  // Nothing behind the wall is known.
-  if (g.cellOf(Eigen::Vector2d(0.1 + Z + 0.6, 0.0), &cx, &cy)) EXPECT_EQ(g.cell(cx, cy), OccupancyGrid::kUnknown);
+  // Nothing behind the wall is known: a cell inside the grid (which ends 2 cells beyond the
+  // farthest ray end) 0.28 m behind it.
+  ASSERT_TRUE(g.cellOf(Eigen::Vector2d(0.1 + Z + 0.28, 0.0), &cx, &cy));
+  EXPECT_EQ(g.cell(cx, cy), OccupancyGrid::kUnknown);
 }
 
 OccupancyGrid smallGrid() {

@@ -124,8 +124,14 @@ BagStereoReader::BagStereoReader(const std::string& bag_path, const BagStereoTop
   d.topics = topics;
   try {
     d.bag.open(bag_path, rosbag::bagmode::Read);
+  } catch (const rosbag::BagUnindexedException& e) {
+    throw std::runtime_error("cannot open bag " + bag_path + ": it has no index (" + e.what() +
+                             "): the recording was cut short (killed rosbag record, full disk, "
+                             "a copied .bag.active?); repair it with `rosbag reindex " +
+                             bag_path + "` (keeps the original as *.orig.bag)");
   } catch (const rosbag::BagException& e) {
-    throw std::runtime_error("cannot open bag " + bag_path + ": " + e.what());
+    throw std::runtime_error("cannot open bag " + bag_path + ": " + e.what() +
+                             " (if the file is truncated, try `rosbag reindex " + bag_path + "`)");
   }
 
   // Calibration: the first camera_info of each side.
@@ -268,8 +274,14 @@ BagStereoPair BagStereoReader::pair(size_t i) const {
   const Impl::Pair& p = d.pairs[i];
   BagStereoPair out;
   out.stamp = p.stamp;
-  out.left = toGrey(*p.left.instantiate<sensor_msgs::Image>(), d.where(d.topics.left_image));
-  out.right = toGrey(*p.right.instantiate<sensor_msgs::Image>(), d.where(d.topics.right_image));
+  try {
+    out.left = toGrey(*p.left.instantiate<sensor_msgs::Image>(), d.where(d.topics.left_image));
+    out.right = toGrey(*p.right.instantiate<sensor_msgs::Image>(), d.where(d.topics.right_image));
+  } catch (const rosbag::BagException& e) {
+    throw std::runtime_error("bag " + d.path + ": cannot read pair " + std::to_string(i) +
+                             " (" + e.what() + "): the file is truncated or corrupt; try "
+                             "`rosbag reindex " + d.path + "`");
+  }
   if (out.left.cols != d.camera.width || out.left.rows != d.camera.height ||
       out.right.size() != out.left.size()) {
     std::ostringstream s;

@@ -50,6 +50,7 @@
 #include <sigma_robot/StereoFeatures.h>
 
 #include "common/ros/conversions.h"
+#include "common/ros/reconfigure_bounds.h"
 #include "features/ros/camera_info_calibration.h"
 #include "features/ros/stereo_info_geometry.h"
 #include "features/sift_stereo_matcher.h"
@@ -82,6 +83,7 @@ class SiftStereoNodelet : public nodelet::Nodelet {
     if (!mode_error.empty()) NODELET_ERROR("sift_stereo: %s", mode_error.c_str());
 
     // Parameters -> dynamic_reconfigure server (it reads ~params as its initial values).
+    for (const auto& w : sigma::outOfRangeParams<SiftStereoConfig>(pnh)) NODELET_WARN("sift_stereo: %s", w.c_str());
     reconfigure_ = std::make_unique<dynamic_reconfigure::Server<SiftStereoConfig>>(reconfigure_mutex_, pnh);
     reconfigure_->setCallback([this](SiftStereoConfig& c, uint32_t) { configure(c); });
 
@@ -125,6 +127,7 @@ class SiftStereoNodelet : public nodelet::Nodelet {
   void configure(const SiftStereoConfig& c) {
     sigma::SiftStereoParams p;
     p.max_keypoints = c.max_keypoints;
+    p.keypoint_reference_area = c.keypoint_reference_area;
     p.octave_layers = c.octave_layers;
     p.contrast_threshold = c.contrast_threshold;
     p.edge_threshold = c.edge_threshold;

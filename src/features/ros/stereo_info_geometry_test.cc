@@ -117,7 +117,9 @@ TEST(StereoInfoGeometry, RectifiedPixelsFollowTheCameraInfosRAndP) {
                 "(re-computed alpha-0 rectification: %.2f px)\n", v.name, v.l.P[0], v.l.P[2],
                 v.l.P[6], worst, worst_old);
     EXPECT_LT(worst, 1e-2);
-    if (k > 0) EXPECT_GT(worst_old, 1.0);  // the given P / R matter
+    // The given P / R matter: only variant 0 (alpha 0) is what stereoRectify re-computes.
+    if (k == 0) EXPECT_LT(worst_old, 0.05);
+    else EXPECT_GT(worst_old, 1.0);
   }
 }
 

@@ -1,6 +1,6 @@
 # mcl ROS side: sigma_robot/SigmaMclNodelet (libsigma_mcl_ros), sigma_mcl_node, and tools.
-add_library(sigma_mcl_ros src/mcl/ros/sigma_mcl_nodelet.cc)
-target_link_libraries(sigma_mcl_ros sigma_mcl sigma_common_ros ${catkin_LIBRARIES})
+add_library(sigma_mcl_ros src/mcl/ros/sigma_mcl_nodelet.cc src/mcl/ros/map_publisher.cc)
+target_link_libraries(sigma_mcl_ros sigma_mcl sigma_common_ros ${catkin_LIBRARIES} ${OpenCV_LIBS} yaml-cpp)
 add_dependencies(sigma_mcl_ros ${SIGMA_GEN_DEPS})
 add_executable(sigma_mcl_node src/mcl/ros/sigma_mcl_node_main.cc)
 target_link_libraries(sigma_mcl_node ${catkin_LIBRARIES})

@@ -27,6 +27,11 @@ inline mcl::MclParams mclParamsFromRos(const ros::NodeHandle& pnh) {
   pnh.param("lost_inlier_ratio", p.lost_inlier_ratio, p.lost_inlier_ratio);
   pnh.param("lost_frames", p.lost_frames, p.lost_frames);
   pnh.param("threads", p.threads, p.threads);  // 0 = all cores
+  pnh.param("min_particles", p.min_particles, p.min_particles);  // 0 = particles
+  pnh.param("max_particles", p.max_particles, p.max_particles);
+  pnh.param("kld_err", p.kld_err, p.kld_err);
+  pnh.param("kld_z", p.kld_z, p.kld_z);
+  pnh.param("initial_pose_grace", p.initial_pose_grace, p.initial_pose_grace);
   p.correspondences.threads = p.dual.threads = p.threads;
   return p;
 }

@@ -9,12 +9,17 @@
 //             tf odom_frame -> base_frame (wheel odometry: fallback motion when VO fails, and
 //                      the map -> odom correction) and base_frame -> the features' frame.
 // Publishes   tf ~global_frame_id -> ~odom_frame_id, post-dated by ~transform_tolerance
-//             ~pose (geometry_msgs/PoseWithCovarianceStamped, base_frame in the map, like
-//                   amcl_pose; covariance of the particle cluster)
+//                   (unless ~tf_broadcast is false)
+//             amcl_pose and ~pose (geometry_msgs/PoseWithCovarianceStamped, base_frame in the
+//                   map; covariance of the particle cluster; amcl_pose is remappable)
+//             map, map_metadata (nav_msgs/OccupancyGrid, MapMetaData, latched: the map
+//                   directory's grid.yaml, as map_server would; mcl/ros/map_publisher.h)
 //             particlecloud (geometry_msgs/PoseArray, base_frame poses)
 //             ~landmarks (sensor_msgs/PointCloud2, latched: the map's landmark positions)
 // Services    global_localization (std_srvs/Empty): the next frame re-seeds all particles from
 //                   the dual proposal
+//             request_nomotion_update (std_srvs/Empty): the next frame updates the filter
+//                   even if the robot did not move ~update_min_d / ~update_min_a
 //             ~localize_once (sigma_robot/LocalizeOnce): adaptive-RANSAC pose of the camera
 //                   from the last frame alone, with its support
 // Parameters  ~map_dir (required) ~particles (500) ~mixing_ratio (0.8) ~seed (0)
@@ -27,9 +32,19 @@
 //             ~lost_inlier_ratio (0.5) ~lost_frames (2) ~odom_alpha1..4 (0.2)
 //             ~kd_checks (16: leaves visited per query in the map's kd-trees)
 //             ~threads (0 = all cores: map search, candidate fits, particle weights)
+//             ~min_particles ~max_particles (0 = ~particles: KLD-sampling bounds, as amcl)
+//             ~initial_pose_x ~initial_pose_y ~initial_pose_a (NaN: global localization)
+//             ~initial_cov_xx (0.25) ~initial_cov_yy (0.25) ~initial_cov_aa (0.07), as amcl
+//             ~initial_pose_grace (10 updates without lost-track re-seeding after an initial
+//                   pose) ~tf_broadcast (true); live: cfg/SigmaMcl.cfg (dynamic_reconfigure)
+#include <cmath>
 #include <deque>
 #include <memory>
 #include <mutex>
+
+#include <dynamic_reconfigure/server.h>
+#include <nav_msgs/MapMetaData.h>
+#include <sigma_robot/SigmaMclConfig.h>
 
 #include <geometry_msgs/PoseArray.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
@@ -48,6 +63,8 @@
 #include <tf2_ros/transform_listener.h>
 
 #include "common/ros/conversions.h"
+#include "common/ros/reconfigure_bounds.h"
+#include "mcl/ros/map_publisher.h"
 #include "mcl/ros/mcl_ros_params.h"
 #include "mcl/sigma_mcl.h"
 
@@ -87,7 +104,16 @@ class SigmaMclNodelet : public nodelet::Nodelet {
                  map_->size(), map_->source().c_str(), params.particles, params.mixing_ratio);
     tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_);
+    pnh.param("tf_broadcast", tf_broadcast_, true);
     pose_pub_ = pnh.advertise<geometry_msgs::PoseWithCovarianceStamped>("pose", 5, true);
+    amcl_pose_pub_ = nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("amcl_pose", 5, true);
+    publishGrid(map_dir, nh);
+    initialPoseFromParams(pnh);
+    nomotion_srv_ = nh.advertiseService("request_nomotion_update",
+                                        &SigmaMclNodelet::onNoMotionUpdate, this);
+    for (const auto& w : sigma::outOfRangeParams<SigmaMclConfig>(pnh)) NODELET_WARN("sigma_mcl: %s", w.c_str());
+    reconfigure_ = std::make_unique<dynamic_reconfigure::Server<SigmaMclConfig>>(reconfigure_mutex_, pnh);
+    reconfigure_->setCallback([this](SigmaMclConfig& c, uint32_t) { onReconfigure(c); });
     cloud_pub_ = nh.advertise<geometry_msgs::PoseArray>("particlecloud", 2, true);
     landmarks_pub_ = pnh.advertise<sensor_msgs::PointCloud2>("landmarks", 1, true);
     publishLandmarks();
@@ -195,7 +221,9 @@ class SigmaMclNodelet : public nodelet::Nodelet {
     const double da = Eigen::AngleAxisd(acc_.delta.linear()).angle();
     // amcl's rule: update when the motion exceeds either threshold (both 0: every frame).
     const bool moved = (update_min_d_ <= 0 && update_min_a_ <= 0) || dt.norm() > update_min_d_ ||
-                       da > update_min_a_;
+                       da > update_min_a_ || force_update_;
+    force_update_ = false;
+    if (have_pending_initial_) applyInitialPose(stamp);
     if (mcl_->initialized() && !moved) {
       republishTf(stamp);
       return;
@@ -203,6 +231,10 @@ class SigmaMclNodelet : public nodelet::Nodelet {
     try {
       const auto rep = mcl_->update(last_frame_, acc_);
       if (rep.reseeded) NODELET_WARN("sigma_mcl: lost track (weight collapse), re-seeded from the dual proposal");
+      if (rep.reseed_suppressed)
+        NODELET_WARN_THROTTLE(2.0, "sigma_mcl: the observations disagree with the initial pose; "
+                              "keeping it for %d more updates (~initial_pose_grace)",
+                              mcl_->initialPoseGraceLeft());
       if (rep.initialized_now) NODELET_INFO("sigma_mcl: global localization from %d correspondences", rep.correspondences);
     } catch (const std::exception& e) {
       NODELET_ERROR_THROTTLE(5.0, "sigma_mcl: stereo/features (frame '%s'): %s", cam_frame.c_str(), e.what());
@@ -259,6 +291,7 @@ class SigmaMclNodelet : public nodelet::Nodelet {
     for (int r = 0; r < 6; ++r)
       for (int c = 0; c < 6; ++c) pose.pose.covariance[6 * r + c] = C(r, c);
     pose_pub_.publish(pose);
+    amcl_pose_pub_.publish(pose);
     geometry_msgs::PoseArray cloud;
     cloud.header = pose.header;
     for (const auto& p : mcl_->particles()) cloud.poses.push_back(toPose(p * T_base_cam_.inverse()));
@@ -280,7 +313,7 @@ class SigmaMclNodelet : public nodelet::Nodelet {
 
   // The latest map -> odom (from the last filter update), stamped stamp + transform_tolerance.
   void republishTf(const ros::Time& stamp) {
-    if (!have_map_odom_) return;
+    if (!have_map_odom_ || !tf_broadcast_) return;
     geometry_msgs::TransformStamped t = tf2::eigenToTransform(T_map_odom_);
     t.header.stamp = stamp + ros::Duration(transform_tolerance_);
     t.header.frame_id = global_frame_;
@@ -304,19 +337,112 @@ class SigmaMclNodelet : public nodelet::Nodelet {
       }
       T = T_g_f * T;
     }
-    if (!have_base_cam_) {
-      NODELET_WARN("sigma_mcl: initialpose before the first stereo/features: taking base_frame = camera frame");
-    }
     sigma::Matrix6d C;
     for (int r = 0; r < 6; ++r)
       for (int c = 0; c < 6; ++c) C(r, c) = msg->pose.covariance[6 * r + c];
+    setInitialPose(T, C, "initialpose");
+    if (have_base_cam_) applyInitialPose(msg->header.stamp);
+  }
+
+  // An initial base pose in the map: applied now if base_frame -> camera is known, else with
+  // the first stereo/features (the filter works on the camera pose).
+  void setInitialPose(const Eigen::Isometry3d& T_map_base, sigma::Matrix6d C, const char* from) {
     // amcl-style poses leave z, roll, pitch at 0 variance: give them 2 cm / 1 deg.
     const double floor[6] = {1e-4, 1e-4, 4e-4, 3e-4, 3e-4, 1e-4};
     for (int k = 0; k < 6; ++k) C(k, k) = std::max(C(k, k), floor[k]);
-    mcl_->initializeAround(T * (have_base_cam_ ? T_base_cam_ : Eigen::Isometry3d::Identity()), C);
-    NODELET_INFO("sigma_mcl: initial pose (%.2f, %.2f, %.2f) in %s", T.translation().x(),
-                 T.translation().y(), T.translation().z(), global_frame_.c_str());
-    publishEstimate(msg->header.stamp);
+    pending_initial_ = T_map_base;
+    pending_initial_cov_ = C;
+    have_pending_initial_ = true;
+    const Eigen::Vector3d x = T_map_base.linear().col(0);
+    NODELET_INFO("sigma_mcl: initial pose from %s: x %.3f y %.3f yaw %.1f deg in %s (std %.2f m, "
+                 "%.1f deg)%s; honoured for %d updates before lost-track re-seeding may override it",
+                 from, T_map_base.translation().x(), T_map_base.translation().y(),
+                 std::atan2(x.y(), x.x()) * 180 / M_PI, global_frame_.c_str(),
+                 std::sqrt(std::max(C(0, 0), C(1, 1))), std::sqrt(C(5, 5)) * 180 / M_PI,
+                 have_base_cam_ ? "" : ", applied with the first stereo/features",
+                 mcl_->params().initial_pose_grace);
+  }
+
+  void applyInitialPose(const ros::Time& stamp) {
+    have_pending_initial_ = false;
+    mcl_->initializeAround(pending_initial_ * T_base_cam_, pending_initial_cov_);
+    acc_ = mcl::MotionInput();
+    acc_.source = mcl::MotionInput::Source::kVisual;
+    publishEstimate(stamp);
+  }
+
+  void initialPoseFromParams(ros::NodeHandle& pnh) {
+    double x = NAN, y = NAN, a = 0, cxx = 0.25, cyy = 0.25, caa = 0.068;
+    pnh.param("initial_pose_x", x, x);
+    pnh.param("initial_pose_y", y, y);
+    pnh.param("initial_pose_a", a, a);
+    pnh.param("initial_cov_xx", cxx, cxx);
+    pnh.param("initial_cov_yy", cyy, cyy);
+    pnh.param("initial_cov_aa", caa, caa);
+    if (!std::isfinite(x) || !std::isfinite(y)) return;  // global localization
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.translation() << x, y, 0;
+    T.linear() = Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    sigma::Matrix6d C = sigma::Matrix6d::Zero();
+    C(0, 0) = cxx;
+    C(1, 1) = cyy;
+    C(5, 5) = caa;
+    setInitialPose(T, C, "~initial_pose_x/y/a");
+  }
+
+  void publishGrid(const std::string& map_dir, ros::NodeHandle& nh) {
+    map_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
+    meta_pub_ = nh.advertise<nav_msgs::MapMetaData>("map_metadata", 1, true);
+    const std::string yaml = map_dir + "/grid.yaml";
+    try {
+      nav_msgs::OccupancyGrid g = sigma::loadOccupancyGridYaml(yaml, global_frame_);
+      g.header.stamp = ros::Time::now();
+      g.info.map_load_time = g.header.stamp;
+      map_pub_.publish(g);
+      meta_pub_.publish(g.info);
+      NODELET_INFO("sigma_mcl: /map from %s: %ux%u cells of %.2f m", yaml.c_str(), g.info.width,
+                   g.info.height, g.info.resolution);
+    } catch (const std::exception& e) {
+      NODELET_WARN("sigma_mcl: no occupancy grid on map (%s); localization uses landmarks.bin only",
+                   e.what());
+    }
+  }
+
+  bool onNoMotionUpdate(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    force_update_ = true;
+    NODELET_INFO("sigma_mcl: no-motion update requested: the next frame updates the filter");
+    return true;
+  }
+
+  void onReconfigure(const SigmaMclConfig& c) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    mcl::MclParams p = mcl_->params();
+    p.mixing_ratio = c.mixing_ratio;
+    p.min_particles = c.min_particles;
+    p.max_particles = c.max_particles;
+    p.kld_err = c.kld_err;
+    p.kld_z = c.kld_z;
+    p.lost_inlier_ratio = c.lost_inlier_ratio;
+    p.lost_frames = c.lost_frames;
+    p.initial_pose_grace = c.initial_pose_grace;
+    p.correspondences.ratio = static_cast<float>(c.ratio);
+    p.observation.outlier_d2 = c.outlier_d2;
+    p.motion.alpha1 = c.odom_alpha1;
+    p.motion.alpha2 = c.odom_alpha2;
+    p.motion.alpha3 = c.odom_alpha3;
+    p.motion.alpha4 = c.odom_alpha4;
+    try {
+      mcl_->setParams(p);
+    } catch (const std::exception& e) {
+      NODELET_WARN("sigma_mcl: reconfigure rejected, keeping the old filter parameters: %s (min_particles "
+                   "%d, max_particles %d, particles %d)", e.what(), p.min_particles, p.max_particles,
+                   p.particles);
+    }
+    update_min_d_ = c.update_min_d;
+    update_min_a_ = c.update_min_a;
+    transform_tolerance_ = c.transform_tolerance;
+    tf_broadcast_ = c.tf_broadcast;
   }
 
   bool onGlobal(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
@@ -350,9 +476,14 @@ class SigmaMclNodelet : public nodelet::Nodelet {
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   tf2_ros::TransformBroadcaster tf_pub_;
-  ros::Publisher pose_pub_, cloud_pub_, landmarks_pub_;
+  ros::Publisher pose_pub_, amcl_pose_pub_, cloud_pub_, landmarks_pub_, map_pub_, meta_pub_;
   ros::Subscriber features_sub_, vo_sub_, init_sub_;
-  ros::ServiceServer global_srv_, once_srv_;
+  ros::ServiceServer global_srv_, once_srv_, nomotion_srv_;
+  boost::recursive_mutex reconfigure_mutex_;
+  std::unique_ptr<dynamic_reconfigure::Server<SigmaMclConfig>> reconfigure_;
+  bool tf_broadcast_ = true, force_update_ = false, have_pending_initial_ = false;
+  Eigen::Isometry3d pending_initial_ = Eigen::Isometry3d::Identity();
+  sigma::Matrix6d pending_initial_cov_ = sigma::Matrix6d::Identity();
   ros::Timer drain_timer_;
   std::string global_frame_, odom_frame_, base_frame_, last_cam_frame_;
   double transform_tolerance_ = 0.1, update_min_d_ = 0, update_min_a_ = 0, vo_timeout_ = 0.5;

@@ -24,8 +24,9 @@
 //   ~essential_init (true) ~ransac_threshold_px (1.0) ~ransac_iterations (300)
 //   ~ransac_confidence (0.999) ~seed (0) ~pixel_sigma (0.5) ~huber_sigmas (3.0)
 //   ~max_iterations (30) ~use_right_image (true) ~symmetric (true) ~scale_covariance (true)
-//   ~inlier_px (2.0) ~min_matches (12) ~min_inliers (10) ~max_translation (1.0)
-//   ~max_rotation (0.6)
+//   ~inlier_px (2.0) ~min_matches (12) ~min_inliers (10) ~frame_rate (15 Hz)
+//   ~max_speed (15 m/s) ~max_angular_speed (9 rad/s) ~max_translation (0 = max_speed * dt)
+//   ~max_rotation (0 = max_angular_speed * dt): platform values in params/visual_odometry.yaml
 #include <memory>
 #include <mutex>
 
@@ -41,6 +42,7 @@
 #include <tf2_ros/transform_broadcaster.h>
 
 #include "common/ros/conversions.h"
+#include "common/ros/reconfigure_bounds.h"
 #include "features/ros/stereo_info_geometry.h"
 #include "odometry/trajectory_covariance.h"
 #include "odometry/visual_odometry.h"
@@ -61,6 +63,7 @@ class VisualOdometryNodelet : public nodelet::Nodelet {
     vo_ = std::make_unique<sigma::VisualOdometry>(sigma::StereoCamera());
     // VO parameters -> dynamic_reconfigure server (it reads the ~params as initial values and
     // calls configure() once now).
+    for (const auto& w : sigma::outOfRangeParams<VisualOdometryConfig>(pnh)) NODELET_WARN("visual_odometry: %s", w.c_str());
     reconfigure_ = std::make_unique<dynamic_reconfigure::Server<VisualOdometryConfig>>(
         reconfigure_mutex_, pnh);
     reconfigure_->setCallback([this](VisualOdometryConfig& c, uint32_t) { configure(c); });
@@ -102,6 +105,9 @@ class VisualOdometryNodelet : public nodelet::Nodelet {
     p.inlier_px = c.inlier_px;
     p.min_matches = c.min_matches;
     p.min_inliers = c.min_inliers;
+    p.frame_rate = c.frame_rate;
+    p.max_speed = c.max_speed;
+    p.max_angular_speed = c.max_angular_speed;
     p.max_translation = c.max_translation;
     p.max_rotation = c.max_rotation;
     std::lock_guard<std::mutex> lock(mutex_);

@@ -1,6 +1,7 @@
 // vo_offline: SIFT stereo matching + visual odometry over a bag at full CPU speed.
 //
-//   rosrun sigma_robot vo_offline --bag BAG --out vo.tum [--gt-out gt.tum] [--every N]
+//   rosrun sigma_robot vo_offline (--bag BAG | --folder DIR) --out vo.tum [--params YAML]...
+//       [--rate HZ] [--gt-out gt.tum] [--every N]
 //       [--max-frames N] [--max-keypoints N] [--seed N] [--no-anchor] [--essential-init 0|1]
 //       [--left-topic T] [--right-topic T] [--left-info T] [--right-info T]
 //       [--rectified auto|true|false]
@@ -10,12 +11,20 @@
 // pairs are matched unrectified with the camera_info's K, D, R, P, VO runs on P's rectified
 // camera and its motion is expressed in the raw left optical frame (the camera_info's frame).
 //
+// --folder reads an image folder directly (KITTI layout with calib.txt and optional poses.txt:
+// features/ros/stereo_input.h); --rate is its frame rate without times.txt (default: the
+// visual_odometry frame_rate parameter). --params applies the sift_stereo and visual_odometry
+// sections of a parameter file (params/*.yaml, the nodelets' parameter names), in order; the
+// flags after it override it.
+//
 // Writes a TUM trajectory of the left camera optical frame (one row for the first frame and
 // for every frame whose motion was estimated; frames with a failure status are left out).
 // With ground truth in the bag (simulator) the trajectory starts at the ground-truth pose of
 // the first frame (--no-anchor: at the identity); --gt-out writes the ground-truth camera
 // poses of the same frames. A progress bar goes to stderr; one JSON summary line to stdout:
-//   {"frames":..,"ok":..,"failed":..,"features_ms":..,"vo_ms":..,"statuses":{..}}
+//   {"frames":..,"ok":..,"failed":..,"features_ms":..,"vo_ms":..,"statuses":{..},
+//    "width":..,"height":..,"keypoint_budget":..,"distance_m":..,"end_error_m":..,
+//    "end_drift_percent":..}   (the last three with ground truth)
 #include <chrono>
 #include <cstdio>
 #include <map>
@@ -27,13 +36,17 @@
 #include "common/ros/bag_stereo_reader.h"
 #include "common/tum_io.h"
 #include "features/ros/stereo_info_geometry.h"
+#include "features/ros/stereo_input.h"
+#include "features/sift_stereo_param_table.h"
+#include "odometry/vo_param_table.h"
 #include "features/sift_stereo_matcher.h"
 #include "odometry/visual_odometry.h"
 
 namespace {
 
 const char* kUsage =
-    "usage: vo_offline --bag BAG --out vo.tum [--gt-out gt.tum] [--every N] [--max-frames N]\n"
+    "usage: vo_offline (--bag BAG | --folder DIR) --out vo.tum [--params YAML]... [--rate HZ]\n"
+    "       [--gt-out gt.tum] [--every N] [--max-frames N]\n"
     "       [--max-keypoints N] [--seed N] [--no-anchor] [--essential-init 0|1]\n"
     "       [--left-topic T] [--right-topic T] [--left-info T] [--right-info T]\n"
     "       [--rectified auto|true|false]\n";
@@ -41,7 +54,8 @@ const char* kUsage =
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string bag, out, gt_out;
+  std::string bag, folder, out, gt_out;
+  double rate = 0;
   int every = 1, max_frames = 0;
   bool anchor = true;
   sigma::BagStereoTopics topics;
@@ -53,6 +67,13 @@ int main(int argc, char** argv) {
       const std::string a = args.flag();
       auto value = [&] { return args.value(); };
       if (a == "--bag") bag = value();
+      else if (a == "--folder") folder = value();
+      else if (a == "--rate") rate = std::stod(value());
+      else if (a == "--params") {
+        const sigma::ParamTable ft = sigma::siftStereoParamTable(&fp);
+        const sigma::ParamTable vt = sigma::visualOdometryParamTable(&vp);
+        sigma::applyParamFile(value(), {&ft, &vt});
+      }
       else if (a == "--out") out = value();
       else if (a == "--gt-out") gt_out = value();
       else if (a == "--every") every = std::max(1, std::stoi(value()));
@@ -69,16 +90,17 @@ int main(int argc, char** argv) {
       else if (a == "-h" || a == "--help") { std::fputs(kUsage, stdout); return 0; }
       else throw std::invalid_argument("unknown argument " + a);
     }
-    if (bag.empty() || out.empty()) throw std::invalid_argument("--bag and --out are required");
+    if (bag.empty() == folder.empty() || out.empty())
+      throw std::invalid_argument("one of --bag and --folder, and --out are required");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vo_offline: %s\n%s", e.what(), kUsage);
     return 2;
   }
   try {
-    sigma::BagStereoReader reader(bag, topics);
+    if (!folder.empty()) bag = folder;
+    const sigma::StereoInput reader(bag, topics, rate > 0 ? rate : vp.frame_rate);
     const sigma::StereoInfoGeometry geo = sigma::stereoGeometryFromInfo(
-        reader.leftInfo(), reader.rightInfo(), mode,
-        "bag " + bag + ", topics " + topics.left_info + " and " + topics.right_info);
+        reader.leftInfo(), reader.rightInfo(), mode, reader.where());
     if (!geo.rectified)
       std::fprintf(stderr, "vo_offline: raw camera (%s): matching unrectified images\n",
                    geo.why_raw.c_str());
@@ -129,11 +151,21 @@ int main(int argc, char** argv) {
       else
         sigma::writeTum(gt_out, gt_traj);
     }
+    const sigma::EndDrift drift = sigma::endDrift(traj, gt);
+    std::string extra = ",\"width\":" + std::to_string(cam.width) + ",\"height\":" +
+                        std::to_string(cam.height) + ",\"keypoint_budget\":" +
+                        std::to_string(matcher.keypointBudget(cam.width, cam.height));
+    if (drift.matched > 1) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, ",\"distance_m\":%.3f,\"end_error_m\":%.4f,"
+                    "\"end_drift_percent\":%.3f", drift.distance, drift.end_error, drift.percent());
+      extra += buf;
+    }
     std::string st;
     for (const auto& [k, v] : statuses) st += (st.empty() ? "\"" : ",\"") + k + "\":" + std::to_string(v);
     std::printf("{\"frames\":%d,\"ok\":%d,\"failed\":%d,\"features_ms\":%.2f,\"vo_ms\":%.2f,"
-                "\"statuses\":{%s}}\n", frames, ok, frames - 1 - ok, features_ms / frames,
-                vo_ms / frames, st.c_str());
+                "\"statuses\":{%s}%s}\n", frames, ok, frames - 1 - ok, features_ms / frames,
+                vo_ms / frames, st.c_str(), extra.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "\nvo_offline: %s\n", e.what());
     return 1;

@@ -39,8 +39,12 @@
 //   ~camera_x 0.1 ~camera_z 1.0  camera_link position on the base [m]
 //   ~robot_radius 0.25     collision disc [m]    ~collisions true
 //   ~publish_depth false   ~publish_color false  ~publish_clock false  ~realtime_factor 1.0
+//   ~world_tf ""          odom | map_start | map: static tf parent of the ground truth's world frame
+#include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -148,9 +152,25 @@ void SimNodelet::onInit() {
     throw std::runtime_error("SimNodelet: ~rate, ~physics_rate, ~odom_rate and "
                              "~realtime_factor must be > 0");
   std::string path = world_name;
-  if (path.find('/') == std::string::npos &&
-      !(path.size() > 5 && path.substr(path.size() - 5) == ".yaml"))
-    path = ros::package::getPath("sigma_robot") + "/worlds/" + world_name + ".yaml";
+  const std::string worlds_dir = ros::package::getPath("sigma_robot") + "/worlds";
+  const bool by_name = path.find('/') == std::string::npos &&
+                       !(path.size() > 5 && path.substr(path.size() - 5) == ".yaml");
+  if (by_name) path = worlds_dir + "/" + world_name + ".yaml";
+  if (by_name && !std::ifstream(path)) {
+    // A world name that does not exist: say which ones do.
+    std::vector<std::string> names;
+    for (const auto& e : std::filesystem::directory_iterator(worlds_dir)) {
+      const std::string f = e.path().filename().string();
+      if (e.path().extension() == ".yaml" && f.find("_grid.yaml") == std::string::npos)
+        names.push_back(e.path().stem().string());
+    }
+    std::sort(names.begin(), names.end());
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+    NODELET_FATAL("~world: no world '%s' (%s does not exist); available worlds: %s (or a path "
+                  "to a world .yaml)", world_name.c_str(), path.c_str(), list.c_str());
+    throw std::runtime_error("SimNodelet: unknown world '" + world_name + "'");
+  }
   try {
     world_.reset(new World(loadWorld(path)));
   } catch (const std::exception& e) {
@@ -200,6 +220,25 @@ void SimNodelet::onInit() {
     std::vector<geometry_msgs::TransformStamped> st = {
         transformMsg(robot_->cameraLinkToLeft(), stamp0_, frames_.camera, frames_.left),
         transformMsg(robot_->cameraLinkToRight(), stamp0_, frames_.camera, frames_.right)};
+    // ~world_tf: where the ground truth's `world` frame hangs in the tf tree (a leaf, so it
+    // never becomes a second parent of odom): "odom" (odom -> world; odom starts at the start
+    // pose), "map_start" (map -> world, a map whose origin is the start pose: the sigma_slam
+    // nodelet's), "map" (map -> world = identity: a map anchored to the world, e.g.
+    // slam_offline's on a simulator bag), "" none.
+    std::string world_tf;
+    pnh.param<std::string>("world_tf", world_tf, "");
+    Eigen::Isometry3d T_start = Eigen::Isometry3d::Identity();
+    T_start.translation() << start.x(), start.y(), 0;
+    T_start.linear() = Eigen::AngleAxisd(start.z(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    if (world_tf == "odom")
+      st.push_back(transformMsg(T_start.inverse(), stamp0_, frames_.odom, frames_.world));
+    else if (world_tf == "map_start")
+      st.push_back(transformMsg(T_start.inverse(), stamp0_, "map", frames_.world));
+    else if (world_tf == "map")
+      st.push_back(transformMsg(Eigen::Isometry3d::Identity(), stamp0_, "map", frames_.world));
+    else if (!world_tf.empty())
+      NODELET_ERROR("~world_tf must be odom, map_start, map or empty, not '%s'; no world tf",
+                    world_tf.c_str());
     tf_static_->sendTransform(st);
   }
   NODELET_INFO("sim: world '%s' (%zu quads, %zu people), %dx%d at %.1f Hz, seed %d",

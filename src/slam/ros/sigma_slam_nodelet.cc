@@ -15,12 +15,17 @@
 // Services    dynamic_map (nav_msgs/GetMap), ~save_map (sigma_robot/SaveMap) -> <~maps_root>/<name>/.
 // Parameters  (defaults)  ~particles (500) ~proposal ("mixture"|"standard") ~seed (0)
 //   ~map_frame (map) ~odom_frame (odom) ~base_frame (base_link) ~transform_tolerance (0.1 s)
-//   ~maps_root ("maps") ~map_name ("map") ~map_dir ("": if set, ~save_map without a name
+//   ~maps_root ($ROS_HOME/maps, ~/.ros/maps without ROS_HOME; never the source tree)
+//   ~map_name ("map") ~map_dir ("": if set, ~save_map without a name
 //   writes exactly there, as launch/pipeline.launch sets it) ~vo_wait (0.5 s: a frame without vo/odom after this
 //   uses wheel odometry) ~map_update_interval (5 s: grid/landmark publishing) ~dense_grid (true)
 //   ~match_ratio (0.8) ~match_max_distance (300) ~global_subset (4) ~max_new_sigma (0.8 m)
-//   ~min_observations_to_save (2) ~rectified ("auto"), and every cfg/SigmaSlam.cfg parameter (dynamic_reconfigure).
+//   ~min_observations_to_save (2) ~rectified ("auto"), ~delta (0.15 m: grid cell, gmapping's
+//   name), and every cfg/SigmaSlam.cfg parameter (dynamic_reconfigure; planar on by default).
+//   ~particles is fixed for a run (the filter is built with the first frame).
+#include <cstdlib>
 #include <deque>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -45,6 +50,7 @@
 #include <sigma_robot/StereoFeatures.h>
 
 #include "common/ros/conversions.h"
+#include "common/ros/reconfigure_bounds.h"
 #include "features/ros/stereo_info_geometry.h"
 #include "slam/dense_mapper.h"
 #include "slam/map_io.h"
@@ -77,7 +83,12 @@ class SigmaSlamNodelet : public nodelet::Nodelet {
     pnh.param<std::string>("odom_frame", odom_frame_, "odom");
     pnh.param<std::string>("base_frame", base_frame_, "base_link");
     pnh.param("transform_tolerance", transform_tolerance_, 0.1);
-    pnh.param<std::string>("maps_root", maps_root_, "maps");
+    const char* ros_home = std::getenv("ROS_HOME");
+    const char* home = std::getenv("HOME");
+    const std::string default_root = ros_home && *ros_home ? std::string(ros_home) + "/maps"
+                                     : std::string(home ? home : ".") + "/.ros/maps";
+    pnh.param<std::string>("maps_root", maps_root_, default_root);
+    pnh.param("delta", grid_delta_, 0.15);
     pnh.param<std::string>("map_name", map_name_, "map");
     pnh.param<std::string>("map_dir", map_dir_, "");  // set: ~save_map with no name writes here
     pnh.param("vo_wait", vo_wait_, 0.5);
@@ -118,6 +129,7 @@ class SigmaSlamNodelet : public nodelet::Nodelet {
       info_sub_ = nh.subscribe("stereo/left/camera_info", 2, &SigmaSlamNodelet::onInfo, this);
       right_info_sub_ = nh.subscribe("stereo/right/camera_info", 2, &SigmaSlamNodelet::onRightInfo, this);
     }
+    for (const auto& w : sigma::outOfRangeParams<SigmaSlamConfig>(pnh)) NODELET_WARN("sigma_slam: %s", w.c_str());
     reconf_.reset(new dynamic_reconfigure::Server<SigmaSlamConfig>(reconf_mutex_, pnh));
     reconf_->setCallback([this](SigmaSlamConfig& c, uint32_t) { onReconfigure(c); });
     timer_ = nh.createTimer(ros::Duration(0.05), [this](const ros::TimerEvent&) { drain(false); });
@@ -250,7 +262,9 @@ class SigmaSlamNodelet : public nodelet::Nodelet {
         if (!dense_) {
           try {
             geometry_ = sigma::stereoGeometryFromInfo(*left_info_, *right_info_, mode_);
-            dense_.reset(new sigma::slam::DenseMapper(geometry_.camera, params_.base_to_cam));
+            sigma::slam::DenseMapperParams dp;
+            dp.grid.resolution = grid_delta_;
+            dense_.reset(new sigma::slam::DenseMapper(geometry_.camera, params_.base_to_cam, dp));
             dense_->setRectification(geometry_.R1);
           } catch (const std::exception& e) {
             NODELET_ERROR_THROTTLE(10, "sigma_slam: unusable stereo camera_info on %s / %s: %s",
@@ -314,6 +328,7 @@ class SigmaSlamNodelet : public nodelet::Nodelet {
     const std::string name = req.name.empty() ? map_name_ : req.name;
     res.path = maps_root_ + "/" + name;
     if (req.name.empty() && !map_dir_.empty()) res.path = map_dir_;
+    res.path = std::filesystem::absolute(res.path).lexically_normal().string();
     if (name.find('/') != std::string::npos || name == "." || name == "..") {
       res.success = false;
       res.message = "map name '" + name + "' must be a plain directory name";
@@ -353,7 +368,7 @@ class SigmaSlamNodelet : public nodelet::Nodelet {
   sigma::StereoInfoGeometry geometry_;  // of the grid's images (built with dense_)
   sigma::RectifiedMode mode_ = sigma::RectifiedMode::kAuto;
   std::string map_frame_, odom_frame_, base_frame_, cam_frame_, maps_root_, map_name_, map_dir_;
-  double transform_tolerance_ = 0.1, vo_wait_ = 0.5, map_update_interval_ = 5.0;
+  double transform_tolerance_ = 0.1, vo_wait_ = 0.5, map_update_interval_ = 5.0, grid_delta_ = 0.15;
   bool dense_grid_ = true;
   std::deque<StereoFeaturesConstPtr> frames_;
   std::map<ros::Time, nav_msgs::OdometryConstPtr> vo_;

@@ -1,8 +1,12 @@
 // slam_offline: SIFT stereo front end + visual odometry + σSLAM over a bag at full CPU speed.
 //
-//   rosrun sigma_robot slam_offline --bag BAG [--particles 500] [--proposal mixture|standard]
+//   rosrun sigma_robot slam_offline (--bag BAG | --folder DIR) [--params YAML]... [--rate HZ]
+//       [--particles 500] [--proposal mixture|standard]
 //       [--seed N] --out-traj slam.tum [--out-map DIR] [--gt-out gt.tum] [--max-frames N]
 //       [--every N] [--old-age S] [--planar] [--no-anchor] [--max-keypoints N]
+//
+// --folder, --rate and --params as vo_offline (features/ros/stereo_input.h; sections
+// sift_stereo, visual_odometry and sigma_slam of params/*.yaml).
 //
 // Writes the most likely particle's trajectory (left camera optical frame in the map frame,
 // TUM, one row per frame) and, with --out-map, the map directory (docs/map_format.md). With
@@ -23,6 +27,10 @@
 #include "common/ros/bag_stereo_reader.h"
 #include "common/tum_io.h"
 #include "features/ros/stereo_info_geometry.h"
+#include "features/ros/stereo_input.h"
+#include "features/sift_stereo_param_table.h"
+#include "odometry/vo_param_table.h"
+#include "slam/slam_param_table.h"
 #include "features/sift_stereo_matcher.h"
 #include "odometry/visual_odometry.h"
 #include "slam/dense_mapper.h"
@@ -32,14 +40,15 @@
 namespace {
 
 const char* kUsage =
-    "usage: slam_offline --bag BAG [--particles 500] [--proposal mixture|standard] [--seed N]\n"
+    "usage: slam_offline (--bag BAG | --folder DIR) [--params YAML]... [--rate HZ] [--particles 500] [--proposal mixture|standard] [--seed N]\n"
     "       --out-traj slam.tum [--out-map DIR] [--gt-out gt.tum] [--max-frames N] [--every N]\n"
     "       [--old-age S] [--planar] [--no-anchor] [--max-keypoints N] [--log report.csv]\n       [--obs-cov-scale F] [--motion-cov-scale F]\n";
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string bag, out_traj, out_map, gt_out, log_path;
+  std::string bag, folder, out_traj, out_map, gt_out, log_path;
+  double rate = 0;
   int every = 1, max_frames = 0;
   bool anchor = true;
   sigma::slam::SlamParams sp;
@@ -50,6 +59,14 @@ int main(int argc, char** argv) {
       const std::string a = args.flag();
       auto value = [&] { return args.value(); };
       if (a == "--bag") bag = value();
+      else if (a == "--folder") folder = value();
+      else if (a == "--rate") rate = std::stod(value());
+      else if (a == "--params") {
+        const sigma::ParamTable ft = sigma::siftStereoParamTable(&fp);
+        const sigma::ParamTable vt = sigma::visualOdometryParamTable(&vp);
+        const sigma::ParamTable st = sigma::slam::slamParamTable(&sp);
+        sigma::applyParamFile(value(), {&ft, &vt, &st});
+      }
       else if (a == "--out-traj") out_traj = value();
       else if (a == "--out-map") out_map = value();
       else if (a == "--gt-out") gt_out = value();
@@ -72,19 +89,19 @@ int main(int argc, char** argv) {
       else if (a == "-h" || a == "--help") { std::fputs(kUsage, stdout); return 0; }
       else throw std::invalid_argument("unknown argument " + a);
     }
-    if (bag.empty() || out_traj.empty())
-      throw std::invalid_argument("--bag and --out-traj are required");
+    if (bag.empty() == folder.empty() || out_traj.empty())
+      throw std::invalid_argument("one of --bag and --folder, and --out-traj are required");
     if (sp.particles < 1) throw std::invalid_argument("--particles must be >= 1");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "slam_offline: %s\n%s", e.what(), kUsage);
     return 2;
   }
   try {
-    sigma::BagStereoReader reader(bag);
+    if (!folder.empty()) bag = folder;
+    const sigma::StereoInput reader(bag, sigma::BagStereoTopics(), rate > 0 ? rate : vp.frame_rate);
     // Rectified or raw camera (features/ros/stereo_info_geometry.h), as the nodelets do.
     const sigma::StereoInfoGeometry geo = sigma::stereoGeometryFromInfo(
-        reader.leftInfo(), reader.rightInfo(), sigma::RectifiedMode::kAuto,
-        "bag " + bag + ", topics /stereo/left/camera_info and /stereo/right/camera_info");
+        reader.leftInfo(), reader.rightInfo(), sigma::RectifiedMode::kAuto, reader.where());
     if (!geo.rectified)
       std::fprintf(stderr, "slam_offline: raw camera (%s): matching unrectified images\n",
                    geo.why_raw.c_str());
@@ -178,6 +195,14 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "slam_offline: map written to %s (%zu landmarks, %dx%d grid)\n",
                    out_map.c_str(), lms.size(), grid.width(), grid.height());
     }
+    const sigma::EndDrift drift = sigma::endDrift(traj, gt);
+    std::string extra;
+    if (drift.matched > 1) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, ",\"distance_m\":%.3f,\"end_error_m\":%.4f,"
+                    "\"end_drift_percent\":%.3f", drift.distance, drift.end_error, drift.percent());
+      extra = buf;
+    }
     std::vector<double> sorted = ms;
     std::sort(sorted.begin(), sorted.end());
     double mean = 0;
@@ -189,10 +214,10 @@ int main(int argc, char** argv) {
     std::printf("{\"frames\":%zu,\"ms_per_frame_mean\":%.2f,\"ms_per_frame_p95\":%.2f,"
                 "\"landmarks\":%zu,\"peak_rss_mb\":%.1f,\"particles\":%d,\"proposal\":\"%s\","
                 "\"front_end_ms_mean\":%.2f,\"slam_ms_mean\":%.2f,\"mixture_frames\":%d,"
-                "\"vo_failed\":%d,\"empty_frames\":%d}\n",
+                "\"vo_failed\":%d,\"empty_frames\":%d%s}\n",
                 ms.size(), mean, p95, lms.size(), ru.ru_maxrss / 1024.0, sp.particles,
                 sp.mixture ? "mixture" : "standard", front_ms / ms.size(), slam_ms / ms.size(),
-                mixture, vo_failed, empty_frames);
+                mixture, vo_failed, empty_frames, extra.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "\nslam_offline: %s\n", e.what());
     return 1;

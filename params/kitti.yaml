@@ -1,0 +1,12 @@
+# A car with KITTI's stereo rig (1226 x 370 grey, 10 Hz, baseline 0.54 m, 1.0-1.4 m per
+# frame): one platform file with a section per node (launch: <rosparam file=... />; tools:
+# --params params/kitti.yaml). Measured in docs/robustness.md (KITTI).
+sift_stereo:
+  max_disparity: 200        # nearest point fx * b / 200 = 1.9 m (default 96: 4 m)
+visual_odometry:
+  frame_rate: 10.0
+  max_speed: 30.0           # [m/s] 108 km/h
+  max_angular_speed: 1.5    # [rad/s] a car turns slowly
+sigma_slam:
+  max_new_depth: 40.0       # [m] the 0.54 m baseline triangulates far points
+  planar: true
