@@ -7,7 +7,7 @@
      Included by bringup.launch (real robot), sim.launch (simulator), slam.launch, mcl.launch
      and slam_bag.launch; topics are relative, so the whole pipeline can be pushed into a
      namespace with <group ns=...>. Parameters: params/<node>.yaml (one file per capability,
-     the same files the offline tools take with --params), then the optional platform file
+     the same files the offline tools take with their params flag), then the optional platform file
      `params` (e.g. params/kitti.yaml), then the args below. -->
 <launch>
   <arg name="manager" default="sigma_manager" doc="name of the nodelet manager the stages are loaded into"/>

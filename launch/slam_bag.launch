@@ -1,4 +1,4 @@
-<!-- Tuning sigma_slam on a recorded bag: sets /use_sim_time, plays the bag with --clock and
+<!-- Tuning sigma_slam on a recorded bag: sets /use_sim_time, plays the bag publishing /clock and
      runs the pipeline with sigma_slam on it (the live nodelets, not the offline runner).
        roslaunch sigma_robot slam_bag.launch bag:=$PWD/out/demo.bag rate:=0.5
      The bag needs the stereo images + camera_info (and /odom, /tf for the wheel odometry).

@@ -7,6 +7,8 @@ visual_odometry:
   frame_rate: 10.0
   max_speed: 30.0           # [m/s] 108 km/h
   max_angular_speed: 1.5    # [rad/s] a car turns slowly
+  max_depth: 25.0           # [m] ~47 baselines: farther, the depth std (> 0.5 m at 0.35 px
+                            # disparity noise) biases the scale (end drift 0.91 % -> 0.63 %)
 sigma_slam:
-  max_new_depth: 40.0       # [m] the 0.54 m baseline triangulates far points
-  planar: true
+  max_new_depth: 25.0       # [m] as VO's max_depth (the 0.54 m baseline reaches far)
+  planar: false             # the road climbs 1.2 m over the 60 m: not a plane

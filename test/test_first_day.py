@@ -86,7 +86,8 @@ class TestFirstDay(unittest.TestCase):
                              ('sim.launch', ['slam:=true'])):
             p = dump_params(launch, *args)
             self.assertEqual(p['/sigma_slam/map_dir'], want, launch)
-            self.assertFalse(p['/sigma_slam/map_dir'].startswith(ROOT), launch)
+            # not the package's maps/ folder (make sets ROS_HOME to the git-ignored .ros/)
+            self.assertFalse(p['/sigma_slam/map_dir'].startswith(os.path.join(ROOT, 'maps')), launch)
 
     def test_slam_bag_and_mcl_launch(self):
         n = nodes('slam_bag.launch', 'bag:=/tmp/x.bag', 'rate:=0.5')
@@ -102,7 +103,7 @@ class TestFirstDay(unittest.TestCase):
         self.assertEqual(p['/sigma_mcl/max_particles'], 2000)
         p = dump_params('slam.launch', 'params:=%s/params/kitti.yaml' % ROOT)
         self.assertEqual(p['/visual_odometry/frame_rate'], 10.0)  # platform file after the defaults
-        self.assertEqual(p['/sigma_slam/max_new_depth'], 40.0)
+        self.assertEqual(p['/sigma_slam/max_new_depth'], 25.0)
 
     def test_truncated_bag_suggests_reindex(self):
         tmp = tempfile.mkdtemp(prefix='first_day_')
@@ -117,7 +118,7 @@ class TestFirstDay(unittest.TestCase):
                 check=False)
         self.assertNotEqual(r.returncode, 0)
         self.assertIn('rosbag reindex %s' % cut, r.stderr)
-        self.assertIn('no index', r.stderr)
+        self.assertIn('truncated', r.stderr)
 
     def test_wrong_world_lists_worlds_and_ends_roslaunch(self):
         env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % free_port())

@@ -1,6 +1,7 @@
 #include "common/ros/bag_stereo_reader.h"
 
 #include <algorithm>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -130,8 +131,13 @@ BagStereoReader::BagStereoReader(const std::string& bag_path, const BagStereoTop
                              "a copied .bag.active?); repair it with `rosbag reindex " +
                              bag_path + "` (keeps the original as *.orig.bag)");
   } catch (const rosbag::BagException& e) {
+    if (!std::ifstream(bag_path))
+      throw std::runtime_error("cannot open bag " + bag_path + ": no such readable file");
     throw std::runtime_error("cannot open bag " + bag_path + ": " + e.what() +
-                             " (if the file is truncated, try `rosbag reindex " + bag_path + "`)");
+                             ": the file is truncated or corrupt (a recording cut short: killed "
+                             "rosbag record, full disk, a copied .bag.active?); repair it with "
+                             "`rosbag reindex " + bag_path + "` (keeps the original as "
+                             "*.orig.bag)");
   }
 
   // Calibration: the first camera_info of each side.

@@ -145,7 +145,9 @@ StereoInput::StereoInput(const std::string& source, const BagStereoTopics& topic
     if (T.size() != f.seq->size())
       throw std::runtime_error(poses + ": " + std::to_string(T.size()) + " poses for " +
                                std::to_string(f.seq->size()) + " stereo pairs");
-    for (size_t i = 0; i < T.size(); ++i) f.truth.push_back({f.times[i], T[i]});
+    // In a z-up world (REP 105): the first base_link, so that the planar constraint and the
+    // grid of the map frame are horizontal: T_world_cam = T_base_cam * T_cam0_cam.
+    for (size_t i = 0; i < T.size(); ++i) f.truth.push_back({f.times[i], f.base_to_cam * T[i]});
   }
 }
 

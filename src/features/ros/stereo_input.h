@@ -5,8 +5,9 @@
 // right cameras), turned into the rectified camera_info pair the capture node would publish,
 // so the tools build the same geometry as for a bag. Frame times: the folder's times.txt /
 // EuRoC stamps, else index / rate. Ground truth: KITTI's poses.txt (left camera in the first
-// left camera frame), when present. A folder has no wheel odometry; base_link is the left
-// camera with REP 103 axes (x forward, z up).
+// left camera frame), when present, expressed in the z-up world of the first base_link. A
+// folder has no wheel odometry; base_link is the left camera with REP 103 axes (x forward,
+// z up).
 #pragma once
 #include <memory>
 #include <string>

@@ -78,7 +78,9 @@ TEST(StereoInput, KittiFolderReadsPairsTimesAndGroundTruth) {
   EXPECT_FALSE(p.has_odom);
   const auto gt = in.groundTruthCamera();
   ASSERT_EQ(gt.size(), 4u);
-  EXPECT_NEAR(gt[3].pose.translation().z(), 3.6, 1e-12);
+  // poses.txt's 3.6 m along the optical axis = 3.6 m forward (x) in the z-up world.
+  EXPECT_NEAR(gt[3].pose.translation().x(), 3.6, 1e-12);
+  EXPECT_NEAR(gt[0].pose.translation().norm(), 0.0, 1e-12);
   EXPECT_DOUBLE_EQ(gt[3].t, 0.3);
   // base_link: x forward = the optical z axis, z up = -optical y.
   EXPECT_NEAR((in.baseToCamera().linear() * Eigen::Vector3d::UnitZ()).x(), 1.0, 1e-12);
