@@ -86,7 +86,8 @@ class TestMclFirstDay(CollectingTest, unittest.TestCase):
         cls.node = subprocess.Popen([
             exe('sigma_mcl_node'), '__name:=sigma_mcl', '_map_dir:=' + cls.map_dir,
             '_particles:=200', '_seed:=2', '_initial_pose_x:=%g' % x, '_initial_pose_y:=%g' % y,
-            '_initial_pose_a:=%g' % yaw, '_tf_broadcast:=false', '_mixing_ratio:=1.5',
+            '_initial_pose_a:=%g' % yaw, '_initial_cov_xx:=0.01', '_initial_cov_yy:=0.01',
+            '_tf_broadcast:=false', '_mixing_ratio:=1.5',
             'amcl_pose:=/my_pose'])
         cls.k = 0
 
@@ -137,7 +138,7 @@ class TestMclFirstDay(CollectingTest, unittest.TestCase):
         self.assertEqual(self.metas[-1].width, 40)
 
     def test_2_initial_pose_params_honoured_and_logged(self):
-        l = self.log_with('initial pose from ~initial_pose_x/y/a: x 5.000 y 4.000')
+        l = self.log_with('initial pose from ~initial_pose_x/y/a: x 5.000 y 4.000 yaw 17.2 deg in map (std 0.10 m')
         self.assertIsNotNone(l)
         while self.feat_pub.get_num_connections() == 0:
             time.sleep(0.1)

@@ -4,8 +4,9 @@
 Asserts (numbers against the synthetic ground truth): global localization from stereo/features
 (~pose within 5 cm of the true base pose, particlecloud with ~particles poses), tf map -> odom
 post-dated by ~transform_tolerance, ~localize_once (RANSAC pose and support), initialpose in
-an unknown frame rejected naming the frames, one in another tf frame transformed, a wrong initialpose in `map` followed by
-re-localization, global_localization, features in a frame without tf
+an unknown frame rejected naming the frames, one in another tf frame transformed and logged, a
+wrong one honoured for ~initial_pose_grace updates and then corrected by the lost-track re-seed,
+global_localization, features in a frame without tf
 reported, and a missing map directory making the node exit with a message naming it."""
 import math
 import os
@@ -270,12 +271,19 @@ class TestMclNode(CollectingTest, unittest.TestCase):
         with self.lock:
             jumped = self.poses[-1].pose.pose.position
         self.assertLess(math.hypot(jumped.x - 2.0, jumped.y - 6.0), 0.5)
-        # ... and the observations prove it wrong: the dual samples (or the lost-track re-seed)
-        # bring it back.
-        self.run_frames(6)
+        self.assertTrue(self.wait_log('initial pose from initialpose: x 2.000 y 6.000'))
+        # ... honoured (amcl's contract): the lost-track re-seed waits ~initial_pose_grace (10)
+        # updates, so 3 frames later the estimate is still where the user put it ...
+        self.run_frames(3)
         d, a, _ = self.last_pose_error()
-        print('after a wrong initialpose: %.3f m, %.2f deg' % (d, a))
+        print('3 frames after a wrong initialpose: %.3f m from the truth' % d)
+        self.assertGreater(d, 1.0)
+        # ... then the observations prove it wrong and the re-seed brings it back.
+        self.run_frames(12)
+        d, a, _ = self.last_pose_error()
+        print('15 frames after a wrong initialpose: %.3f m, %.2f deg' % (d, a))
         self.assertLess(d, 0.05)
+        self.assertTrue(self.wait_log('re-seeded from the dual proposal'))
 
     def test_4_global_localization_service_and_wrong_frame(self):
         rospy.ServiceProxy('/global_localization', Empty)()

@@ -7,7 +7,7 @@ with the platform parameter file params/kitti.yaml (--params, as the launch file
 Asserts:
   - every frame tracked: vo_offline estimates all 50 motions (none 'diverged' by a fixed 1 m
     limit: the limits follow from max_speed / frame_rate);
-  - the keypoint budget scales with the image area (600 at 320 x 240 -> 3,541 here);
+  - the keypoint budget scales with the image area (600 at 320 x 240 -> 3,544 here);
   - VO end drift <= 1 % of the 59.9 m driven, and its unaligned per-frame position error small;
   - sigma-SLAM (50 particles) tracks every frame too and is no worse than VO: end drift and
     unaligned mean position error within VO's + 0.2 % of the distance / + 5 cm;
@@ -88,7 +88,7 @@ class TestKittiExcerpt(unittest.TestCase):
         self.assertEqual(self.vo['ok'], 50, self.vo['statuses'])
         self.assertEqual(self.vo['failed'], 0)
         self.assertEqual((self.vo['width'], self.vo['height']), (1226, 370))
-        self.assertEqual(self.vo['keypoint_budget'], 3541)
+        self.assertEqual(self.vo['keypoint_budget'], 3544)
         self.assertEqual(len(self.err_vo['position']), 51)
 
     def test_vo_end_drift_below_one_percent(self):

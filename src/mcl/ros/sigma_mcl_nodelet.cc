@@ -37,6 +37,7 @@
 //             ~initial_cov_xx (0.25) ~initial_cov_yy (0.25) ~initial_cov_aa (0.07), as amcl
 //             ~initial_pose_grace (10 updates without lost-track re-seeding after an initial
 //                   pose) ~tf_broadcast (true); live: cfg/SigmaMcl.cfg (dynamic_reconfigure)
+#include <algorithm>
 #include <cmath>
 #include <deque>
 #include <memory>
@@ -90,7 +91,13 @@ class SigmaMclNodelet : public nodelet::Nodelet {
     pnh.param("update_min_d", update_min_d_, 0.0);
     pnh.param("update_min_a", update_min_a_, 0.0);
     pnh.param("vo_timeout", vo_timeout_, 0.5);
-    const mcl::MclParams params = sigma::mclParamsFromRos(pnh);
+    mcl::MclParams params = sigma::mclParamsFromRos(pnh);
+    // Start-up values outside cfg/SigmaMcl.cfg's ranges: warned about and clamped, as the
+    // dynamic_reconfigure server does with them.
+    for (const auto& w : sigma::outOfRangeParams<SigmaMclConfig>(pnh)) NODELET_WARN("sigma_mcl: %s", w.c_str());
+    params.mixing_ratio = std::min(1.0, std::max(0.0, params.mixing_ratio));
+    params.min_particles = std::max(0, params.min_particles);
+    params.max_particles = std::max(0, params.max_particles);
     sigma::DescriptorIndexParams index;
     pnh.param("kd_checks", index.checks, 16);
     try {
@@ -99,7 +106,12 @@ class SigmaMclNodelet : public nodelet::Nodelet {
       NODELET_FATAL("sigma_mcl: %s", e.what());
       throw;
     }
-    mcl_ = std::make_unique<mcl::SigmaMcl>(map_, params);
+    try {
+      mcl_ = std::make_unique<mcl::SigmaMcl>(map_, params);
+    } catch (const std::exception& e) {
+      NODELET_FATAL("sigma_mcl: %s", e.what());
+      throw;
+    }
     NODELET_INFO("sigma_mcl: %zu landmarks from %s, %d particles, mixing ratio %.2f",
                  map_->size(), map_->source().c_str(), params.particles, params.mixing_ratio);
     tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
@@ -111,7 +123,6 @@ class SigmaMclNodelet : public nodelet::Nodelet {
     initialPoseFromParams(pnh);
     nomotion_srv_ = nh.advertiseService("request_nomotion_update",
                                         &SigmaMclNodelet::onNoMotionUpdate, this);
-    for (const auto& w : sigma::outOfRangeParams<SigmaMclConfig>(pnh)) NODELET_WARN("sigma_mcl: %s", w.c_str());
     reconfigure_ = std::make_unique<dynamic_reconfigure::Server<SigmaMclConfig>>(reconfigure_mutex_, pnh);
     reconfigure_->setCallback([this](SigmaMclConfig& c, uint32_t) { onReconfigure(c); });
     cloud_pub_ = nh.advertise<geometry_msgs::PoseArray>("particlecloud", 2, true);
