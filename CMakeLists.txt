@@ -38,6 +38,15 @@ catkin_package(
 
 include_directories(src ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS}
   ${OCTOMAP_INCLUDE_DIRS})
+# CI (make test, make test-fast: -DSIGMA_WERROR=ON): -Wall -Wextra, every warning an error;
+# third-party headers become system headers (their warnings are not ours). Off by default so
+# that a developer's build keeps its compiler cache.
+option(SIGMA_WERROR "compile with -Wextra -Werror (CI)" OFF)
+if(SIGMA_WERROR)
+  add_compile_options(-Wextra -Werror)
+  include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS}
+    ${OCTOMAP_INCLUDE_DIRS})
+endif()
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)

@@ -1,7 +1,7 @@
 # sigma_robot: two commands do all set-up on a fresh Debian 12 machine.
 #   make demo   install what is missing, build, run the simulator demo (out/)
 #   make test   install what is missing, build, run every gtest, rostest and Python test
-#               (warnings are errors: -DSIGMA_WERROR=ON)
+#               (-Wall -Wextra, warnings are errors: -DSIGMA_WERROR=ON)
 #   make test-fast  the same build, only the gtests and rostests (minutes; no Python evaluations)
 #   make build  build only (Release) into .ws/ ; then: source .ws/devel/setup.bash
 #   make bench  run the benchmarks (JSON lines into out/bench.jsonl)
