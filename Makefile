@@ -44,7 +44,8 @@ $(VENV)/.ok:
 build: deps $(WS)/src/sigma_robot
 	@$(CATKIN_MAKE)
 
-# Target-specific: the build these targets depend on gets the flag too (no second build).
+# Target-specific: the build these targets depend on gets the flag too (no second build). The
+# flag stays in .ws's CMake cache; `make build CMAKE_ARGS+=-DSIGMA_WERROR=OFF` undoes it.
 test test-fast: CMAKE_ARGS += -DSIGMA_WERROR=ON
 test: build venv
 	@bash scripts/run_tests.sh $(WS) "$(CMAKE_ARGS)" $(JOBS)
