@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
       cv::resize(R, r, size, 0, 0, cv::INTER_AREA);
       sigma::SiftStereoParams p;
       p.max_keypoints = budget;
+      p.keypoint_reference_area = 0;  // the budget itself, per image
       p.max_disparity = size.width * 0.3;
       p.uniqueness_ratio = uniqueness;
       const sigma::SiftStereoMatcher matcher(p);

@@ -32,6 +32,7 @@ TEST(RefineMatchesAffine, RecoversKnownAffineWarpToSubpixel) {
 
   SiftStereoParams p;
   p.max_keypoints = 1500;
+  p.keypoint_reference_area = 0;
   SiftStereoMatcher matcher(p);
   std::vector<cv::KeyPoint> k1, k2;
   cv::Mat d1, d2;

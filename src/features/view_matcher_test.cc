@@ -38,6 +38,7 @@ class Graf : public ::testing::Test {
     truth_ = cv::Matx33d(H.ptr<double>());
     SiftStereoParams p;
     p.max_keypoints = 2000;
+    p.keypoint_reference_area = 0;
     const SiftStereoMatcher sift(p);
     sift.extract(g1_, &k1_, &d1_);
     sift.extract(g3_, &k3_, &d3_);

@@ -62,6 +62,7 @@ int main(int argc, char** argv) {
   std::string path1, path2, truth_path, json_path;
   sigma::SiftStereoParams sift;
   sift.max_keypoints = 2000;
+  sift.keypoint_reference_area = 0;  // an exact per-image budget, whatever the image size
   sigma::ViewMatchParams params;
   try {
     for (sigma::ArgCursor args(argc, argv); args.next();) {

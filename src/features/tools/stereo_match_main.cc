@@ -45,7 +45,10 @@ int main(int argc, char** argv) {
       auto value = [&] { return args.value(); };
       if (a == "--calib") calib_path = value();
       else if (a == "--json") json_path = value();
-      else if (a == "--max-keypoints") params.max_keypoints = std::stoi(value());
+      else if (a == "--max-keypoints") {
+        params.max_keypoints = std::stoi(value());
+        params.keypoint_reference_area = 0;  // given: exactly this many per image
+      }
       else if (a == "--ratio") params.ratio = std::stod(value());
       else if (a == "--row-tolerance") params.row_tolerance = std::stod(value());
       else if (a == "--max-disparity") params.max_disparity = std::stod(value());
