@@ -39,6 +39,15 @@ catkin_package(
 
 include_directories(src ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS}
   ${OCTOMAP_INCLUDE_DIRS})
+# CI (make test, make test-fast: -DSIGMA_WERROR=ON): -Wall -Wextra, every warning an error;
+# third-party headers become system headers (their warnings are not ours). Off by default so
+# that a developer's build keeps its compiler cache.
+option(SIGMA_WERROR "compile with -Wextra -Werror (CI)" OFF)
+if(SIGMA_WERROR)
+  add_compile_options(-Wextra -Werror)
+  include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS}
+    ${OCTOMAP_INCLUDE_DIRS})
+endif()
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
@@ -74,7 +83,8 @@ install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION
 # Python node executables (supervisor, speech, face, ...): devel relays run /usr/bin/python3.
 file(GLOB SIGMA_PY_NODES ${CMAKE_CURRENT_SOURCE_DIR}/nodes/*)
 catkin_install_python(PROGRAMS ${SIGMA_PY_NODES} DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-foreach(dir launch rviz worlds maps models cfg)
+# maps/ is not in the source tree (maps go to $ROS_HOME/maps); params/ holds the parameter files.
+foreach(dir launch rviz worlds models cfg params)
   install(DIRECTORY ${dir}/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/${dir})
 endforeach()
 
