@@ -3,7 +3,7 @@
 //   rosrun sigma_robot slam_offline (--bag BAG | --folder DIR) [--params YAML]... [--rate HZ]
 //       [--particles 500] [--proposal mixture|standard]
 //       [--seed N] --out-traj slam.tum [--out-map DIR] [--gt-out gt.tum] [--max-frames N]
-//       [--every N] [--old-age S] [--planar] [--no-anchor] [--max-keypoints N]
+//       [--every N] [--old-age S] [--planar|--no-planar] [--no-anchor] [--max-keypoints N]
 //
 // --folder, --rate and --params as vo_offline (features/ros/stereo_input.h; sections
 // sift_stereo, visual_odometry and sigma_slam of params/*.yaml).
@@ -50,7 +50,7 @@ namespace {
 const char* kUsage =
     "usage: slam_offline (--bag BAG | --folder DIR) [--params YAML]... [--rate HZ] [--particles 500] [--proposal mixture|standard] [--seed N]\n"
     "       --out-traj slam.tum [--out-map DIR] [--gt-out gt.tum] [--max-frames N] [--every N]\n"
-    "       [--old-age S] [--planar] [--no-anchor] [--max-keypoints N] [--log report.csv]\n       [--obs-cov-scale F] [--motion-cov-scale F]\n";
+    "       [--old-age S] [--planar|--no-planar] [--no-anchor] [--max-keypoints N] [--log report.csv]\n       [--obs-cov-scale F] [--motion-cov-scale F]\n";
 
 }  // namespace
 
@@ -60,6 +60,8 @@ int main(int argc, char** argv) {
   int every = 1, max_frames = 0;
   bool anchor = true;
   sigma::slam::SlamParams sp;
+  sp.planar = true;  // as the nodelet (cfg/SigmaSlam.cfg): a wheeled robot; --no-planar or a
+                     // params file with `planar: false` (params/kitti.yaml) for 6-DoF motion
   sigma::SiftStereoParams fp;
   sigma::VisualOdometryParams vp;
   sigma::MotionSourceParams msp;
@@ -91,6 +93,7 @@ int main(int argc, char** argv) {
       else if (a == "--every") every = std::max(1, std::stoi(value()));
       else if (a == "--old-age") sp.old_age = std::stod(value());
       else if (a == "--planar") sp.planar = true;
+      else if (a == "--no-planar") sp.planar = false;
       else if (a == "--obs-cov-scale") sp.observation_cov_scale = std::stod(value());
       else if (a == "--motion-cov-scale") sp.motion_cov_scale = std::stod(value());
       else if (a == "--no-anchor") anchor = false;
