@@ -59,7 +59,6 @@ int main(int argc, char** argv) {
     const StereoInfoGeometry geo = stereoGeometryFromInfo(
         reader.leftInfo(), reader.rightInfo(), RectifiedMode::kAuto,
         "bag " + bag + ", topics /stereo/left/camera_info and /stereo/right/camera_info");
-    const StereoCamera cam = geo.camera;
     const auto gt = reader.groundTruthCamera();
     if (gt.empty())
       throw std::runtime_error(bag + " has no ground truth (/ground_truth/odom): a truth map "
