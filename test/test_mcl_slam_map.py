@@ -12,8 +12,10 @@ a consistent SLAM map is in the world frame, the frame of mcl_offline's --gt-out
 Asserts the issue's acceptance for a global start (< 0.20 m / 6 deg heading within 35 frames
 and staying there) on the SLAM map, and that after that the error stays within the map's own
 error (the SLAM trajectory's max error + 5 cm) and the heading within 2 deg.
-Measured (seed 1, 20 SLAM particles): SLAM median / max error 0.142 / 0.183 m; MCL settled
-from frame 0, position error 0.01-0.19 m (median 0.143 m), heading < 1.8 deg over 512 frames.
+slam_offline runs planar (its default, as the nodelet's): without it the map drifted 0.12 m in
+z over the loop and the start in it failed on small scene changes (issue #10).
+Measured (seed 1, 20 SLAM particles, wheel odometry fused): SLAM median / max error 0.098 /
+0.131 m; MCL settled from frame 0, median 0.093 m, max 0.132 m, heading < 1.4 deg, 512 frames.
 Runtime: about 1.5 minutes on 2 cores."""
 import os
 import shutil
