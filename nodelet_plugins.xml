@@ -29,6 +29,17 @@
     <description>sigma-MCL: 6-DoF Monte-Carlo localization in a 3D SIFT landmark map.</description>
   </class>
 </library>
+<library path="lib/libsigma_perception_ros">
+  <class name="sigma_robot/FaceDetectorNodelet" type="sigma_robot::FaceDetectorNodelet" base_class_type="nodelet::Nodelet">
+    <description>Skin-colour (Appendix A) or Haar/LBP cascade face detector with stereo depth: faces.</description>
+  </class>
+  <class name="sigma_robot/TrayMonitorNodelet" type="sigma_robot::TrayMonitorNodelet" base_class_type="nodelet::Nodelet">
+    <description>Food-tray monitor: non-black share, 10 s minimum, tray/level and tray/event.</description>
+  </class>
+  <class name="sigma_robot/PeopleMapNodelet" type="sigma_robot::PeopleMapNodelet" base_class_type="nodelet::Nodelet">
+    <description>People map P_p(x,t) from skin pixels, stereo depth and the static map: people_map, people.</description>
+  </class>
+</library>
 <library path="lib/libsigma_nav_ros">
   <class name="sigma_robot/NavigatorNodelet" type="sigma_robot::NavigatorNodelet" base_class_type="nodelet::Nodelet">
     <description>Navigator with move_base's interface: costmap, bfs/astar/ompl planners, floor detection, path-following POMDP.</description>

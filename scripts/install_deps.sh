@@ -24,6 +24,8 @@ PKGS=(
   # its headless-browser test, task plots
   espeak-ng alsa-utils sox python3-transitions python3-tornado chromium chromium-driver
   python3-selenium python3-matplotlib
+  # Haar/LBP face cascades (src/perception cascade face detector)
+  opencv-data
   # headless rviz screenshots
   xvfb xauth libgl1-mesa-dri x11-apps imagemagick
 )

@@ -49,6 +49,14 @@ void motionInOtherFrame(const Eigen::Matrix3d& R, Eigen::Isometry3d* delta, Matr
   *covariance = 0.5 * (C + C.transpose());
 }
 
+void plausibleMotionLimits(const VisualOdometryParams& p, double t_prev, double t_cur,
+                           double* max_translation, double* max_rotation) {
+  double dt = t_cur - t_prev;
+  if (!(dt > 0) || !std::isfinite(dt)) dt = p.frame_rate > 0 ? 1.0 / p.frame_rate : 1.0 / 15;
+  *max_translation = p.max_translation > 0 ? p.max_translation : p.max_speed * dt;
+  *max_rotation = p.max_rotation > 0 ? p.max_rotation : p.max_angular_speed * dt;
+}
+
 const char* statusName(MotionEstimate::Status s) {
   switch (s) {
     case MotionEstimate::Status::kOk: return "ok";
@@ -66,6 +74,7 @@ VisualOdometry::VisualOdometry(const StereoCamera& cam, const VisualOdometryPara
 MotionEstimate VisualOdometry::estimate(const StereoFrame& prev, const StereoFrame& cur) const {
   const VisualOdometryParams& p = params_;
   MotionEstimate m;
+  m.reference_stamp = prev.stamp;
   const std::vector<int> ip = usable(prev, p.max_depth, R1_), ic = usable(cur, p.max_depth, R1_);
   if (static_cast<int>(ip.size()) < p.min_matches || static_cast<int>(ic.size()) < p.min_matches)
     return failure(m, MotionEstimate::Status::kTooFewMatches,
@@ -178,10 +187,16 @@ MotionEstimate VisualOdometry::estimate(const StereoFrame& prev, const StereoFra
                    "motion covariance is singular (degenerate point configuration)");
   const double dt = best.delta.translation().norm();
   const double da = Eigen::AngleAxisd(best.delta.linear()).angle();
-  if (dt > p.max_translation || da > p.max_rotation)
+  double max_t = 0, max_a = 0;
+  plausibleMotionLimits(p, prev.stamp, cur.stamp, &max_t, &max_a);
+  if (dt > max_t || da > max_a)
     return failure(m, MotionEstimate::Status::kDiverged,
                    "implausible motion: " + std::to_string(dt) + " m, " +
-                       std::to_string(da * 180.0 / M_PI) + " deg in one frame");
+                       std::to_string(da * 180.0 / M_PI) + " deg in one frame (limits " +
+                       std::to_string(max_t) + " m, " + std::to_string(max_a * 180.0 / M_PI) +
+                       " deg from max_speed " + std::to_string(p.max_speed) +
+                       " m/s, max_angular_speed " + std::to_string(p.max_angular_speed) +
+                       " rad/s over " + std::to_string(cur.stamp - prev.stamp) + " s)");
   m.status = MotionEstimate::Status::kOk;
   m.delta = best.delta;
   m.covariance = best.covariance;
@@ -196,22 +211,44 @@ MotionEstimate VisualOdometry::process(const StereoFrame& frame) {
     MotionEstimate m;
     m.status = MotionEstimate::Status::kNoPrevious;
     m.message = "first frame";
+    m.reference_stamp = frame.stamp;
     return m;
   }
   MotionEstimate m = estimate(prev_, frame);
+  if (!m.ok() && has_recent_) {  // gap: the keyframe does not match; try the latest frame
+    MotionEstimate r = estimate(recent_, frame);
+    if (r.ok()) {
+      m = r;
+      m.message = "chain restarted at the frame of t=" + std::to_string(recent_.stamp) +
+                  " (the keyframe of t=" + std::to_string(prev_.stamp) + " no longer matches)";
+    }
+  }
+  const bool enough = static_cast<int>(frame.features.size()) >= params_.min_matches;
   if (m.ok()) {
-    pose_ = pose_ * m.delta;
+    pose_ = pose_ * m.delta;  // a restart loses the gap's motion here (no wheels in this class)
     last_delta_ = m.delta;
     prev_ = frame;
-  } else if (static_cast<int>(frame.features.size()) >= params_.min_matches) {
-    prev_ = frame;
+    has_recent_ = false;
+    gap_ = 0;
+  } else {
+    ++gap_;
+    if (enough) {
+      recent_ = frame;
+      has_recent_ = true;
+    }
+    if (gap_ > params_.max_gap_frames && has_recent_) {  // give the keyframe up
+      prev_ = recent_;
+      has_recent_ = false;
+    }
   }
   return m;
 }
 
 void VisualOdometry::reset() {
-  has_prev_ = false;
+  has_prev_ = has_recent_ = false;
+  gap_ = 0;
   prev_ = StereoFrame();
+  recent_ = StereoFrame();
   pose_ = Eigen::Isometry3d::Identity();
   last_delta_ = Eigen::Isometry3d::Identity();
 }

@@ -1,6 +1,7 @@
 #include "common/ros/bag_stereo_reader.h"
 
 #include <algorithm>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -124,8 +125,19 @@ BagStereoReader::BagStereoReader(const std::string& bag_path, const BagStereoTop
   d.topics = topics;
   try {
     d.bag.open(bag_path, rosbag::bagmode::Read);
+  } catch (const rosbag::BagUnindexedException& e) {
+    throw std::runtime_error("cannot open bag " + bag_path + ": it has no index (" + e.what() +
+                             "): the recording was cut short (killed rosbag record, full disk, "
+                             "a copied .bag.active?); repair it with `rosbag reindex " +
+                             bag_path + "` (keeps the original as *.orig.bag)");
   } catch (const rosbag::BagException& e) {
-    throw std::runtime_error("cannot open bag " + bag_path + ": " + e.what());
+    if (!std::ifstream(bag_path))
+      throw std::runtime_error("cannot open bag " + bag_path + ": no such readable file");
+    throw std::runtime_error("cannot open bag " + bag_path + ": " + e.what() +
+                             ": the file is truncated or corrupt (a recording cut short: killed "
+                             "rosbag record, full disk, a copied .bag.active?); repair it with "
+                             "`rosbag reindex " + bag_path + "` (keeps the original as "
+                             "*.orig.bag)");
   }
 
   // Calibration: the first camera_info of each side.
@@ -268,8 +280,14 @@ BagStereoPair BagStereoReader::pair(size_t i) const {
   const Impl::Pair& p = d.pairs[i];
   BagStereoPair out;
   out.stamp = p.stamp;
-  out.left = toGrey(*p.left.instantiate<sensor_msgs::Image>(), d.where(d.topics.left_image));
-  out.right = toGrey(*p.right.instantiate<sensor_msgs::Image>(), d.where(d.topics.right_image));
+  try {
+    out.left = toGrey(*p.left.instantiate<sensor_msgs::Image>(), d.where(d.topics.left_image));
+    out.right = toGrey(*p.right.instantiate<sensor_msgs::Image>(), d.where(d.topics.right_image));
+  } catch (const rosbag::BagException& e) {
+    throw std::runtime_error("bag " + d.path + ": cannot read pair " + std::to_string(i) +
+                             " (" + e.what() + "): the file is truncated or corrupt; try "
+                             "`rosbag reindex " + d.path + "`");
+  }
   if (out.left.cols != d.camera.width || out.left.rows != d.camera.height ||
       out.right.size() != out.left.size()) {
     std::ostringstream s;

@@ -17,6 +17,11 @@
 //   /tf                     odom -> base_link, base_link -> camera_link (tilt)
 //   /tf_static              camera_link -> camera_{left,right}_optical_frame
 //   /clock                  rosgraph_msgs/Clock (only if ~publish_clock)
+//   /sim/people             sigma_robot/PersonClusters, world frame: every person's true floor
+//                           position (weight 1), each stereo frame
+//   /sim/faces              sigma_robot/FaceDetections, left optical frame: the true boxes and
+//                           centres of the faces >= 50 % visible in the left view (score =
+//                           visible fraction), each stereo frame while subscribed
 // Subscribes: cmd_vel (geometry_msgs/Twist), head/tilt (std_msgs/Float64, commanded [rad]).
 //
 // Parameters (private, defaults):
@@ -32,6 +37,8 @@
 //   ~illumination_amplitude 0.0 ~illumination_period 20.0  gain * (1 + A sin(2 pi t / P))
 //   ~odom_noise_lin 0.02   [m/sqrt(m)]    ~odom_noise_ang 0.02 [rad/sqrt(rad)]
 //   ~odom_noise_drift 0.01 [rad/sqrt(m)]
+//   ~odom_scale_error 0.0  systematic distance error (0.01: odometry reads 1 % long)
+//   ~odom_turn_error 0.0   systematic rotation error (0.02: turns read 2 % large)
 //   ~physics_rate 100.0    minimum integration rate [Hz] (rounded up to a multiple of ~rate)
 //   ~odom_rate 50.0        odom/tf publishing rate [Hz]
 //   ~cmd_timeout 0.5       stop when no cmd_vel for this long [s] (0 = never)
@@ -41,8 +48,12 @@
 //   ~camera_x 0.1 ~camera_z 1.0  camera_link position on the base [m]
 //   ~robot_radius 0.25     collision disc [m]    ~collisions true
 //   ~publish_depth false   ~publish_color false  ~publish_clock false  ~realtime_factor 1.0
+//   ~world_tf ""          odom | map_start | map: static tf parent of the ground truth's world frame
+#include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -60,6 +71,10 @@
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
 
+#include <sigma_robot/FaceDetections.h>
+#include <sigma_robot/PersonClusters.h>
+
+#include "sim/people_truth.h"
 #include "sim/ros/sim_msgs.h"
 #include "sim/sim_robot.h"
 
@@ -84,7 +99,8 @@ class SimNodelet : public nodelet::Nodelet {
   std::unique_ptr<image_transport::ImageTransport> it_;
   image_transport::CameraPublisher left_pub_, right_pub_;
   image_transport::Publisher color_pub_;
-  ros::Publisher depth_pub_, odom_pub_, gt_pub_, tilt_pub_, clock_pub_, contacts_pub_;
+  ros::Publisher depth_pub_, odom_pub_, gt_pub_, tilt_pub_, clock_pub_, people_pub_, faces_pub_,
+      contacts_pub_;
   long published_contacts_ = -1;
   ros::Subscriber cmd_sub_, tilt_sub_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf_;
@@ -132,6 +148,8 @@ void SimNodelet::onInit() {
   pnh.param("odom_noise_lin", rp.base.odom_noise_lin, 0.02);
   pnh.param("odom_noise_ang", rp.base.odom_noise_ang, 0.02);
   pnh.param("odom_noise_drift", rp.base.odom_noise_drift, 0.01);
+  pnh.param("odom_scale_error", rp.base.odom_scale_error, 0.0);
+  pnh.param("odom_turn_error", rp.base.odom_turn_error, 0.0);
   pnh.param("max_lin_vel", rp.base.max_lin_vel, 1.0);
   pnh.param("max_ang_vel", rp.base.max_ang_vel, 1.5);
   pnh.param("camera_x", rp.camera_x, 0.1);
@@ -152,9 +170,25 @@ void SimNodelet::onInit() {
     throw std::runtime_error("SimNodelet: ~rate, ~physics_rate, ~odom_rate and "
                              "~realtime_factor must be > 0");
   std::string path = world_name;
-  if (path.find('/') == std::string::npos &&
-      !(path.size() > 5 && path.substr(path.size() - 5) == ".yaml"))
-    path = ros::package::getPath("sigma_robot") + "/worlds/" + world_name + ".yaml";
+  const std::string worlds_dir = ros::package::getPath("sigma_robot") + "/worlds";
+  const bool by_name = path.find('/') == std::string::npos &&
+                       !(path.size() > 5 && path.substr(path.size() - 5) == ".yaml");
+  if (by_name) path = worlds_dir + "/" + world_name + ".yaml";
+  if (by_name && !std::ifstream(path)) {
+    // A world name that does not exist: say which ones do.
+    std::vector<std::string> names;
+    for (const auto& e : std::filesystem::directory_iterator(worlds_dir)) {
+      const std::string f = e.path().filename().string();
+      if (e.path().extension() == ".yaml" && f.find("_grid.yaml") == std::string::npos)
+        names.push_back(e.path().stem().string());
+    }
+    std::sort(names.begin(), names.end());
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+    NODELET_FATAL("~world: no world '%s' (%s does not exist); available worlds: %s (or a path "
+                  "to a world .yaml)", world_name.c_str(), path.c_str(), list.c_str());
+    throw std::runtime_error("SimNodelet: unknown world '" + world_name + "'");
+  }
   try {
     world_.reset(new World(loadWorld(path)));
   } catch (const std::exception& e) {
@@ -181,6 +215,8 @@ void SimNodelet::onInit() {
   odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 20);
   gt_pub_ = nh.advertise<nav_msgs::Odometry>("ground_truth/odom", 20);
   tilt_pub_ = nh.advertise<std_msgs::Float64>("head/tilt_state", 5);
+  people_pub_ = nh.advertise<sigma_robot::PersonClusters>("/sim/people", 5);
+  faces_pub_ = nh.advertise<sigma_robot::FaceDetections>("/sim/faces", 5);
   contacts_pub_ = getPrivateNodeHandle().advertise<std_msgs::UInt32>("contacts", 1, true);
   if (publish_clock_) clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
   tf_.reset(new tf2_ros::TransformBroadcaster());
@@ -205,6 +241,25 @@ void SimNodelet::onInit() {
     std::vector<geometry_msgs::TransformStamped> st = {
         transformMsg(robot_->cameraLinkToLeft(), stamp0_, frames_.camera, frames_.left),
         transformMsg(robot_->cameraLinkToRight(), stamp0_, frames_.camera, frames_.right)};
+    // ~world_tf: where the ground truth's `world` frame hangs in the tf tree (a leaf, so it
+    // never becomes a second parent of odom): "odom" (odom -> world; odom starts at the start
+    // pose), "map_start" (map -> world, a map whose origin is the start pose: the sigma_slam
+    // nodelet's), "map" (map -> world = identity: a map anchored to the world, e.g.
+    // slam_offline's on a simulator bag), "" none.
+    std::string world_tf;
+    pnh.param<std::string>("world_tf", world_tf, "");
+    Eigen::Isometry3d T_start = Eigen::Isometry3d::Identity();
+    T_start.translation() << start.x(), start.y(), 0;
+    T_start.linear() = Eigen::AngleAxisd(start.z(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    if (world_tf == "odom")
+      st.push_back(transformMsg(T_start.inverse(), stamp0_, frames_.odom, frames_.world));
+    else if (world_tf == "map_start")
+      st.push_back(transformMsg(T_start.inverse(), stamp0_, "map", frames_.world));
+    else if (world_tf == "map")
+      st.push_back(transformMsg(Eigen::Isometry3d::Identity(), stamp0_, "map", frames_.world));
+    else if (!world_tf.empty())
+      NODELET_ERROR("~world_tf must be odom, map_start, map or empty, not '%s'; no world tf",
+                    world_tf.c_str());
     tf_static_->sendTransform(st);
   }
   NODELET_INFO("sim: world '%s' (%zu quads, %zu people), %dx%d at %.1f Hz, seed %d",
@@ -240,8 +295,40 @@ void SimNodelet::publishFrame(const ros::Time& stamp) {
   using namespace sigma::sim;
   const bool want_depth = publish_depth_ && depth_pub_.getNumSubscribers() > 0;
   const bool want_color = publish_color_ && color_pub_.getNumSubscribers() > 0;
+  const bool want_faces = faces_pub_.getNumSubscribers() > 0;
   cv::Mat l, r, d, c;
-  robot_->render(&l, &r, want_depth ? &d : nullptr, want_color ? &c : nullptr);
+  robot_->render(&l, &r, want_depth || want_faces ? &d : nullptr, want_color ? &c : nullptr);
+  sigma_robot::PersonClusters people;
+  people.header.stamp = stamp;
+  people.header.frame_id = frames_.world;
+  for (const PersonTruth& p : peopleAt(*world_, robot_->time())) {
+    geometry_msgs::Point pt;
+    pt.x = p.position.x();
+    pt.y = p.position.y();
+    people.positions.push_back(pt);
+    people.weights.push_back(1.f);
+  }
+  people_pub_.publish(people);
+  if (want_faces) {
+    sigma_robot::FaceDetections faces;
+    faces.header.stamp = stamp;
+    faces.header.frame_id = frames_.left;
+    for (const FaceTruth& f : facesInView(*world_, robot_->time(), robot_->worldToLeftOptical(),
+                                          robot_->camera(), &d)) {
+      if (!f.visible()) continue;
+      sigma_robot::FaceDetection m;
+      m.box.x_offset = f.box.x;
+      m.box.y_offset = f.box.y;
+      m.box.width = f.box.width;
+      m.box.height = f.box.height;
+      m.position.x = f.center.x();
+      m.position.y = f.center.y();
+      m.position.z = f.center.z();
+      m.score = static_cast<float>(f.visible_fraction);
+      faces.faces.push_back(m);
+    }
+    faces_pub_.publish(faces);
+  }
   const sigma::StereoCamera& cam = robot_->camera();
   left_pub_.publish(imageMsg(l, stamp, frames_.left),
                     cameraInfoMsg(cam, false, stamp, frames_.left));
