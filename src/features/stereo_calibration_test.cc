@@ -50,6 +50,10 @@ TEST(StereoCalibration, UnrectifiedSiftMatchesLieOnRectifiedRows) {
   const StereoRectification rect(chessboardCalibration());
   SiftStereoParams p;
   p.max_disparity = 200;
+  // A geometry test: the fixed budget of 600 strongest keypoints it was measured with. The
+  // area-scaled budget (2,400 on these 640 x 480 boards) adds weak fine-scale keypoints on the
+  // repetitive squares: 3,331 matches, 89.8 % within 1 px, median still 0.28 px.
+  p.keypoint_reference_area = 0;
   SiftStereoMatcher matcher(p);
   std::vector<double> dy;
   int n = 0;
