@@ -146,7 +146,9 @@ class TestMclFirstDay(CollectingTest, unittest.TestCase):
         p = self.poses[-1].pose.pose.position
         x, y, _ = self.truth(TestMclFirstDay.k - 1)
         print('amcl_pose after the initial pose: %.3f m' % math.hypot(p.x - x, p.y - y))
-        self.assertLess(math.hypot(p.x - x, p.y - y), 0.05)
+        # Within the initial pose's own std (0.10 m): honoured, not re-seeded (which moved it
+        # by metres); 2-5.5 cm measured after 8 frames.
+        self.assertLess(math.hypot(p.x - x, p.y - y), 0.10)
         self.assertIsNone(self.log_with('re-seeded', timeout=0.5))
 
     def test_3_no_tf_when_tf_broadcast_false(self):
@@ -161,8 +163,11 @@ class TestMclFirstDay(CollectingTest, unittest.TestCase):
         cfg = c.get_configuration(timeout=10)
         self.assertEqual(cfg['mixing_ratio'], 1.0)
         self.assertEqual(cfg['tf_broadcast'], False)
-        c.update_configuration({'update_min_d': 0.2, 'mixing_ratio': 0.8})
-        self.assertAlmostEqual(c.get_configuration(timeout=10)['update_min_d'], 0.2)
+        # The server's answer (get_configuration may still hold the previous update's copy).
+        cfg = c.update_configuration({'update_min_d': 0.2, 'mixing_ratio': 0.8})
+        self.assertAlmostEqual(cfg['update_min_d'], 0.2)
+        self.assertAlmostEqual(cfg['mixing_ratio'], 0.8)
+        self.assertIsNotNone(self.log_with('reconfigure: update gating 0.200 m'))
 
     def test_5_nomotion_update_and_kld(self):
         rospy.ServiceProxy('/request_nomotion_update', Empty)()

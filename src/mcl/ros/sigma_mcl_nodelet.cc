@@ -443,6 +443,12 @@ class SigmaMclNodelet : public nodelet::Nodelet {
     }
     update_min_d_ = c.update_min_d;
     update_min_a_ = c.update_min_a;
+    sigma::FilterFrontEndParams fp = front_.params();  // the gating lives in the front end
+    fp.update_min_d = update_min_d_;
+    fp.update_min_a = update_min_a_;
+    front_.setParams(fp);
+    NODELET_INFO("sigma_mcl: reconfigure: update gating %.3f m / %.3f rad, mixing ratio %.2f",
+                 update_min_d_, update_min_a_, c.mixing_ratio);
     transform_tolerance_ = c.transform_tolerance;
     tf_broadcast_ = c.tf_broadcast;
   }
