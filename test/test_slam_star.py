@@ -12,7 +12,8 @@ slam_offline (SIFT front end + VO + σSLAM, mixture proposal, 50 particles to fi
   - bad input: a bag without camera_info, a bag with unsynchronized pairs, frames with no
     features (black images), a corrupt and a wrong-version landmarks.bin: clear messages, no
     crash, and a failed run never replaces a good map.
-Measured: 152.7 m, ATE 0.080 m (raw VO 1.409 m), grid agreement 97.3 %.
+Measured: 152.7 m, ATE 0.080 m (raw VO 1.409 m), grid agreement 97.3 %; with the wheel
+odometry fused (issue #10) and planar poses: ATE 0.065 m (VO + wheels 0.141 m).
 Runtime: about 3 minutes on 2 busy cores."""
 import json
 import os
@@ -72,7 +73,8 @@ class TestSlamStar(unittest.TestCase):
         cls.ate = evaluation.evo_ape(cls.gt, cls.traj, align=True)
         cls.vo = os.path.join(t, 'vo.tum')
         cls.vo_gt = os.path.join(t, 'vo_gt.tum')
-        run([exe('vo_offline'), '--bag', cls.bag, '--out', cls.vo, '--gt-out', cls.vo_gt])
+        run([exe('vo_offline'), '--bag', cls.bag, '--out', cls.vo, '--gt-out', cls.vo_gt,
+             '--no-wheel'])  # raw VO dead reckoning (the bridged VO: 0.141 m)
         cls.vo_ate = evaluation.evo_ape(cls.vo_gt, cls.vo, align=True)
         cls.distance = evaluation.path_length(cls.gt)
         print('slam_offline: %s' % json.dumps(cls.summary))
