@@ -37,7 +37,6 @@ import json
 import math
 import os
 import shutil
-import subprocess
 import sys
 import tempfile
 import unittest
@@ -48,7 +47,7 @@ HERE = os.path.dirname(os.path.realpath(__file__))
 sys.path.insert(0, os.path.join(HERE, '..', 'src'))
 from sigma_robot import evaluation  # noqa: E402
 from sigma_robot.evaluation import settled_at  # noqa: E402
-from sigma_robot.testing import exe, last_json, run, sim_record  # noqa: E402
+from sigma_robot.testing import exe, last_json, run, run_parallel, sim_record  # noqa: E402
 
 LEFT_ROT = (1.0, 1.5, 0.0)   # degrees, rotation vector of R1 (x_rect = R1 x_raw)
 RIGHT_ROT = (1.0, 0.8, 0.3)
@@ -93,18 +92,6 @@ def write_tum(path, stamps, Ts):
             f.write('%.6f %.9f %.9f %.9f %.9f %.9f %.9f %.9f\n' % ((t,) + tuple(T[:3, 3]) + tuple(q)))
 
 
-def parallel(cmds):
-    procs = [subprocess.Popen(c, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                              universal_newlines=True) for c in cmds]
-    outs = []
-    for c, p in zip(cmds, procs):
-        out, err = p.communicate()
-        if p.returncode != 0:
-            raise RuntimeError('%s failed (%d):\n%s' % (' '.join(c), p.returncode, err[-2000:]))
-        outs.append(out)
-    return outs
-
-
 class TestFeaturesRawCamera(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -123,14 +110,14 @@ class TestFeaturesRawCamera(unittest.TestCase):
                                               'gt_raw.tum', 'sl_rect.tum', 'slg_rect.tum',
                                               'sl_raw.tum', 'slg_raw.tum', 'vo_noconj.tum')}
         cls.f = f
-        outs = parallel([
+        outs = run_parallel([
             [exe('vo_offline'), '--bag', cls.rect_bag, '--out', f['vo_rect.tum'], '--gt-out',
              f['gt_rect.tum']],
             [exe('vo_offline'), '--bag', cls.raw_bag, '--out', f['vo_raw.tum'], '--gt-out',
              f['gt_raw.tum']]])
         cls.vo_summary = [last_json(o) for o in outs]
         cls.maps = {k: os.path.join(t, 'maps', k) for k in ('rect', 'raw')}
-        outs = parallel([
+        outs = run_parallel([
             [exe('slam_offline'), '--bag', b, '--particles', '50', '--seed', '1', '--out-traj',
              f[tr], '--gt-out', f[g], '--out-map', cls.maps[m]]
             for b, tr, g, m in ((cls.rect_bag, 'sl_rect.tum', 'slg_rect.tum', 'rect'),
@@ -149,7 +136,7 @@ class TestFeaturesRawCamera(unittest.TestCase):
         def mcl_out(m, b):
             return [os.path.join(t, 'mcl_%s_in_%s%s' % (b, m, e)) for e in ('.tum', '.gt.tum')]
 
-        outs = parallel([
+        outs = run_parallel([
             [exe('mcl_offline'), '--bag', cls.rect_bag if b == 'rect' else cls.raw_bag,
              '--map', cls.maps[m], '--out-traj', mcl_out(m, b)[0], '--gt-out', mcl_out(m, b)[1],
              '--init', 'global', '--seed', '1'] for m, b in cls.mcl_runs])

@@ -18,7 +18,6 @@ it the test is skipped with that message. Runtime: about 60 s on 2 cores."""
 import json
 import os
 import shutil
-import subprocess
 import sys
 import tempfile
 import unittest
@@ -29,7 +28,7 @@ HERE = os.path.dirname(os.path.realpath(__file__))
 ROOT = os.path.realpath(os.path.join(HERE, '..'))
 sys.path.insert(0, os.path.join(ROOT, 'src'))
 from sigma_robot import evaluation  # noqa: E402
-from sigma_robot.testing import exe, last_json  # noqa: E402
+from sigma_robot.testing import exe, last_json, run_parallel  # noqa: E402
 
 PARAMS = os.path.join(ROOT, 'params', 'kitti.yaml')
 
@@ -44,15 +43,7 @@ def kitti_folder():
 
 
 def run_both(cmds):
-    procs = [subprocess.Popen(c, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                              universal_newlines=True) for c in cmds]
-    outs = []
-    for c, p in zip(cmds, procs):
-        out, err = p.communicate()
-        if p.returncode != 0:
-            raise AssertionError('%s failed (%d):\n%s' % (' '.join(c), p.returncode, err[-3000:]))
-        outs.append(last_json(out))
-    return outs
+    return [last_json(out) for out in run_parallel(cmds)]
 
 
 class TestKittiExcerpt(unittest.TestCase):

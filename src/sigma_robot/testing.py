@@ -43,6 +43,20 @@ def sim_record(out, path, seed=None, rate=None, speed=None, turn_rate=None, worl
     return run(args + list(extra), check=check)
 
 
+def run_parallel(cmds):
+    """Runs the commands at the same time; their stdouts, in order (a failure raises with the
+    command and the end of its stderr)."""
+    procs = [subprocess.Popen(c, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                              universal_newlines=True) for c in cmds]
+    outs = []
+    for c, p in zip(cmds, procs):
+        out, err = p.communicate()
+        if p.returncode != 0:
+            raise RuntimeError('%s failed (%d):\n%s' % (' '.join(c), p.returncode, err[-3000:]))
+        outs.append(out)
+    return outs
+
+
 def last_json(stdout):
     """The last line of stdout that is a JSON object, parsed."""
     return json.loads([l for l in stdout.splitlines() if l.startswith('{')][-1])
