@@ -54,6 +54,13 @@ def models(data, tmp, exe):
     run(exe, ['generate', 'corridor', '--cells', 40, '--out', corridor], 60)
     run(exe, ['generate', 'maze', '--seed', 3, '--out', maze], 60)
     out += [('corridor40 (generated)', corridor), ('maze14-s3 (generated)', maze)]
+    # The messenger POMDP (models/messenger, issue 13): the factored file flattened by `mdp`.
+    messenger = os.path.join(tmp, 'messenger.pomdp')
+    mdp = os.path.join(os.path.dirname(exe), 'mdp')
+    subprocess.run([mdp, 'flatten', os.path.join(REPO, 'models', 'messenger',
+                                                 'messenger.pomdp.spudd'), '--out', messenger],
+                   check=True, stdout=subprocess.DEVNULL, timeout=300)
+    out.append(('messenger (flattened)', messenger))
     return out
 
 
