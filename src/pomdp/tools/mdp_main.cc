@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "pomdp/tools/cli_args.h"
 #include "pomdp/factored_flatten.h"
 #include "pomdp/factored_policy.h"
 #include "pomdp/spudd_reader.h"
@@ -33,36 +34,10 @@ namespace dd = sigma::dd;
 
 namespace {
 
-struct Args {
-  std::vector<std::string> positional;
-  std::map<std::string, std::string> flags;
-  std::string get(const std::string& k, const std::string& def) const {
-    auto it = flags.find(k);
-    return it == flags.end() ? def : it->second;
-  }
-  double num(const std::string& k, double def) const {
-    auto it = flags.find(k);
-    if (it == flags.end()) return def;
-    char* end = nullptr;
-    double v = std::strtod(it->second.c_str(), &end);
-    if (*end || it->second.empty())
-      throw std::invalid_argument("--" + k + ": expected a number, got '" + it->second + "'");
-    return v;
-  }
-};
+using Args = CliArgs;
 
 Args parseArgs(int argc, char** argv, int first) {
-  Args a;
-  for (int i = first; i < argc; ++i) {
-    std::string s = argv[i];
-    if (s.rfind("--", 0) == 0) {
-      if (i + 1 >= argc) throw std::invalid_argument(s + ": missing value");
-      a.flags[s.substr(2)] = argv[++i];
-    } else {
-      a.positional.push_back(s);
-    }
-  }
-  return a;
+  return parseCliArgs(argc, argv, first);
 }
 
 int usage() {

@@ -24,6 +24,7 @@
 #include <map>
 #include <string>
 
+#include "pomdp/tools/cli_args.h"
 #include "pomdp/hsvi.h"
 #include "pomdp/mdp_solvers.h"
 #include "pomdp/perseus_rounds.h"
@@ -35,38 +36,10 @@ using namespace sigma::pomdp;
 
 namespace {
 
-struct Args {
-  std::vector<std::string> positional;
-  std::map<std::string, std::string> flags;
-  std::string get(const std::string& k, const std::string& def) const {
-    auto it = flags.find(k);
-    return it == flags.end() ? def : it->second;
-  }
-  double num(const std::string& k, double def) const {
-    auto it = flags.find(k);
-    if (it == flags.end()) return def;
-    char* end = nullptr;
-    double v = std::strtod(it->second.c_str(), &end);
-    if (*end || it->second.empty())
-      throw std::invalid_argument("--" + k + ": expected a number, got '" + it->second + "'");
-    return v;
-  }
-};
+using Args = CliArgs;
 
 Args parseArgs(int argc, char** argv, int first) {
-  Args a;
-  for (int i = first; i < argc; ++i) {
-    std::string s = argv[i];
-    if (s.rfind("--", 0) == 0) {
-      std::string key = s.substr(2);
-      if (key == "history" || key == "absorb-unspecified") { a.flags[key] = "1"; continue; }
-      if (i + 1 >= argc) throw std::invalid_argument(s + ": missing value");
-      a.flags[key] = argv[++i];
-    } else {
-      a.positional.push_back(s);
-    }
-  }
-  return a;
+  return parseCliArgs(argc, argv, first, {"history", "absorb-unspecified"});
 }
 
 // --absorb-unspecified: rows no statement mentions become self-loops (mini-hall2.pomdp).
