@@ -5,7 +5,8 @@ generated sparse-reward models (a 40-cell corridor, a seeded 14x14 maze).
 
 For each (model, solver, time limit): V(b0) lower bound, upper bound, gap, the stall flag, and
 the written policy's simulated discounted reward +- 95 % CI and the share of runs that ever got
-a positive reward. One JSON object per case on stdout; --table writes the Markdown table.
+a positive reward, with the greedy rule (the best vector's action) and with the one-step
+lookahead (`pomdp evaluate --action lookahead`). One JSON object per case on stdout; --table writes the Markdown table.
 
   bench/pomdp_vs_peers.py [--data ../shared/data/pomdp] [--limits 10 60] [--runs 1000]
       [--only maze,tag] [--table docs/pomdp_vs_peers.md] [--pomdp PATH]
@@ -119,11 +120,16 @@ def check_table(checks):
 
 def table(rows):
     lines = ['| model | s | solver | V(b0) lower | upper | gap | simulated ± 95 % CI | '
-             'runs with reward | stalled |', '|---|---|---|---|---|---|---|---|---|']
+             'runs with reward | lookahead ± 95 % CI (rewarded) | stalled |',
+             '|---|---|---|---|---|---|---|---|---|---|']
     for r in rows:
-        lines.append('| %s | %g | %s | %.4f | %.4f | %.4f | %.4f ± %.4f | %.1f %% | %s |' % (
+        look = '—'
+        if 'simulated_lookahead' in r:
+            look = '%.4f ± %.4f (%.1f %%)' % (r['simulated_lookahead'], r['ci95_lookahead'],
+                                              100 * r['positive_reward_share_lookahead'])
+        lines.append('| %s | %g | %s | %.4f | %.4f | %.4f | %.4f ± %.4f | %.1f %% | %s | %s |' % (
             r['model'], r['time_limit'], r['solver'], r['value_b0'], r['upper_b0'], r['gap'],
-            r['simulated'], r['ci95'], 100 * r['positive_reward_share'],
+            r['simulated'], r['ci95'], 100 * r['positive_reward_share'], look,
             'yes' if r['stalled'] else ''))
     return '\n'.join(lines) + '\n'
 
@@ -163,14 +169,19 @@ def main():
                     policy = os.path.join(tmp, 'p.alpha')
                     s = run(exe, ['solve', path, '--time-limit', limit, '--seed', args.seed,
                                   '--out', policy] + flags + extra, 10 * limit + 120)
-                    e = run(exe, ['evaluate', path, policy, '--runs', args.runs, '--horizon',
-                                  horizon, '--seed', args.seed] + extra, 3600)
+                    ev = ['evaluate', path, policy, '--runs', args.runs, '--horizon', horizon,
+                          '--seed', args.seed] + extra
+                    e = run(exe, ev, 3600)
+                    la = run(exe, ev + ['--action', 'lookahead'], 3600)
                     row = dict(model=name, solver=solver, time_limit=limit,
                                value_b0=s['value_b0'], upper_b0=s['upper_b0'], gap=s['gap'],
                                stalled=s['stalled'], seconds=s['seconds'],
                                alpha_vectors=s['alpha_vectors'],
                                simulated=e['mean_discounted_reward'], ci95=e['ci95'],
                                positive_reward_share=e['positive_reward_share'],
+                               simulated_lookahead=la['mean_discounted_reward'],
+                               ci95_lookahead=la['ci95'],
+                               positive_reward_share_lookahead=la['positive_reward_share'],
                                horizon=horizon, runs=args.runs)
                     print(json.dumps(row), flush=True)
                     rows.append(row)

@@ -1,5 +1,7 @@
 #include "pomdp/simulator.h"
 
+#include "pomdp/point_backup.h"
+
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -7,14 +9,27 @@
 namespace sigma {
 namespace pomdp {
 
+ActionRule actionRule(const std::string& name) {
+  if (name == "greedy") return ActionRule::kGreedy;
+  if (name == "lookahead") return ActionRule::kLookahead;
+  throw std::invalid_argument("action rule must be 'greedy' or 'lookahead', not '" + name + "'");
+}
+
 EvaluationResult evaluatePolicy(const Model& m, const ValueFunction& policy, int runs,
-                                int horizon, uint64_t seed) {
+                                int horizon, uint64_t seed, ActionRule rule) {
   if (runs <= 0 || horizon <= 0) throw std::invalid_argument("evaluatePolicy: runs, horizon > 0");
   if (policy.numStates() != m.num_states)
     throw std::invalid_argument("evaluatePolicy: policy has " +
                                 std::to_string(policy.numStates()) + " states, model " +
                                 std::to_string(m.num_states));
   std::mt19937_64 rng(seed);
+  PointBackup backup(m);
+  RowMat At;
+  if (rule == ActionRule::kLookahead) At = PointBackup::columns(policy.alphas());
+  auto act = [&](const Eigen::VectorXd& b) {
+    if (rule == ActionRule::kGreedy) return policy.action(b);
+    return backup(SparseBelief::fromDense(b), At, policy.alphas()).action;
+  };
   double sum = 0, sum2 = 0;
   int positive = 0;
   Eigen::VectorXd b, next;
@@ -24,7 +39,7 @@ EvaluationResult evaluatePolicy(const Model& m, const ValueFunction& policy, int
     double ret = 0, disc = 1;
     bool rewarded = false;
     for (int t = 0; t < horizon; ++t) {
-      int a = policy.action(b);
+      int a = act(b);
       ret += disc * m.R(s, a);
       rewarded |= m.R(s, a) > 0;
       disc *= m.discount;

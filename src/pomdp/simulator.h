@@ -5,6 +5,7 @@
 // up as 0 %).
 #pragma once
 #include <cstdint>
+#include <string>
 
 #include "pomdp/model.h"
 #include "pomdp/value_function.h"
@@ -20,8 +21,16 @@ struct EvaluationResult {
   double positiveRewardShare() const { return runs ? double(positive_reward_runs) / runs : 0; }
 };
 
+// How the policy picks its action at the tracked belief b:
+// - kGreedy: the action of the vector best at b (pi(b) of the .alpha file);
+// - kLookahead: the one-step lookahead on V, argmax_a R(b,a) + g sum_z p(z|b,a) V(b^{a,z}) —
+//   the action of the point backup of b against V (what Perseus and HSVI compute).
+enum class ActionRule { kGreedy, kLookahead };
+// "greedy" | "lookahead"; anything else throws std::invalid_argument naming the value.
+ActionRule actionRule(const std::string& name);
+
 EvaluationResult evaluatePolicy(const Model& m, const ValueFunction& policy, int runs,
-                                int horizon, uint64_t seed);
+                                int horizon, uint64_t seed, ActionRule rule = ActionRule::kGreedy);
 
 }  // namespace pomdp
 }  // namespace sigma

@@ -125,3 +125,33 @@ TEST(Bounds, UpperIsAboveLowerOnEveryModel) {
     EXPECT_NEAR(p.gap, p.upper_b0 - p.perseus.value_b0, 1e-12);
   }
 }
+
+TEST(ActionRule, LookaheadKeepsTagAboveItsLowerBound) {
+  // Perseus keeps only the vectors best on its belief set, so V is not uniformly improvable
+  // (V <= HV can fail off the set) and the greedy rule pi(b) = action of the best vector may do
+  // worse than V(b0): on Tag with SM selection it circles without tagging in some runs. The
+  // lower bound is the value of the best vector's conditional plan; the one-step lookahead
+  // (the point backup's action at the current belief) measured here keeps to it.
+  ReaderOptions ro;
+  ro.absorb_unspecified_rows = true;
+  Model m = readPomdpFile(bench("../tag.pomdp"), ro);
+  RoundsOptions o = roundsOptions(Collection::Expand, 1000, 10);
+  o.perseus.selection = Selection::SM;
+  RoundsResult p = solvePerseusRounds(m, o);
+  const ValueFunction& v = p.perseus.value_function;
+  EvaluationResult greedy = evaluatePolicy(m, v, 600, 135, 1, ActionRule::kGreedy);
+  EvaluationResult look = evaluatePolicy(m, v, 600, 135, 1, ActionRule::kLookahead);
+  EXPECT_GE(look.positiveRewardShare(), 0.99);
+  EXPECT_GE(look.mean_discounted_reward, p.perseus.value_b0 - 2 * look.stderr_);
+  EXPECT_GT(look.mean_discounted_reward, greedy.mean_discounted_reward);
+  // Where the value function is exact (Tiger solved by HSVI) both rules agree in value.
+  Model tiger = readPomdpFile(bench("tiger.95.POMDP"));
+  HsviOptions ho;
+  ho.time_limit = 1e9;
+  ho.max_trials = 400;
+  ho.target_gap = 1e-3;
+  HsviResult h = Hsvi(ho)(tiger);
+  EvaluationResult tg = evaluatePolicy(tiger, h.value_function, 2000, 100, 3);
+  EvaluationResult tl = evaluatePolicy(tiger, h.value_function, 2000, 100, 3, ActionRule::kLookahead);
+  EXPECT_NEAR(tl.mean_discounted_reward, tg.mean_discounted_reward, 3 * tg.stderr_);
+}

@@ -173,16 +173,21 @@ PYBIND11_MODULE(_pomdp, mod) {
           "HSVI (heuristic search value iteration); returns (Policy, stats dict)");
   mod.def("solve_qmdp", [](const Model& m) { return qmdp(m); }, py::arg("model"));
   mod.def("evaluate",
-          [](const Model& m, const ValueFunction& v, int runs, int horizon, uint64_t seed) {
-            EvaluationResult r = evaluatePolicy(m, v, runs, horizon, seed);
+          [](const Model& m, const ValueFunction& v, int runs, int horizon, uint64_t seed,
+             const std::string& action) {
+            EvaluationResult r = evaluatePolicy(m, v, runs, horizon, seed, actionRule(action));
             return py::make_tuple(r.mean_discounted_reward, r.stderr_);
           },
           py::arg("model"), py::arg("policy"), py::arg("runs") = 1000, py::arg("horizon") = 100,
-          py::arg("seed") = 1, "simulated (mean discounted reward, standard error)");
+          py::arg("seed") = 1, py::arg("action") = "greedy",
+          "simulated (mean discounted reward, standard error); action 'greedy' (the best "
+          "vector's action) or 'lookahead' (the point backup's action)");
   mod.def("positive_reward_share",
-          [](const Model& m, const ValueFunction& v, int runs, int horizon, uint64_t seed) {
-            return evaluatePolicy(m, v, runs, horizon, seed).positiveRewardShare();
+          [](const Model& m, const ValueFunction& v, int runs, int horizon, uint64_t seed,
+             const std::string& action) {
+            return evaluatePolicy(m, v, runs, horizon, seed, actionRule(action))
+                .positiveRewardShare();
           },
           py::arg("model"), py::arg("policy"), py::arg("runs") = 1000, py::arg("horizon") = 100,
-          py::arg("seed") = 1, "share of simulated runs that ever obtained a positive reward");
+          py::arg("seed") = 1, py::arg("action") = "greedy", "share of simulated runs that ever obtained a positive reward");
 }

@@ -8,7 +8,7 @@
 //     prints {"algorithm","value_b0","upper_b0","gap","backups",...,"stalled"}; a warning
 //     line on stderr for every stage in which V(b0) stayed flat while the gap was large
 //     (--history: one extra JSON line per Perseus stage / HSVI report first).
-//   pomdp evaluate MODEL POLICY.alpha [--runs N] [--horizon H] [--seed N]
+//   pomdp evaluate MODEL POLICY.alpha [--runs N] [--horizon H] [--seed N] [--action greedy|lookahead]
 //     prints {"mean_discounted_reward","stderr","ci95","runs","horizon","value_b0",
 //             "positive_reward_share"}
 //   pomdp mdp MODEL [--algorithm vi|pi] [--epsilon E]   flat-MDP solve, prints U(b0), iterations
@@ -57,7 +57,7 @@ int usage() {
                "         [--iterations N] [--epsilon E] [--target V] [--seed N]\n"
                "         [--trajectory-length L] [--explore EPS] [--improvement strict|perseus]\n"
                "         hsvi: [--trials N]\n"
-               "       pomdp evaluate MODEL POLICY.alpha [--runs N] [--horizon H] [--seed N]\n"
+               "       pomdp evaluate MODEL POLICY.alpha [--runs N] [--horizon H] [--seed N] [--action greedy|lookahead]\n"
                "       pomdp mdp MODEL [--algorithm vi|pi] [--epsilon E]\n"
                "       pomdp info MODEL\n"
                "       (any MODEL: --absorb-unspecified for files with unspecified T rows)\n"
@@ -185,15 +185,16 @@ int evaluate(const Args& args) {
   ValueFunction vf = ValueFunction::read(args.positional[1], m.num_states, m.num_actions);
   int runs = static_cast<int>(args.num("runs", 1000));
   int horizon = static_cast<int>(args.num("horizon", 100));
-  EvaluationResult r =
-      evaluatePolicy(m, vf, runs, horizon, static_cast<uint64_t>(args.num("seed", 1)));
+  const std::string rule = args.get("action", "greedy");
+  EvaluationResult r = evaluatePolicy(m, vf, runs, horizon,
+                                      static_cast<uint64_t>(args.num("seed", 1)), actionRule(rule));
   char buf[384];
   std::snprintf(buf, sizeof buf,
                 "{\"mean_discounted_reward\": %.6f, \"stderr\": %.6f, \"ci95\": %.6f, "
                 "\"runs\": %d, \"horizon\": %d, \"value_b0\": %.6f, "
-                "\"positive_reward_share\": %.4f}",
+                "\"positive_reward_share\": %.4f, \"action\": \"%s\"}",
                 r.mean_discounted_reward, r.stderr_, 1.96 * r.stderr_, runs, horizon,
-                vf.value(m.b0), r.positiveRewardShare());
+                vf.value(m.b0), r.positiveRewardShare(), rule.c_str());
   std::cout << buf << std::endl;
   return 0;
 }
