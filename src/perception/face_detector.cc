@@ -21,6 +21,8 @@ void FaceDetectorParams::validate() const {
   if (!(area_ratio > 0)) bad("area_ratio must be > 0");
   if (!(min_depth >= 0) || !(max_depth > min_depth)) bad("need 0 <= min_depth < max_depth");
   if (!(depth_trim >= 0 && depth_trim < 0.5)) bad("depth_trim must be in [0, 0.5)");
+  if (!(split_area_ratio >= 0)) bad("split_area_ratio must be >= 0 (0 = off)");
+  if (!(head_rows_ratio > 0)) bad("head_rows_ratio must be > 0");
 }
 
 cv::Mat skinProbability(const cv::Mat& bgr, const SkinModel& m) {
@@ -148,6 +150,28 @@ void scoreCandidate(const FaceDetectorParams& p, const Intrinsics& K, FaceCandid
   c->score = c->p_area * c->p_depth * c->p_height;
 }
 
+bool headOfBlob(const FaceDetectorParams& p, const Intrinsics& K, const cv::Mat& mask,
+                const cv::Mat& depth, const FaceCandidate& blob, FaceCandidate* head) {
+  if (!(p.split_area_ratio > 0) || !(blob.depth > 0) || !(blob.model_area > 0)) return false;
+  const int rows = static_cast<int>(std::lround(p.head_rows_ratio * K.fy * p.face_height / blob.depth));
+  if (blob.area <= p.split_area_ratio * blob.model_area || blob.box.height <= rows) return false;
+  const cv::Rect top(blob.box.x, blob.box.y, blob.box.width, rows);
+  std::vector<FaceCandidate> parts =
+      components(mask(top), depth(top), p.min_area, p.min_depth, p.max_depth, p.depth_trim);
+  if (parts.empty()) return false;
+  *head = *std::max_element(parts.begin(), parts.end(), [](const FaceCandidate& a,
+                                                          const FaceCandidate& b) {
+    return a.area < b.area;
+  });
+  // Two faces side by side (or a face and a neighbour's arm) merged in these rows are no face.
+  if (head->box.width > 2 * K.fx * p.face_width / blob.depth) return false;
+  head->box.x += top.x;
+  head->box.y += top.y;
+  head->u += top.x;
+  head->v += top.y;
+  return true;
+}
+
 FaceDetector::FaceDetector(const FaceDetectorParams& p) { setParams(p); }
 
 void FaceDetector::setParams(const FaceDetectorParams& p) {
@@ -170,6 +194,13 @@ std::vector<FaceCandidate> FaceDetector::detect(const cv::Mat& bgr, const cv::Ma
   std::vector<FaceCandidate> cands =
       components(filtered, depth, p_.min_area, p_.min_depth, p_.max_depth, p_.depth_trim);
   for (FaceCandidate& c : cands) scoreCandidate(p_, K, &c, T_floor_cam);
+  const size_t blobs = cands.size();
+  for (size_t i = 0; i < blobs; ++i) {
+    FaceCandidate head;
+    if (!headOfBlob(p_, K, filtered, depth, cands[i], &head)) continue;
+    scoreCandidate(p_, K, &head, T_floor_cam);
+    cands.push_back(head);
+  }
   std::sort(cands.begin(), cands.end(),
             [](const FaceCandidate& a, const FaceCandidate& b) { return a.score > b.score; });
   std::vector<FaceCandidate> faces;

@@ -44,6 +44,12 @@ struct FaceDetectorParams {
   double min_depth = 0.2, max_depth = 10.0;      // valid stereo depth range [m]
   double depth_trim = 0.0;      // D_i = mean of the depths between the trim and 1 - trim
                                 // quantiles (0 = the thesis' plain mean; 0.25 = interquartile)
+  // Extension: a component larger than split_area_ratio A_m and taller than a face (a face
+  // merged with a skin-hued shirt or neck below it) also yields its top head_rows_ratio x the
+  // face's pixel height as a candidate of its own, unless wider than two face widths
+  // (0 = off, the thesis' method).
+  double split_area_ratio = 1.6;
+  double head_rows_ratio = 1.1;
   // Throws std::runtime_error naming the bad parameter.
   void validate() const;
 };
@@ -87,6 +93,13 @@ std::vector<FaceCandidate> components(const cv::Mat& mask, const cv::Mat& depth,
 // (nullptr: no height prior, p_height = 1).
 void scoreCandidate(const FaceDetectorParams& p, const Intrinsics& K, FaceCandidate* c,
                     const Eigen::Isometry3d* T_floor_cam = nullptr);
+
+// The head of a scored candidate too large and too tall for one face (see split_area_ratio):
+// the largest component of `mask` inside the top head_rows_ratio * fy * face_height / D rows
+// of its box, as an unscored candidate. False when the candidate is not such a blob, or when
+// that part is wider than two faces (two heads side by side).
+bool headOfBlob(const FaceDetectorParams& p, const Intrinsics& K, const cv::Mat& mask,
+                const cv::Mat& depth, const FaceCandidate& blob, FaceCandidate* head);
 
 class FaceDetector {
  public:

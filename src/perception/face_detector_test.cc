@@ -203,7 +203,7 @@ TEST(FaceDetector, FindsTheFaceNotTheShirtOrTheHand) {
   T.linear() << 0, 0, 1, -1, 0, 0, 0, -1, 0;
   T.translation() = Eigen::Vector3d(0, 0, 1.55);
   const auto faces = det.detect(img, depth, K, &dbg, &T);
-  EXPECT_EQ(dbg.candidates.size(), 3u);
+  EXPECT_EQ(dbg.candidates.size(), 3u);  // face, shirt, hand (the shirt is wider than two faces: no head split)
   ASSERT_EQ(faces.size(), 1u);
   EXPECT_NEAR(faces[0].u, 100, 1.0);
   EXPECT_NEAR(faces[0].v, 120, 1.0);
@@ -216,6 +216,45 @@ TEST(FaceDetector, FindsTheFaceNotTheShirtOrTheHand) {
   // The same face at 4.5 m would be rejected by the depth prior.
   depth.setTo(4.5f, fm);
   EXPECT_TRUE(det.detect(img, depth, K, nullptr, &T).empty());
+}
+
+// A face merged with a skin-hued shirt just below it (one component of ~7 A_m): the thesis'
+// method (split_area_ratio 0) sees no face; the head split finds it at the face's place.
+TEST(FaceDetector, HeadOfAFaceMergedWithItsShirt) {
+  const Intrinsics K{250, 250, 160, 120};
+  cv::Mat img(240, 320, CV_8UC3, cv::Scalar(90, 90, 90));
+  cv::Mat depth(240, 320, CV_32FC1, cv::Scalar(4.0f));
+  const cv::Vec3b skin(64, 76, 128);
+  cv::Mat body(240, 320, CV_8UC1, cv::Scalar(0));
+  cv::ellipse(body, {160, 80}, {8, 10}, 0, 0, 360, cv::Scalar(255), cv::FILLED);  // face
+  body(cv::Rect(150, 88, 20, 8)).setTo(255);    // neck
+  body(cv::Rect(140, 96, 40, 40)).setTo(255);   // shirt
+  img.setTo(skin, body);
+  depth.setTo(2.0f, body);
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();  // camera 1.55 m high, horizontal,
+  T.linear() << 0, 0, 1, -1, 0, 0, 0, -1, 0;             // the face 0.32 m above the axis
+  T.translation() = Eigen::Vector3d(0, 0, 1.23);
+  FaceDetectorParams p;
+  p.split_area_ratio = 0;
+  FaceDetectorDebug dbg;
+  EXPECT_TRUE(FaceDetector(p).detect(img, depth, K, &dbg, &T).empty());
+  ASSERT_EQ(dbg.candidates.size(), 1u);
+  EXPECT_GT(dbg.candidates[0].area, 6 * dbg.candidates[0].model_area);
+  const auto faces = FaceDetector().detect(img, depth, K, &dbg, &T);
+  ASSERT_EQ(faces.size(), 1u);
+  EXPECT_EQ(dbg.candidates.size(), 2u);
+  // Within the top 1.1 x 18.75 = 21 rows of the blob: the ellipse (rows 70-90) and the
+  // neck's top rows (the majority filter rounds the corners).
+  EXPECT_NEAR(faces[0].box.y, 70, 1);
+  EXPECT_LE(faces[0].box.height, 21);
+  EXPECT_GE(faces[0].box.height, 19);
+  EXPECT_NEAR(faces[0].u, 160, 0.5);
+  EXPECT_NEAR(faces[0].v, 80, 1.5);
+  EXPECT_NEAR(faces[0].height, 1.55, 0.02);
+  EXPECT_GT(faces[0].score, 0.5);
+  // Off again by the parameter's validation: negative ratios are refused.
+  p.split_area_ratio = -1;
+  EXPECT_THROW(FaceDetector{p}, std::runtime_error);
 }
 
 TEST(FaceDetector, BadInputIsNamed) {

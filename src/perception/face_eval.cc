@@ -141,7 +141,17 @@ FaceEvalResult evaluateFaces(const FaceEvalOptions& o) {
       const sim::FaceTruth* match = nullptr;
       for (const sim::FaceTruth& ft : truth)
         if (ft.visible_fraction >= 0.25 && ft.box.contains(pc)) match = &ft;
-      if (!match) continue;
+      if (!match) {
+        if (std::getenv("FACE_EVAL_DEBUG")) {  // a false positive and the true boxes
+          std::fprintf(stderr, "fp frame %d box %d %d %d %d area %d model %.0f depth %.2f score %.2f height %.2f\n",
+                       f, d.box.x, d.box.y, d.box.width, d.box.height, d.area, d.model_area,
+                       d.depth, d.score, d.height);
+          for (const sim::FaceTruth& ft : truth)
+            std::fprintf(stderr, "fp truth %d %d %d %d visible %.2f\n", ft.box.x, ft.box.y,
+                         ft.box.width, ft.box.height, ft.visible_fraction);
+        }
+        continue;
+      }
       ++res.true_detections;
       if (match->person == target && target_visible && !target_found) {
         target_found = true;

@@ -21,7 +21,7 @@
 //   ~v_mean 0.5 ~v_sigma 0.2 ~skin_threshold 0.1 ~majority_window 7 ~min_area 49
 //   ~face_width 0.11 ~face_height 0.15 ~area_ratio 0.8 ~area_sigma 0.5 ~depth_mean 2
 //   ~depth_sigma 1.0 ~height_mean 1.55 ~height_sigma 0.3
-//   ~min_score 0.5 ~depth_trim 0 ~min_depth 0.2 ~max_depth 10 ~cascade_scale_factor 1.1
+//   ~min_score 0.5 ~depth_trim 0 ~split_area_ratio 1.6 ~head_rows_ratio 1.1 ~min_depth 0.2 ~max_depth 10 ~cascade_scale_factor 1.1
 //   ~cascade_min_neighbors 3 ~cascade_min_size 12
 // Bad input (wrong encoding, no depth for the images, no camera_info) -> a throttled error
 // naming the topic; the frame is skipped.
@@ -141,6 +141,8 @@ class FaceDetectorNodelet : public nodelet::Nodelet {
     p.min_score = c.min_score;
     p.min_depth = c.min_depth;
     p.depth_trim = c.depth_trim;
+    p.split_area_ratio = c.split_area_ratio;
+    p.head_rows_ratio = c.head_rows_ratio;
     p.max_depth = std::max(c.max_depth, c.min_depth + 0.01);
     sp::CascadeParams cp = cascade_;
     cp.scale_factor = c.cascade_scale_factor;

@@ -5,7 +5,7 @@
 //   instead of SGBM stereo)  --noise 2  --skin-model YAML  --skin-threshold P  --area-sigma F
 //   --area-ratio F --depth-sigma M  --min-score S  --no-height-prior  --thesis (literal
 //   Appendix A priors: area N(A_m, 0.35 A_m), depth N(2, 0.5), plain mean depth, no height
-//   prior)  --depth-trim Q  --cascade FILE  --min-neighbors N  --dump DIR (debug
+//   prior)  --depth-trim Q  --split-area-ratio R (0 = off)  --head-rows F  --cascade FILE  --min-neighbors N  --dump DIR (debug
 //   images of the first 40 frames and of every missed target: detections green, true faces cyan)
 #include <cstdlib>
 #include <iostream>
@@ -55,11 +55,14 @@ int main(int argc, char** argv) {
       else if (f == "--area-ratio") o.skin.area_ratio = num(f, a.value());
       else if (f == "--no-height-prior") o.height_prior = false;
       else if (f == "--depth-trim") o.skin.depth_trim = num(f, a.value());
+      else if (f == "--split-area-ratio") o.skin.split_area_ratio = num(f, a.value());
+      else if (f == "--head-rows") o.skin.head_rows_ratio = num(f, a.value());
       else if (f == "--thesis") {  // the literal Appendix A priors
         o.skin.area_ratio = 1.0;
         o.skin.area_sigma = 0.35;
         o.skin.depth_sigma = 0.5;
         o.skin.depth_trim = 0;
+        o.skin.split_area_ratio = 0;
         o.height_prior = false;
       }
       else if (f == "--depth-sigma") o.skin.depth_sigma = num(f, a.value());
