@@ -21,7 +21,7 @@ sigma_gtest(factored_test src/pomdp/add_test.cc src/pomdp/spudd_reader_test.cc
 if(SIGMA_CLANGXX)
   set(_sfuzz_out ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}/spudd_reader_fuzz)
   set(_sfuzz_src src/pomdp/fuzz/spudd_reader_fuzz.cc src/pomdp/spudd_reader.cc
-    src/pomdp/add.cc)
+    src/pomdp/text_tokens.cc src/pomdp/add.cc)
   add_custom_command(OUTPUT ${_sfuzz_out}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}
     COMMAND ${SIGMA_CLANGXX} -std=c++17 -O1 -g -fsanitize=fuzzer,address

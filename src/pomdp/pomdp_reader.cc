@@ -1,5 +1,7 @@
 #include "pomdp/pomdp_reader.h"
 
+#include "pomdp/text_tokens.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -11,31 +13,6 @@
 namespace sigma {
 namespace pomdp {
 namespace {
-
-struct Token {
-  std::string text;
-  int line;
-};
-
-std::vector<Token> tokenize(const std::string& text) {
-  std::vector<Token> out;
-  int line = 1;
-  size_t i = 0, n = text.size();
-  while (i < n) {
-    char c = text[i];
-    if (c == '\n') ++line;
-    if (std::isspace(static_cast<unsigned char>(c))) { ++i; continue; }
-    if (c == '#') { while (i < n && text[i] != '\n') ++i; continue; }
-    if (c == ':') { out.push_back({":", line}); ++i; continue; }
-    size_t j = i;
-    while (j < n && !std::isspace(static_cast<unsigned char>(text[j])) && text[j] != ':' &&
-           text[j] != '#')
-      ++j;
-    out.push_back({text.substr(i, j - i), line});
-    i = j;
-  }
-  return out;
-}
 
 bool parseNumber(const std::string& t, double* v) {
   if (t.empty()) return false;
@@ -96,7 +73,7 @@ struct RewardStmt {
 class Parser {
  public:
   Parser(const std::string& text, const std::string& source, const ReaderOptions& opts)
-      : toks_(tokenize(text)), source_(source), opts_(opts), budget_(opts.max_entries) {}
+      : toks_(tokenize(text, ":", "#")), source_(source), opts_(opts), budget_(opts.max_entries) {}
 
   Model run();
 

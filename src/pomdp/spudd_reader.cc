@@ -8,43 +8,12 @@
 #include <sstream>
 
 #include "pomdp/pomdp_reader.h"  // ParseError
+#include "pomdp/text_tokens.h"
 
 namespace sigma {
 namespace pomdp {
 
 namespace {
-
-struct Token {
-  std::string text;
-  int line;
-};
-
-std::vector<Token> tokenize(const std::string& text) {
-  std::vector<Token> out;
-  int line = 1;
-  for (size_t i = 0; i < text.size();) {
-    const char c = text[i];
-    if (c == '\n') { ++line; ++i; continue; }
-    if (std::isspace(static_cast<unsigned char>(c))) { ++i; continue; }
-    if (c == '/' && i + 1 < text.size() && text[i + 1] == '/') {
-      while (i < text.size() && text[i] != '\n') ++i;
-      continue;
-    }
-    if (c == '(' || c == ')' || c == '[' || c == ']') {
-      out.push_back({std::string(1, c), line});
-      ++i;
-      continue;
-    }
-    size_t j = i;
-    while (j < text.size() && !std::isspace(static_cast<unsigned char>(text[j])) &&
-           text[j] != '(' && text[j] != ')' && text[j] != '[' && text[j] != ']' &&
-           !(text[j] == '/' && j + 1 < text.size() && text[j + 1] == '/'))
-      ++j;
-    out.push_back({text.substr(i, j - i), line});
-    i = j;
-  }
-  return out;
-}
 
 bool isNumber(const std::string& s, double* v) {
   if (s.empty()) return false;
@@ -58,7 +27,7 @@ bool isSymbol(const std::string& s) { return s == "(" || s == ")" || s == "[" ||
 class Parser {
  public:
   Parser(const std::string& text, const std::string& source)
-      : toks_(tokenize(text)), source_(source) {
+      : toks_(tokenize(text, "()[]", "//")), source_(source) {
     m_.source = source;
     m_.mgr = std::make_shared<dd::Manager>();
   }
