@@ -24,3 +24,31 @@ def run_json(args, timeout=300):
                          universal_newlines=True)
     assert out.returncode == 0, 'pomdp %s failed: %s' % (' '.join(map(str, args)), out.stderr)
     return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+def run_fuzzer(test, name, corpus_files, seconds, max_len):
+    """Runs the libFuzzer target `name` for `seconds` (seed 1) on a corpus of copies of
+    `corpus_files`; fails `test` (a unittest.TestCase) on a non-zero exit or any crash, leak,
+    timeout or out-of-memory artifact, with the log's tail."""
+    import shutil
+    import tempfile
+    fuzzer = find_executable(name)
+    work = tempfile.mkdtemp(prefix=name + '_')
+    try:
+        corpus = os.path.join(work, 'corpus')
+        os.mkdir(corpus)
+        for f in corpus_files:
+            shutil.copy(f, corpus)
+        out = subprocess.run(
+            [fuzzer, '-max_total_time=%d' % seconds, '-max_len=%d' % max_len, '-timeout=20',
+             '-rss_limit_mb=2048', '-seed=1', '-artifact_prefix=%s/' % work, corpus],
+            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, cwd=work,
+            universal_newlines=True, timeout=seconds + 120)
+        log = out.stdout
+        crashes = [f for f in os.listdir(work)
+                   if f.startswith(('crash-', 'leak-', 'timeout-', 'oom-'))]
+        test.assertEqual(out.returncode, 0, log[-3000:])
+        test.assertEqual(crashes, [], log[-3000:])
+        test.assertIn('Done', log)
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
