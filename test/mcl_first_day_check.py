@@ -11,7 +11,6 @@ request_nomotion_update acknowledged in the log; and a live min/max_particles ch
 particle cloud adapt (KLD-sampling) within the bounds."""
 import math
 import os
-import shutil
 import subprocess
 import sys
 import tempfile
@@ -24,7 +23,7 @@ import rospy
 import rostest
 import tf2_ros
 from dynamic_reconfigure.client import Client
-from geometry_msgs.msg import PoseArray, PoseWithCovarianceStamped, TransformStamped
+from geometry_msgs.msg import PoseArray, PoseWithCovarianceStamped
 from nav_msgs.msg import MapMetaData, OccupancyGrid, Odometry
 from rosgraph_msgs.msg import Log
 from sigma_robot.msg import StereoFeatures
@@ -32,7 +31,7 @@ from std_srvs.srv import Empty
 from tf2_msgs.msg import TFMessage
 
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
-from mcl_node_check import CAM_Z, R_BC, TestMclNode, make_map, quat_of  # noqa: E402
+from mcl_node_check import MclNodeFixture, TestMclNode, camera_transform, make_map  # noqa: E402
 
 from sigma_robot.testing import CollectingTest, exe  # noqa: E402
 
@@ -50,7 +49,7 @@ def write_grid(d):
                 'occupied_thresh: 0.65\nfree_thresh: 0.196\nmode: trinary\n')
 
 
-class TestMclFirstDay(CollectingTest, unittest.TestCase):
+class TestMclFirstDay(MclNodeFixture, CollectingTest, unittest.TestCase):
     truth = TestMclNode.truth
     publish_frame = TestMclNode.publish_frame
 
@@ -75,13 +74,7 @@ class TestMclFirstDay(CollectingTest, unittest.TestCase):
         cls.vo_pub = rospy.Publisher('/vo/odom', Odometry, queue_size=10)
         cls.tfb = tf2_ros.TransformBroadcaster()
         cls.static = tf2_ros.StaticTransformBroadcaster()
-        st = TransformStamped()
-        st.header.stamp = rospy.Time.now()
-        st.header.frame_id, st.child_frame_id = 'base_link', 'camera_left_optical_frame'
-        st.transform.translation.z = CAM_Z
-        (st.transform.rotation.x, st.transform.rotation.y, st.transform.rotation.z,
-         st.transform.rotation.w) = quat_of(R_BC)
-        cls.static.sendTransform([st])
+        cls.static.sendTransform([camera_transform()])
         x, y, yaw = TestMclNode.truth(None, 0)
         cls.node = subprocess.Popen([
             exe('sigma_mcl_node'), '__name:=sigma_mcl', '_map_dir:=' + cls.map_dir,
@@ -90,18 +83,6 @@ class TestMclFirstDay(CollectingTest, unittest.TestCase):
             '_tf_broadcast:=false', '_mixing_ratio:=1.5',
             'amcl_pose:=/my_pose'])
         cls.k = 0
-
-    @classmethod
-    def tearDownClass(cls):
-        cls.node.terminate()
-        cls.node.wait(10)
-        shutil.rmtree(cls.tmp, ignore_errors=True)
-
-    @classmethod
-    def _on_tf(cls, msg):
-        for t in msg.transforms:
-            if t.header.frame_id == 'map' and t.child_frame_id == 'odom':
-                cls._add(cls.map_odom, t)
 
     def log_with(self, text, timeout=10.0):
         deadline = time.time() + timeout

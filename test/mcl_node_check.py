@@ -80,7 +80,35 @@ def yaw_of(q):
     return math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
 
 
-class TestMclNode(CollectingTest, unittest.TestCase):
+def camera_transform():
+    """The static base_link -> camera_left_optical_frame transform of the synthetic rig."""
+    st = TransformStamped()
+    st.header.stamp = rospy.Time.now()
+    st.header.frame_id, st.child_frame_id = 'base_link', 'camera_left_optical_frame'
+    st.transform.translation.z = CAM_Z
+    (st.transform.rotation.x, st.transform.rotation.y, st.transform.rotation.z,
+     st.transform.rotation.w) = quat_of(R_BC)
+    return st
+
+
+class MclNodeFixture(object):
+    """What both sigma_mcl_node checks share: stop the node and remove the map directory at
+    the end; collect map -> odom from /tf."""
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.node.terminate()
+        cls.node.wait(10)
+        shutil.rmtree(cls.tmp, ignore_errors=True)
+
+    @classmethod
+    def _on_tf(cls, msg):
+        for t in msg.transforms:
+            if t.header.frame_id == 'map' and t.child_frame_id == 'odom':
+                cls._add(cls.map_odom, t)
+
+
+class TestMclNode(MclNodeFixture, CollectingTest, unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node('mcl_node_check')
@@ -102,12 +130,7 @@ class TestMclNode(CollectingTest, unittest.TestCase):
                                        latch=True)
         cls.tfb = tf2_ros.TransformBroadcaster()
         cls.static = tf2_ros.StaticTransformBroadcaster()
-        st = TransformStamped()
-        st.header.stamp = rospy.Time.now()
-        st.header.frame_id, st.child_frame_id = 'base_link', 'camera_left_optical_frame'
-        st.transform.translation.z = CAM_Z
-        (st.transform.rotation.x, st.transform.rotation.y, st.transform.rotation.z,
-         st.transform.rotation.w) = quat_of(R_BC)
+        st = camera_transform()
         fl = TransformStamped()  # a second fixed frame for initialpose: floor = map + 1 m in x
         fl.header.stamp = st.header.stamp
         fl.header.frame_id, fl.child_frame_id = 'map', 'floor'
@@ -117,18 +140,6 @@ class TestMclNode(CollectingTest, unittest.TestCase):
         cls.node = subprocess.Popen([exe('sigma_mcl_node'), '_map_dir:=' + cls.map_dir,
                                      '_particles:=200', '_seed:=1', '_transform_tolerance:=0.1'])
         cls.k = 0
-
-    @classmethod
-    def tearDownClass(cls):
-        cls.node.terminate()
-        cls.node.wait(10)
-        shutil.rmtree(cls.tmp, ignore_errors=True)
-
-    @classmethod
-    def _on_tf(cls, msg):
-        for t in msg.transforms:
-            if t.header.frame_id == 'map' and t.child_frame_id == 'odom':
-                cls._add(cls.map_odom, t)
 
     def truth(self, k):
         """Base pose (x, y, yaw) of frame k: a slow arc in the room looking at the walls."""
