@@ -58,6 +58,11 @@ def main():
     ap.add_argument('--target', type=float, default=4.5, help='stop once V(b0) >= this')
     ap.add_argument('--time-limit', type=float, default=300, help='per solve (s)')
     ap.add_argument('--selections', default='su,sm,hm')
+    ap.add_argument('--score', default='stage', choices=['stage', 'total'],
+                    help="HM/SM score: the last stage's gain or the gain so far (pomdp --score)")
+    ap.add_argument('--round-iterations', type=int, default=10,
+                    help='Perseus stages per warm-started block (1000: one block, the score '
+                         'is never reset)')
     ap.add_argument('--table', help='write the Markdown table here')
     args = ap.parse_args()
     tmp = tempfile.mkdtemp(prefix='messenger_bench_')
@@ -78,6 +83,7 @@ def main():
             pol = os.path.join(tmp, '%s_%d.alpha' % (sel, seed))
             r = run_json(['solve', flat, '--collection', 'random', '--selection', sel,
                           '--beliefs', args.beliefs, '--improvement', 'perseus',
+                          '--score', args.score, '--round-iterations', args.round_iterations,
                           '--target', args.target, '--time-limit', args.time_limit,
                           '--seed', seed, '--out', pol], timeout=args.time_limit + 600)
             ev = run_json(['evaluate', flat, pol, '--runs', args.runs, '--horizon',

@@ -89,6 +89,7 @@ PerseusResult Perseus::operator()(const Model& m, const std::vector<SparseBelief
       double v = B[i].dot(V[k].values);
       if (v > vn[i]) { vn[i] = v; bestn[i] = static_cast<int>(k); }
     }
+  const std::vector<double> v0 = vn;  // for the cumulative score
   PointBackup backup(m);
   RowMat At;
   std::vector<char> open(nB);
@@ -192,8 +193,9 @@ PerseusResult Perseus::operator()(const Model& m, const std::vector<SparseBelief
     }
     double maxGain = 0;
     for (int i = 0; i < nB; ++i) {
-      h[i] = std::max(0.0, vnext[i] - vn[i]);
-      maxGain = std::max(maxGain, h[i]);
+      const double gain = std::max(0.0, vnext[i] - vn[i]);
+      h[i] = opts_.cumulative_score ? std::max(0.0, vnext[i] - v0[i]) : gain;
+      maxGain = std::max(maxGain, gain);
     }
     vn = vnext;
     bestn = bestnext;

@@ -42,6 +42,9 @@ struct PerseusOptions {
   double epsilon = 0.0;           // stop when max_b V_{n+1}(b) - V_n(b) <= epsilon (if > 0)
   double target_value = std::numeric_limits<double>::quiet_NaN();  // stop once V(b0) >= it
   double sm_epsilon = 0.01;       // zero-score weight for SM, relative to the best score
+  // HM/SM score of a point: false = its improvement in the last stage, V_n(b) - V_{n-1}(b);
+  // true = its improvement so far, V_n(b) - V_0(b) (the thesis' "increased the most so far").
+  bool cumulative_score = false;
   uint64_t seed = 1;              // selection randomness
   // false: Spaan & Vlassis' rule, b leaves B~ once V_{n+1}(b) >= V_n(b) (ties count as
   // improved). true: b leaves B~ only when V_{n+1}(b) > V_n(b) or after its own backup in the

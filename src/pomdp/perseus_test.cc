@@ -114,6 +114,24 @@ TEST(Perseus, HeuristicMyopicIsDeterministic) {
   PerseusResult b = Perseus(o)(m);
   EXPECT_EQ(a.backups, b.backups);
   EXPECT_DOUBLE_EQ(a.value_b0, b.value_b0);
+  // The cumulative score (V_n - V_0: the value so far) orders the points differently from the
+  // last stage's gain, so HM's deterministic order and its backup count change; still a bound.
+  o.cumulative_score = true;
+  PerseusResult c = Perseus(o)(m);
+  EXPECT_NE(c.backups, a.backups);
+  EXPECT_NEAR(c.value_b0, a.value_b0, 0.05 * std::abs(a.value_b0));
+  EXPECT_LT(c.value_b0, qmdp(m).value(m.b0));
+}
+
+TEST(Perseus, TigerWithTheCumulativeScore) {
+  Model m = readPomdpFile(bench("tiger.95.POMDP"));
+  for (Selection sel : {Selection::HM, Selection::SM}) {
+    SCOPED_TRACE(selectionName(sel));
+    PerseusOptions o = tigerOptions(sel);
+    o.cumulative_score = true;
+    PerseusResult r = Perseus(o)(m);
+    EXPECT_NEAR(r.value_b0, 19.37, 0.05);
+  }
 }
 
 TEST(ValueFunction, AlphaFileRoundTripAndErrors) {

@@ -3,7 +3,7 @@
 //         [--out POLICY.alpha] [--history]
 //       perseus: [--collection expand|random|qmdp] [--selection su|sm|hm] [--beliefs N]
 //         [--max-beliefs N] [--round-iterations K] [--iterations N] [--epsilon E] [--target V]
-//         [--seed N] [--trajectory-length L] [--explore EPS] [--improvement strict|perseus]
+//         [--seed N] [--trajectory-length L] [--explore EPS] [--improvement strict|perseus] [--score stage|total]
 //       hsvi: [--trials N]
 //     prints {"algorithm","value_b0","upper_b0","gap","backups",...,"stalled"}; a warning
 //     line on stderr for every stage in which V(b0) stayed flat while the gap was large
@@ -55,7 +55,7 @@ int usage() {
                "         perseus: [--collection expand|random|qmdp] [--selection su|sm|hm]\n"
                "         [--beliefs N] [--max-beliefs N] [--round-iterations K]\n"
                "         [--iterations N] [--epsilon E] [--target V] [--seed N]\n"
-               "         [--trajectory-length L] [--explore EPS] [--improvement strict|perseus]\n"
+               "         [--trajectory-length L] [--explore EPS] [--improvement strict|perseus] [--score stage|total]\n"
                "         hsvi: [--trials N]\n"
                "       pomdp evaluate MODEL POLICY.alpha [--runs N] [--horizon H] [--seed N] [--action greedy|lookahead]\n"
                "       pomdp mdp MODEL [--algorithm vi|pi] [--epsilon E]\n"
@@ -139,6 +139,10 @@ int solve(const Args& args) {
   if (rule != "strict" && rule != "perseus")
     throw std::invalid_argument("--improvement: strict or perseus, not " + rule);
   o.strict_improvement = rule == "strict";
+  const std::string score = args.get("score", "stage");
+  if (score != "stage" && score != "total")
+    throw std::invalid_argument("--score: stage or total, not " + score);
+  o.cumulative_score = score == "total";
   o.target_value = args.num("target", std::numeric_limits<double>::quiet_NaN());
   ro.collection = parseCollection(args.get("collection", "expand"));
   // --explore: random-action probability of guided trajectories; with --collection random a
