@@ -7,7 +7,8 @@ add_library(sigma_common
 target_link_libraries(sigma_common stdc++fs opencv_core opencv_flann yaml-cpp)
 
 sigma_gtest(common_test src/common/common_test.cc src/common/descriptor_index_test.cc
-  src/common/rigid_transform_test.cc src/common/param_file_test.cc LIBS sigma_common)
+  src/common/rigid_transform_test.cc src/common/param_file_test.cc src/common/stage_timer_test.cc
+  LIBS sigma_common)
 
 # common/ros: msg <-> core conversions and the bag reader of the offline runners.
 add_library(sigma_common_ros src/common/ros/conversions.cc src/common/ros/bag_stereo_reader.cc)

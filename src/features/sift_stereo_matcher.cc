@@ -315,6 +315,7 @@ StereoFrame SiftStereoMatcher::match(const cv::Mat& left_in, const cv::Mat& righ
   frame.left_keypoints = static_cast<int>(kl.size());
   frame.right_keypoints = static_cast<int>(kr.size());
   frame.features.reserve(pairs.size());
+  const auto t_checks = Clock::now();
   for (const auto& [i, j] : pairs) {
     const cv::KeyPoint& a = kl[i];
     const cv::KeyPoint& b = kr[j];
@@ -333,6 +334,7 @@ StereoFrame SiftStereoMatcher::match(const cv::Mat& left_in, const cv::Mat& righ
     fillPointAndKey(cam, a.pt.x, a.pt.y, d, a, dl.ptr<float>(i), &f);
     frame.features.push_back(f);
   }
+  st.checks_ms = msSince(t_checks);
   sortFeatures(&frame.features);
   st.match_ms = msSince(t0);
   return frame;
@@ -386,6 +388,7 @@ StereoFrame SiftStereoMatcher::matchUnrectified(const cv::Mat& left_in, const cv
   StereoFrame frame;
   frame.left_keypoints = static_cast<int>(kl.size());
   frame.right_keypoints = static_cast<int>(kr.size());
+  const auto t_checks = Clock::now();
   for (const auto& [i, j] : pairs) {
     double d = rl[i].x - rr[j].x;
     if (p.uniqueness_ratio > 0 &&
@@ -404,6 +407,7 @@ StereoFrame SiftStereoMatcher::matchUnrectified(const cv::Mat& left_in, const cv
     fillPointAndKey(cam, f.u_left, f.v_left, d, kl[i], dl.ptr<float>(i), &f);
     frame.features.push_back(f);
   }
+  st.checks_ms = msSince(t_checks);
   sortFeatures(&frame.features);
   st.match_ms = msSince(t0);
   return frame;

@@ -54,6 +54,7 @@ struct StereoMatchStats {
   int subpixel_refined = 0; // disparities refined by ZNCC
   int ambiguous = 0;        // dropped by the disparity uniqueness check
   double extract_ms = 0, match_ms = 0;
+  double checks_ms = 0;     // of match_ms: uniqueness check + subpixel refinement
 };
 
 class SiftStereoMatcher {

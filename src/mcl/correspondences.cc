@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "mcl/parallel_for.h"
+#include "common/parallel_for.h"
 
 namespace sigma {
 namespace mcl {

@@ -5,7 +5,7 @@
 
 #include <Eigen/Cholesky>
 
-#include "mcl/parallel_for.h"
+#include "common/parallel_for.h"
 #include "mcl/resampling.h"
 
 namespace sigma {

@@ -10,7 +10,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "common/timing.h"
-#include "mcl/parallel_for.h"
+#include "common/parallel_for.h"
 #include "mcl/resampling.h"
 
 namespace sigma {
@@ -117,10 +117,12 @@ MclUpdateReport SigmaMcl::update(const StereoFrame& frame, const MotionInput& u)
   const auto corr = findCorrespondences(*map_, frame, params_.correspondences);
   rep.correspondences = static_cast<int>(corr.size());
   rep.ms_correspondences = msSince(t0);
+  if (times_) times_->add("correspondences", rep.ms_correspondences);
   t0 = Clock::now();
   DualProposal dual(params_.dual, obs_);
   dual.generate(corr, rng_);
   rep.ms_dual = msSince(t0);
+  if (times_) times_->add("dual_proposal", rep.ms_dual);
   t0 = Clock::now();
   rep.candidates = static_cast<int>(dual.candidates().size());
   if (!dual.empty()) {
@@ -148,6 +150,7 @@ MclUpdateReport SigmaMcl::update(const StereoFrame& frame, const MotionInput& u)
   const Matrix6d S = motion_.noiseCovariance(u);
   const Matrix6d L = Eigen::LLT<Matrix6d>(S).matrixL();
 
+  StageTimer proposal_timer(times_, "proposal");
   std::vector<Eigen::Isometry3d> next;
   next.reserve(N);
   const auto parents = lowVarianceResample(weights_, n_motion, rng_);
@@ -169,6 +172,8 @@ MclUpdateReport SigmaMcl::update(const StereoFrame& frame, const MotionInput& u)
   // Samples near the previous mean rotation share precomputed information matrices.
   const Eigen::Matrix3d R_ref = (mean_ * u.delta).linear();
   const auto W_ref = obs_.informationAt(R_ref, corr);
+  proposal_timer.stop();
+  StageTimer weights_timer(times_, "weights");
   // Weights in parallel (read-only models; per-particle results, reduced in order below).
   std::vector<int> inl(N, 0);
   std::vector<char> accepted(N, 0);
@@ -209,6 +214,8 @@ MclUpdateReport SigmaMcl::update(const StereoFrame& frame, const MotionInput& u)
     return rep;
   }
 
+  weights_timer.stop();
+  StageTimer resample_timer(times_, "resample");
   const auto w = normalizeLogWeights(lw);
   rep.ess = effectiveSampleSize(w);
   const auto idx = kldResample(next, w);
@@ -216,7 +223,10 @@ MclUpdateReport SigmaMcl::update(const StereoFrame& frame, const MotionInput& u)
   for (int i : idx) particles_.push_back(next[i]);
   weights_.assign(particles_.size(), 1.0 / particles_.size());
   rep.particles = static_cast<int>(particles_.size());
+  resample_timer.stop();
+  StageTimer estimate_timer(times_, "estimate");
   estimate();
+  estimate_timer.stop();
   rep.ms_filter = msSince(t0);
   return rep;
 }

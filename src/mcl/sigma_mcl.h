@@ -25,6 +25,7 @@
 #include <Eigen/Geometry>
 
 #include "common/pose.h"
+#include "common/stage_timer.h"
 #include "common/stereo_frame.h"
 #include "mcl/correspondences.h"
 #include "mcl/dual_proposal.h"
@@ -116,6 +117,10 @@ class SigmaMcl {
   void predict(const MotionInput& u);
   // Single-frame adaptive-RANSAC answer (§5.6); does not touch the particles.
   RansacResult localizeOnce(const StereoFrame& frame);
+  // Benches: wall time per stage of update() added to *times (nullptr = off, the default):
+  // "correspondences", "dual_proposal", "proposal" (motion and dual samples, the propagated
+  // belief), "weights", "resample" (KLD), "estimate". The caller keeps *times alive.
+  void setStageTimes(StageTimes* times) { times_ = times; }
 
   const std::vector<Eigen::Isometry3d>& particles() const { return particles_; }
   const std::vector<double>& weights() const { return weights_; }
@@ -126,6 +131,7 @@ class SigmaMcl {
 
  private:
   void seedFromDual(const DualProposal& dual);
+  StageTimes* times_ = nullptr;
   void estimate();
 
   std::shared_ptr<const LandmarkMap> map_;

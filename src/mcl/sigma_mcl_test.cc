@@ -265,3 +265,36 @@ TEST(SigmaMcl, InitialPoseIsHonouredForTheGraceWindow) {
   ASSERT_GT(reseeded_at, 6);
   EXPECT_LT((mcl.meanPose().translation() - traj.back().pose.translation()).norm(), 0.10);
 }
+
+// The particles do not depend on the thread count (map search, candidate fits and weights run
+// in parallel, sampling is sequential): bit-identical with 1 and 2 threads.
+TEST(SigmaMcl, OneAndTwoThreadsGiveBitIdenticalParticles) {
+  std::mt19937_64 rng(21);
+  SyntheticRoom room;
+  const auto lms = makeRoomLandmarks(room, rng);
+  const auto map = LandmarkMap::fromLandmarks(lms, "synthetic room");
+  const auto traj = planarLoop(room, 12);
+  std::vector<StereoFrame> frames;
+  std::vector<MotionInput> us;
+  for (size_t k = 0; k < traj.size(); ++k) {
+    frames.push_back(renderSyntheticView(lms, traj[k].pose, SyntheticView{}, traj[k].t, rng));
+    us.push_back(motionFromVo(noisyVo(traj[k ? k - 1 : 0].pose, traj[k].pose, voCov(), rng)));
+  }
+  MclParams p;
+  p.particles = 400;
+  p.seed = 21;
+  std::vector<std::unique_ptr<SigmaMcl>> filters;
+  for (const int threads : {1, 2}) {
+    p.threads = p.correspondences.threads = p.dual.threads = threads;
+    filters.emplace_back(new SigmaMcl(map, p));
+    for (size_t k = 0; k < frames.size(); ++k) filters.back()->update(frames[k], us[k]);
+  }
+  const auto& a = filters[0]->particles();
+  const auto& b = filters[1]->particles();
+  ASSERT_EQ(a.size(), b.size());
+  ASSERT_GT(a.size(), 10u);
+  for (size_t i = 0; i < a.size(); ++i)
+    EXPECT_TRUE((a[i].matrix().array() == b[i].matrix().array()).all()) << "particle " << i;
+  EXPECT_EQ(filters[0]->weights(), filters[1]->weights());
+  EXPECT_LT((filters[0]->meanPose().translation() - traj.back().pose.translation()).norm(), 0.2);
+}

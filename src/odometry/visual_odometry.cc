@@ -83,6 +83,7 @@ MotionEstimate VisualOdometry::estimate(const StereoFrame& prev, const StereoFra
                        std::to_string(p.min_matches) + ")");
 
   // Frame-to-frame correspondences: current (query) -> previous (train) through the kd-tree.
+  StageTimer match_timer(times_, "frame_match");
   std::vector<Descriptor> dp(ip.size()), dc(ic.size());
   for (size_t i = 0; i < ip.size(); ++i) dp[i] = prev.features[ip[i]].descriptor;
   for (size_t i = 0; i < ic.size(); ++i) dc[i] = cur.features[ic[i]].descriptor;
@@ -96,6 +97,8 @@ MotionEstimate VisualOdometry::estimate(const StereoFrame& prev, const StereoFra
     matches = mutualBest(matches, index_cur, dp);
   }
   m.matches = static_cast<int>(matches.size());
+  match_timer.stop();
+  StageTimer solve_timer(times_, "vo_solve");
   if (m.matches < p.min_matches)
     return failure(m, MotionEstimate::Status::kTooFewMatches,
                    "only " + std::to_string(m.matches) + " frame-to-frame descriptor matches "

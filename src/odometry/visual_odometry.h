@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "common/stereo_camera.h"
+#include "common/stage_timer.h"
 #include "common/stereo_frame.h"
 #include "odometry/essential_ransac.h"
 #include "odometry/pose_refiner.h"
@@ -83,8 +84,13 @@ class VisualOdometry {
   // Accumulated pose of the current camera in the first camera's frame.
   const Eigen::Isometry3d& pose() const { return pose_; }
   void reset();
+  // Benches: wall time of the stages of estimate() ("frame_match": descriptor index and
+  // mutual matching; "vo_solve": essential RANSAC, LM refinement, checks) added to *times
+  // (nullptr = off, the default). The caller keeps *times alive.
+  void setStageTimes(StageTimes* times) { times_ = times; }
 
  private:
+  StageTimes* times_ = nullptr;
   StereoCamera cam_;
   Eigen::Matrix3d R1_ = Eigen::Matrix3d::Identity();
   VisualOdometryParams params_;

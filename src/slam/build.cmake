@@ -40,3 +40,7 @@ add_executable(slam_grid_check src/slam/tools/slam_grid_check_main.cc)
 target_link_libraries(slam_grid_check sigma_slam sigma_sim)
 target_compile_definitions(slam_grid_check PRIVATE SIGMA_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 install(TARGETS slam_grid_check RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+# bench/slam_filter_bench: the filter's stages per frame on the synthetic room (JSON lines).
+add_executable(slam_filter_bench bench/slam_filter_bench.cc)
+target_link_libraries(slam_filter_bench sigma_slam)

@@ -6,6 +6,8 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "common/parallel_for.h"
+
 namespace sigma {
 namespace slam {
 
@@ -58,6 +60,7 @@ StepReport SigmaSlam::process(const StereoFrame& frame, const MotionEstimate& vo
   const double t = frame.stamp;
 
   // Data association by descriptor (the same for every particle).
+  StageTimer assoc_timer(times_, "associate");
   const Association a = catalog_.associate(frame.features);
   std::vector<Correspondence> z;
   int old = 0;
@@ -70,9 +73,11 @@ StepReport SigmaSlam::process(const StereoFrame& frame, const MotionEstimate& vo
   }
   r.matches = static_cast<int>(z.size());
   r.old_share = z.empty() ? 0.0 : double(old) / z.size();
+  assoc_timer.stop();
 
   if (frame_ > 0) {
     // Motion model: VO, else wheel odometry, else identity with a wide spread.
+    StageTimer proposal_timer(times_, "proposal");
     Eigen::Isometry3d delta = Eigen::Isometry3d::Identity();
     Matrix6d cov = Matrix6d::Zero();
     if (vo.ok()) {
@@ -140,7 +145,10 @@ StepReport SigmaSlam::process(const StereoFrame& frame, const MotionEstimate& vo
                                                          : motion.sample(prev[i], rng_);
       p.pose = params_.planar ? projectPlanar(s) : s;
     }
-#pragma omp parallel for schedule(static)
+    proposal_timer.stop();
+    StageTimer weights_timer(times_, "weights");
+    const int omp_threads = resolveThreads(params_.threads, n, 1);
+#pragma omp parallel for schedule(static) num_threads(omp_threads)
     for (int i = 0; i < n; ++i) {
       Particle& p = particles_[i];
       const double ll = observationLogLikelihood(p.pose, z, p.map, params_.max_innovation);
@@ -157,6 +165,7 @@ StepReport SigmaSlam::process(const StereoFrame& frame, const MotionEstimate& vo
   }
 
   // Normalise (underflow-safe), pick the most likely particle, resample if degenerate.
+  StageTimer resample_timer(times_, "resample");
   std::vector<double> lw;
   for (const auto& p : particles_) lw.push_back(p.log_w);
   const std::vector<double> w = normalizeLogWeights(lw);
@@ -181,6 +190,8 @@ StepReport SigmaSlam::process(const StereoFrame& frame, const MotionEstimate& vo
     for (auto& p : particles_) p.log_w -= shift;
   }
 
+  resample_timer.stop();
+  StageTimer map_timer(times_, "map_update");
   updateMaps(frame, a, z, &r);
   for (auto& p : particles_) {
     auto node = std::make_shared<TrajNode>();
@@ -220,7 +231,8 @@ void SigmaSlam::updateMaps(const StereoFrame& frame, const Association& a,
   // parallel: a particle only writes nodes it owns alone (use_count() == 1 cannot change
   // while other particles only drop references), and copies the shared ones first.
   const int n = static_cast<int>(particles_.size());
-#pragma omp parallel for schedule(static)
+  const int omp_threads = resolveThreads(params_.threads, n, 1);
+#pragma omp parallel for schedule(static) num_threads(omp_threads)
   for (int i = 0; i < n; ++i) {
     Particle& p = particles_[i];
     for (const Correspondence& c : z) {
@@ -245,7 +257,7 @@ void SigmaSlam::updateMaps(const StereoFrame& frame, const Association& a,
     catalog_.add(f, t, frame_);
     added.push_back(static_cast<int>(j));
   }
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) num_threads(omp_threads)
   for (int i = 0; i < n; ++i)
     for (int j : added)
       particles_[i].map.push_back(initLandmark(particles_[i].pose, frame.features[j].P,

@@ -20,6 +20,7 @@
 #include <Eigen/Geometry>
 
 #include "common/landmark.h"
+#include "common/stage_timer.h"
 #include "common/stereo_frame.h"
 #include "common/tum_io.h"
 #include "slam/global_proposal.h"
@@ -65,6 +66,9 @@ struct SlamParams {
   double lost_sigma_rot = 0.05;       // neither VO nor odometry: identity motion with this
   double lost_sigma_trans = 0.10;     //   spread [rad], [m]
   uint64_t seed = 0;
+  // Particle weights and landmark updates over this many threads (0 = all cores); the
+  // particles do not depend on it (each thread writes only its own particles).
+  int threads = 0;
 };
 
 // What happened in one update (for logs, tests, the progress line).
@@ -116,8 +120,14 @@ class SigmaSlam {
   size_t liveLandmarks() const { return catalog_.aliveCount(); }
   // Bytes held by all particles' landmark maps (shared nodes once).
   size_t mapBytes() const;
+  // Benches: wall time per stage of process() added to *times (nullptr = off, the default):
+  // "associate" (descriptor data association), "proposal" (mixing ratio, q_global, sampling),
+  // "weights", "resample" (normalisation, best particle, resampling), "map_update" (EKFs,
+  // new landmarks, pruning, trajectories). The caller keeps *times alive.
+  void setStageTimes(StageTimes* times) { times_ = times; }
 
  private:
+  StageTimes* times_ = nullptr;
   struct TrajNode;
   struct Particle {
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();

@@ -72,6 +72,41 @@ TEST(SigmaSlam, SameSeedSameTrajectory) {
     EXPECT_TRUE(a[i].pose.isApprox(b[i].pose, 1e-12)) << i;
 }
 
+// The particles (poses, weights, maps) do not depend on the thread count: bit-identical with
+// 1 and 2 threads (each thread writes only its own particles; sampling is sequential).
+TEST(SigmaSlam, OneAndTwoThreadsGiveBitIdenticalParticles) {
+  SyntheticParams sp;
+  sp.frames_per_loop = 60;
+  sp.loops = 1;
+  const SyntheticScenario sc = makeSyntheticScenario(sp);
+  SlamParams p;
+  p.particles = 64;  // several particles per thread
+  p.seed = 11;
+  p.mixture = true;
+  p.threads = 1;
+  SigmaSlam one(p, sc.frames[0].T_world_cam);
+  p.threads = 2;
+  SigmaSlam two(p, sc.frames[0].T_world_cam);
+  int resampled = 0;
+  for (const auto& f : sc.frames) {
+    resampled += one.process(f.frame, f.vo).resampled;
+    two.process(f.frame, f.vo);
+  }
+  ASSERT_GT(resampled, 0);  // the comparison covers resampling too
+  const auto pa = one.particlePoses(), pb = two.particlePoses();
+  ASSERT_EQ(pa.size(), pb.size());
+  for (size_t i = 0; i < pa.size(); ++i)
+    EXPECT_TRUE((pa[i].matrix().array() == pb[i].matrix().array()).all()) << "particle " << i;
+  EXPECT_EQ(one.weights(), two.weights());
+  const auto ma = one.bestMap(), mb = two.bestMap();
+  ASSERT_EQ(ma.size(), mb.size());
+  ASSERT_GT(ma.size(), 100u);
+  for (size_t i = 0; i < ma.size(); ++i) {
+    EXPECT_TRUE((ma[i].P.array() == mb[i].P.array()).all()) << "landmark " << i;
+    EXPECT_TRUE((ma[i].C.array() == mb[i].C.array()).all()) << "landmark " << i;
+  }
+}
+
 // Frames without features, VO failures with and without wheel odometry: no crash, the filter
 // keeps one pose per frame and moves with the odometry.
 TEST(SigmaSlam, EmptyFramesAndVoFailures) {

@@ -129,13 +129,18 @@ int main(int argc, char** argv) {
     Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
     std::map<std::string, int> statuses;
     double features_ms = 0, vo_ms = 0;
+    sigma::StageTimes stages;  // per-stage wall time, printed as "stages_ms" (per frame)
+    front.visualOdometry().setStageTimes(&stages);
     int frames = 0, ok = 0;
     for (size_t i = 0; i < n; i += every) {
       const sigma::BagStereoPair pair = reader.pair(i);
       auto t0 = std::chrono::steady_clock::now();
-      sigma::StereoFrame frame = sigma::matchStereoPair(matcher, geo, pair.left, pair.right);
+      sigma::StereoMatchStats mst;
+      sigma::StereoFrame frame = sigma::matchStereoPair(matcher, geo, pair.left, pair.right, &mst);
       frame.stamp = pair.stamp;
       features_ms += sigma::msSince(t0);
+      stages.add("extract", mst.extract_ms);
+      stages.add("stereo_match", mst.match_ms);
       t0 = std::chrono::steady_clock::now();
       const sigma::VoFrameResult r = front.process(frame, pair.has_odom ? &pair.odom_base : nullptr,
                                                    base_cam);
@@ -185,9 +190,10 @@ int main(int argc, char** argv) {
     for (const auto& [k, v] : front.motionSource().counts())
       if (k != "first") so += (so.empty() ? "\"" : ",\"") + k + "\":" + std::to_string(v);
     std::printf("{\"frames\":%d,\"ok\":%d,\"failed\":%d,\"features_ms\":%.2f,\"vo_ms\":%.2f,"
-                "\"statuses\":{%s},\"sources\":{%s},\"wheel\":%s%s}\n", frames, ok,
+                "\"statuses\":{%s},\"sources\":{%s},\"wheel\":%s%s,\"stages_ms\":{%s}}\n", frames, ok,
                 frames - 1 - ok, features_ms / frames, vo_ms / frames, st.c_str(), so.c_str(),
-                front.motionSource().wheelSeen() ? "true" : "false", extra.c_str());
+                front.motionSource().wheelSeen() ? "true" : "false", extra.c_str(),
+                stages.json("", frames).c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "\nvo_offline: %s\n", e.what());
     return 1;

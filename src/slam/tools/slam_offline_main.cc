@@ -144,6 +144,9 @@ int main(int argc, char** argv) {
     if (anchor)
       if (const sigma::StampedPose* g = sigma::poseAt(gt, first.stamp)) T0 = g->pose;
     sigma::slam::SigmaSlam slam(sp, T0);
+    sigma::StageTimes stages;  // per-stage wall time, printed as "stages_ms" (per frame)
+    slam.setStageTimes(&stages);
+    vo.visualOdometry().setStageTimes(&stages);
     std::unique_ptr<sigma::slam::DenseMapper> dense;
     if (!out_map.empty()) {
       dense.reset(new sigma::slam::DenseMapper(cam, sp.base_to_cam));
@@ -170,6 +173,7 @@ int main(int argc, char** argv) {
         const auto t1 = std::chrono::steady_clock::now();
         const sigma::slam::StepReport r = slam.process(st.frame, st.motion, false, st.odom_base);
         if (dense) {
+          sigma::StageTimer grid_timer(&stages, "grid");
           cv::Mat left_rect, right_rect;
           sigma::rectifiedImages(geo, p.left, p.right, &left_rect, &right_rect);
           dense->addFrame(stamp, left_rect, right_rect, slam.bestPose());
@@ -191,7 +195,10 @@ int main(int argc, char** argv) {
     for (size_t i = 0; i < n; i += every) {
       const sigma::BagStereoPair pair = i == 0 ? first : reader.pair(i);
       const auto t0 = std::chrono::steady_clock::now();
-      sigma::StereoFrame frame = sigma::matchStereoPair(matcher, geo, pair.left, pair.right);
+      sigma::StereoMatchStats mst;
+      sigma::StereoFrame frame = sigma::matchStereoPair(matcher, geo, pair.left, pair.right, &mst);
+      stages.add("extract", mst.extract_ms);
+      stages.add("stereo_match", mst.match_ms);
       frame.stamp = pair.stamp;
       const Eigen::Isometry3d* odom = pair.has_odom ? &pair.odom_base : nullptr;
       const sigma::VoFrameResult v = vo.process(frame, odom, sp.base_to_cam);
@@ -250,11 +257,12 @@ int main(int argc, char** argv) {
     std::printf("{\"frames\":%zu,\"ms_per_frame_mean\":%.2f,\"ms_per_frame_p95\":%.2f,"
                 "\"landmarks\":%zu,\"peak_rss_mb\":%.1f,\"particles\":%d,\"proposal\":\"%s\","
                 "\"front_end_ms_mean\":%.2f,\"slam_ms_mean\":%.2f,\"mixture_frames\":%d,"
-                "\"vo_failed\":%d,\"empty_frames\":%d,\"sources\":{%s},\"dropped\":%d%s}\n",
+                "\"vo_failed\":%d,\"empty_frames\":%d,\"sources\":{%s},\"dropped\":%d%s,"
+                "\"stages_ms\":{%s}}\n",
                 ms.size(), mean, p95, lms.size(), ru.ru_maxrss / 1024.0, sp.particles,
                 sp.mixture ? "mixture" : "standard", front_ms / ms.size(), slam_ms / ms.size(),
                 mixture, vo_failed, empty_frames, sources.c_str(), front.droppedFrames(),
-                extra.c_str());
+                extra.c_str(), stages.json("", static_cast<double>(ms.size())).c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "\nslam_offline: %s\n", e.what());
     return 1;

@@ -1,5 +1,5 @@
-// Minimal deterministic parallel-for for sigma-MCL's per-frame loops (map search, candidate
-// fits, particle weights): [0, n) is cut into `threads` contiguous chunks, chunk 0 runs on the
+// Minimal deterministic parallel-for for the filters' per-frame loops (sigma-MCL: map search,
+// candidate fits, particle weights; sigma-SLAM: particle weights, landmark EKFs): [0, n) is cut into `threads` contiguous chunks, chunk 0 runs on the
 // calling thread, the others on short-lived std::threads that are joined before returning.
 // Threads that sleep instead of spinning (unlike an OpenMP team with the default active wait
 // policy, which on the shared 2-core VM tripled the update time), and the result never depends
@@ -10,7 +10,6 @@
 #include <vector>
 
 namespace sigma {
-namespace mcl {
 
 // threads <= 0: std::thread::hardware_concurrency(). Chunks smaller than `min_chunk` items are
 // not worth a thread (creating one costs ~20-50 us).
@@ -36,5 +35,4 @@ void parallelFor(int n, int threads, int min_chunk, const Fn& fn) {
   for (auto& th : pool) th.join();
 }
 
-}  // namespace mcl
 }  // namespace sigma
