@@ -182,21 +182,42 @@ bool ambiguousDisparity(const cv::Mat& L, const cv::Mat& R, double ul, double vl
     saa += x * x;
   }
   if (saa <= 1e-6 * n) return false;  // flat left patch: nothing to compare
-  std::vector<double> s(k_hi - k_lo + 1);
+  // Right columns x0 .. x0 + m + 2w - 1 cover every disparity: disparity k's patch starts at
+  // column offset j = k_hi - k. Per offset, sum(a' b) accumulates in the same order as a
+  // patch-by-patch loop (rows, then columns: bit-identical floats), but the loop over the
+  // offsets is innermost (contiguous, vectorised); sum(b), sum(b^2) from column sums (exact).
+  const int m = k_hi - k_lo + 1, cols = m + 2 * w, x0 = ui - k_hi - w;
+  thread_local std::vector<float> strip, sab;
+  thread_local std::vector<int> col_s, col_q;
+  strip.resize(static_cast<size_t>(cols));
+  sab.assign(static_cast<size_t>(m), 0.f);
+  col_s.assign(static_cast<size_t>(cols), 0);
+  col_q.assign(static_cast<size_t>(cols), 0);
+  for (int dy = -w, i = 0; dy <= w; ++dy) {
+    const uint8_t* pr = R.ptr<uint8_t>(vi + dy) + x0;
+    for (int x = 0; x < cols; ++x) {
+      const int b = pr[x];
+      strip[x] = static_cast<float>(b);
+      col_s[x] += b;
+      col_q[x] += b * b;
+    }
+    for (int t = 0; t < side; ++t, ++i) {
+      const float av = a[i];
+      const float* bx = strip.data() + t;
+      float* out = sab.data();
+      for (int j = 0; j < m; ++j) out[j] += av * bx[j];
+    }
+  }
+  std::vector<double> s(m);
   for (int k = k_lo; k <= k_hi; ++k) {
-    float sab = 0;
+    const int j = k_hi - k;
     int sb = 0, sbb = 0;
-    for (int dy = -w, i = 0; dy <= w; ++dy) {
-      const uint8_t* pr = R.ptr<uint8_t>(vi + dy) + ui - k;
-      for (int dx = -w; dx <= w; ++dx, ++i) {
-        const int b = pr[dx];
-        sab += a[i] * b;
-        sb += b;
-        sbb += b * b;
-      }
+    for (int t = 0; t < side; ++t) {
+      sb += col_s[j + t];
+      sbb += col_q[j + t];
     }
     const double vb = sbb - static_cast<double>(sb) * sb / n;
-    s[k - k_lo] = vb <= 1e-6 * n ? -1.0 : sab / std::sqrt(saa * vb);
+    s[k - k_lo] = vb <= 1e-6 * n ? -1.0 : sab[j] / std::sqrt(saa * vb);
   }
   double own = -1, other = -1;
   for (int k = k_lo; k <= k_hi; ++k) {

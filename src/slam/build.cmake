@@ -5,11 +5,9 @@ add_library(sigma_slam
   src/slam/landmark_catalog.cc src/slam/global_proposal.cc src/slam/sigma_slam.cc
   src/slam/synthetic_scenario.cc src/slam/occupancy_grid.cc src/slam/dense_mapper.cc
   src/slam/map_io.cc src/slam/slam_param_table.cc)
-find_package(OpenMP)
-target_link_libraries(sigma_slam sigma_common ${OpenCV_LIBS} ${OCTOMAP_LIBRARIES} yaml-cpp stdc++fs)
-if(OpenMP_CXX_FOUND)  # particles are weighted and updated in parallel (deterministically)
-  target_link_libraries(sigma_slam OpenMP::OpenMP_CXX)
-endif()
+find_package(Threads REQUIRED)  # particles weighted and updated in parallel (common/parallel_for.h)
+target_link_libraries(sigma_slam sigma_common ${OpenCV_LIBS} ${OCTOMAP_LIBRARIES} yaml-cpp stdc++fs
+  Threads::Threads)
 
 sigma_gtest(slam_test
   src/slam/shared_landmark_map_test.cc src/slam/observation_model_test.cc

@@ -11,6 +11,10 @@
 namespace sigma {
 namespace slam {
 
+// Particles per thread of the parallel loops: a particle's weight or EKF updates take tens of
+// microseconds, about what starting a thread costs (common/parallel_for.h).
+constexpr int kMinParticlesPerThread = 16;
+
 // Trajectories are persistent linked lists shared between particles (resampling copies a
 // pointer). The destructor unlinks iteratively so that long chains cannot overflow the stack.
 struct SigmaSlam::TrajNode {
@@ -134,7 +138,9 @@ StepReport SigmaSlam::process(const StereoFrame& frame, const MotionEstimate& vo
     r.phi = phi;
     r.mixture_used = phi > 0;
 
-    // Sampling is sequential (one seeded generator); the weights are computed in parallel.
+    // Sampling is sequential (one seeded generator); the weights are computed in parallel
+    // (sleeping threads, not an OpenMP team: its spinning workers made the filter slower
+    // than one thread on the shared 2-core machine, bench/slam_filter_bench.cc).
     std::uniform_real_distribution<double> u01(0.0, 1.0);
     const int n = static_cast<int>(particles_.size());
     std::vector<Eigen::Isometry3d> prev(n);
@@ -147,15 +153,15 @@ StepReport SigmaSlam::process(const StereoFrame& frame, const MotionEstimate& vo
     }
     proposal_timer.stop();
     StageTimer weights_timer(times_, "weights");
-    const int omp_threads = resolveThreads(params_.threads, n, 1);
-#pragma omp parallel for schedule(static) num_threads(omp_threads)
-    for (int i = 0; i < n; ++i) {
-      Particle& p = particles_[i];
-      const double ll = observationLogLikelihood(p.pose, z, p.map, params_.max_innovation);
-      p.log_w += phi > 0 ? mixtureLogWeight(ll, motion.logDensity(prev[i], p.pose),
-                                            global.logDensity(p.pose), phi)
-                         : ll;
-    }
+    parallelFor(n, params_.threads, kMinParticlesPerThread, [&](int i0, int i1) {
+      for (int i = i0; i < i1; ++i) {
+        Particle& p = particles_[i];
+        const double ll = observationLogLikelihood(p.pose, z, p.map, params_.max_innovation);
+        p.log_w += phi > 0 ? mixtureLogWeight(ll, motion.logDensity(prev[i], p.pose),
+                                              global.logDensity(p.pose), phi)
+                           : ll;
+      }
+    });
   } else {
     r.motion_source = "first";
   }
@@ -231,16 +237,17 @@ void SigmaSlam::updateMaps(const StereoFrame& frame, const Association& a,
   // parallel: a particle only writes nodes it owns alone (use_count() == 1 cannot change
   // while other particles only drop references), and copies the shared ones first.
   const int n = static_cast<int>(particles_.size());
-  const int omp_threads = resolveThreads(params_.threads, n, 1);
-#pragma omp parallel for schedule(static) num_threads(omp_threads)
-  for (int i = 0; i < n; ++i) {
-    Particle& p = particles_[i];
-    for (const Correspondence& c : z) {
-      const LandmarkEstimate& l = p.map.get(c.landmark);
-      if (correspondenceMahalanobis2(p.pose, c.P_local, c.C_local, l) > params_.ekf_gate) continue;
-      updateLandmark(p.pose, c.P_local, c.C_local, &p.map.mutate(c.landmark));
+  parallelFor(n, params_.threads, kMinParticlesPerThread, [&](int i0, int i1) {
+    for (int i = i0; i < i1; ++i) {
+      Particle& p = particles_[i];
+      for (const Correspondence& c : z) {
+        const LandmarkEstimate& l = p.map.get(c.landmark);
+        if (correspondenceMahalanobis2(p.pose, c.P_local, c.C_local, l) > params_.ekf_gate)
+          continue;
+        updateLandmark(p.pose, c.P_local, c.C_local, &p.map.mutate(c.landmark));
+      }
     }
-  }
+  });
   for (const Correspondence& c : z) catalog_.markSeen(c.landmark, t, frame_);
 
   // New landmarks: unmatched, unambiguous, stable (near enough, well enough triangulated).
@@ -257,11 +264,14 @@ void SigmaSlam::updateMaps(const StereoFrame& frame, const Association& a,
     catalog_.add(f, t, frame_);
     added.push_back(static_cast<int>(j));
   }
-#pragma omp parallel for schedule(static) num_threads(omp_threads)
-  for (int i = 0; i < n; ++i)
-    for (int j : added)
-      particles_[i].map.push_back(initLandmark(particles_[i].pose, frame.features[j].P,
-                                               params_.observation_cov_scale * frame.features[j].C));
+  if (!added.empty())
+    parallelFor(n, params_.threads, kMinParticlesPerThread, [&](int i0, int i1) {
+      for (int i = i0; i < i1; ++i)
+        for (int j : added)
+          particles_[i].map.push_back(initLandmark(
+              particles_[i].pose, frame.features[j].P,
+              params_.observation_cov_scale * frame.features[j].C));
+    });
   r->new_landmarks = static_cast<int>(added.size());
   r->pruned = catalog_.prune(frame_, params_.prune_window);
 }
