@@ -4,7 +4,8 @@
 # never in a test; compare numbers only within one run (ratios), the machine may be loaded.
 #   BENCH_LONG=1 make bench   also runs the long ones (σSLAM 100/500 particles on the star
 #                             pattern with the VO/standard/mixture comparison; the Perseus
-#                             heuristics experiment over 10 seeds)
+#                             heuristics experiment over 10 seeds; more points on the
+#                             scaling curves)
 set -uo pipefail
 mkdir -p out
 out=out/bench.jsonl
@@ -19,6 +20,7 @@ run sim bash bench/sim_bench.sh
 run features rosrun sigma_robot features_bench
 run odometry rosrun sigma_robot odometry_bench
 run mcl rosrun sigma_robot mcl_bench 60 1
+run slam_filter rosrun sigma_robot slam_filter_bench --frames 40
 run perception rosrun sigma_robot perception_bench
 run nav rosrun sigma_robot nav_bench 3 1
 run kitti bash bench/kitti_bench.sh
@@ -29,5 +31,7 @@ if [ "${BENCH_LONG:-0}" = 1 ]; then
 else
   run slam /usr/bin/python3 bench/slam_bench.py --record --particles 100
 fi
+# Scaling curves (issue 16) -> docs/perf_{image_size,particles,landmarks}.png (docs/performance.md)
+run scaling /usr/bin/python3 bench/scaling_plots.py $([ "${BENCH_LONG:-0}" = 1 ] && echo --full)
 echo "bench: results appended to $out" >&2
 exit $fail

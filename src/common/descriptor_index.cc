@@ -68,15 +68,29 @@ std::vector<std::vector<DescriptorMatch>> DescriptorIndex::knn(
     // Exhaustive: |q - t|^2 = |q|^2 + |t|^2 - 2 q.t, one matrix product.
     const Eigen::VectorXf qn = q.rowwise().squaredNorm();
     const RowMatrixf dots = q * impl_->train.transpose();
-    std::vector<int> idx(n);
+    // The k smallest (distance, index) pairs of each row by one insertion pass (k is small:
+    // 1-3 here), the same order a full sort with index tie-break gives.
+    std::vector<int> best(k);
+    std::vector<float> best_d2(k);
+    Eigen::VectorXf d2(n);
     for (size_t i = 0; i < queries.size(); ++i) {
-      Eigen::VectorXf d2 = (impl_->train_norm.array() + qn[i]).matrix() - 2.0f * dots.row(i).transpose();
-      for (int j = 0; j < n; ++j) idx[j] = j;
-      std::partial_sort(idx.begin(), idx.begin() + k, idx.end(), [&](int a, int b) {
-        return d2[a] < d2[b] || (d2[a] == d2[b] && a < b);
-      });
+      d2 = (impl_->train_norm.array() + qn[i]).matrix() - 2.0f * dots.row(i).transpose();
+      int filled = 0;
+      for (int j = 0; j < n; ++j) {
+        const float v = d2[j];
+        if (filled == k && !(v < best_d2[k - 1])) continue;  // ties keep the lower index
+        int pos = filled < k ? filled++ : k - 1;
+        while (pos > 0 && v < best_d2[pos - 1]) {
+          best_d2[pos] = best_d2[pos - 1];
+          best[pos] = best[pos - 1];
+          --pos;
+        }
+        best_d2[pos] = v;
+        best[pos] = j;
+      }
+      out[i].reserve(k);
       for (int j = 0; j < k; ++j)
-        out[i].push_back({static_cast<int>(i), idx[j], std::sqrt(std::max(0.0f, d2[idx[j]])), 0});
+        out[i].push_back({static_cast<int>(i), best[j], std::sqrt(std::max(0.0f, best_d2[j])), 0});
     }
   } else {
     cv::Mat qcv(q.rows(), 128, CV_32F, q.data());
