@@ -153,10 +153,23 @@ StepReport SigmaSlam::process(const StereoFrame& frame, const MotionEstimate& vo
     }
     proposal_timer.stop();
     StageTimer weights_timer(times_, "weights");
+    const size_t nz = z.size();
+    gate_pass_.resize(static_cast<size_t>(n) * nz);
+    gate_row_.resize(n);
     parallelFor(n, params_.threads, kMinParticlesPerThread, [&](int i0, int i1) {
       for (int i = i0; i < i1; ++i) {
         Particle& p = particles_[i];
-        const double ll = observationLogLikelihood(p.pose, z, p.map, params_.max_innovation);
+        // observationLogLikelihood(), keeping the distances for the EKF gate.
+        char* pass = gate_pass_.data() + static_cast<size_t>(i) * nz;
+        double ll = 0;
+        for (size_t k = 0; k < nz; ++k) {
+          const Correspondence& c = z[k];
+          const double m2 =
+              correspondenceMahalanobis2(p.pose, c.P_local, c.C_local, p.map.get(c.landmark));
+          ll += -0.5 * std::min(params_.max_innovation, m2);
+          pass[k] = !(m2 > params_.ekf_gate);
+        }
+        gate_row_[i] = i;
         p.log_w += phi > 0 ? mixtureLogWeight(ll, motion.logDensity(prev[i], p.pose),
                                               global.logDensity(p.pose), phi)
                            : ll;
@@ -199,6 +212,7 @@ StepReport SigmaSlam::process(const StereoFrame& frame, const MotionEstimate& vo
   resample_timer.stop();
   StageTimer map_timer(times_, "map_update");
   updateMaps(frame, a, z, &r);
+  gate_row_.clear();
   for (auto& p : particles_) {
     auto node = std::make_shared<TrajNode>();
     node->stamp = t;
@@ -217,16 +231,19 @@ void SigmaSlam::resample(const std::vector<double>& w) {
   const double start = u(rng_);
   std::vector<Particle> next;
   next.reserve(n);
+  std::vector<int> parents(gate_row_.empty() ? 0 : n);
   double c = w[0];
   size_t i = 0, new_best = 0;
   for (size_t m = 0; m < n; ++m) {
     const double target = start + double(m) / n;
     while (target > c && i + 1 < n) c += w[++i];
     if (i == best_) new_best = m;
+    if (!gate_row_.empty()) parents[m] = gate_row_[i];
     next.push_back(particles_[i]);
     next.back().log_w = 0;
   }
   particles_.swap(next);
+  gate_row_.swap(parents);
   best_ = new_best;
 }
 
@@ -237,12 +254,20 @@ void SigmaSlam::updateMaps(const StereoFrame& frame, const Association& a,
   // parallel: a particle only writes nodes it owns alone (use_count() == 1 cannot change
   // while other particles only drop references), and copies the shared ones first.
   const int n = static_cast<int>(particles_.size());
+  // Gate decisions from the weights of this frame (each landmark is in z at most once, so the
+  // earlier updates of this loop do not change them).
+  const bool cached = gate_row_.size() == particles_.size() && !z.empty() &&
+                      gate_pass_.size() >= particles_.size() * z.size();
   parallelFor(n, params_.threads, kMinParticlesPerThread, [&](int i0, int i1) {
     for (int i = i0; i < i1; ++i) {
       Particle& p = particles_[i];
-      for (const Correspondence& c : z) {
-        const LandmarkEstimate& l = p.map.get(c.landmark);
-        if (correspondenceMahalanobis2(p.pose, c.P_local, c.C_local, l) > params_.ekf_gate)
+      const char* pass =
+          cached ? gate_pass_.data() + static_cast<size_t>(gate_row_[i]) * z.size() : nullptr;
+      for (size_t k = 0; k < z.size(); ++k) {
+        const Correspondence& c = z[k];
+        if (pass ? !pass[k]
+                 : correspondenceMahalanobis2(p.pose, c.P_local, c.C_local,
+                                              p.map.get(c.landmark)) > params_.ekf_gate)
           continue;
         updateLandmark(p.pose, c.P_local, c.C_local, &p.map.mutate(c.landmark));
       }

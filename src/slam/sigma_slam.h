@@ -135,7 +135,7 @@ class SigmaSlam {
     SharedLandmarkMap map;
     std::shared_ptr<TrajNode> traj;
   };
-  void resample(const std::vector<double>& w);
+  void resample(const std::vector<double>& w);  // also remaps gate_row_ to the parents
   void updateMaps(const StereoFrame& frame, const Association& a,
                   const std::vector<Correspondence>& z, StepReport* r);
   Eigen::Isometry3d projectPlanar(const Eigen::Isometry3d& T_map_cam) const;
@@ -147,6 +147,12 @@ class SigmaSlam {
   size_t best_ = 0;
   int frame_ = 0;
   double plane_z_ = 0;  // base_link height of the first pose (planar option)
+  // This frame's EKF gate decisions (squared Mahalanobis distance <= ekf_gate) from the
+  // distances the weights computed, particle-major (row r: one per correspondence); particle
+  // i's update reuses row gate_row_[i] (its own, or after resampling its parent's: same pose,
+  // same map). Empty = compute anew.
+  std::vector<char> gate_pass_;
+  std::vector<int> gate_row_;
   bool have_prev_odom_ = false;
   Eigen::Isometry3d prev_odom_ = Eigen::Isometry3d::Identity();
 };
