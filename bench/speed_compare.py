@@ -4,6 +4,7 @@ alternately (before, after, before, after, ...), so both see the same load; prin
 line tagged "version" and a markdown table of medians with the after/before ratio.
 
   bench/speed_compare.py --before DIR [--rounds 2] [--kitti] [--table out/speed_compare.md]
+  bench/speed_compare.py --before DIR --from-jsonl out/speed_compare.jsonl   (table only)
 
 DIR holds an older build's binaries in DIR/bin and its shared libraries in DIR/lib (run with
 LD_LIBRARY_PATH=DIR/lib), e.g. from a worktree of the older commit after `make build`:
@@ -86,6 +87,7 @@ def main():
     ap.add_argument('--rounds', type=int, default=2)
     ap.add_argument('--kitti', action='store_true')
     ap.add_argument('--table')
+    ap.add_argument('--from-jsonl', help='only the table, from the JSON lines of an earlier run')
     a = ap.parse_args()
     tmp = tempfile.mkdtemp(prefix='speed_compare_')
     kitti = kitti_dir() if a.kitti else None
@@ -93,7 +95,27 @@ def main():
         print('speed_compare: no KITTI excerpt; skipping the KITTI cases', file=sys.stderr)
     values = {}  # (case, label, key, version) -> [values]
     order = []
-    for rnd in range(a.rounds):
+
+    def add(r, label, keys, v):
+        for k in keys:
+            x = get(r, k)
+            if x is None:
+                continue
+            key = (r['speed_compare'], label(r), k)
+            if key not in order:
+                order.append(key)
+            values.setdefault(key + (v,), []).append(x)
+
+    if a.from_jsonl:
+        spec = {c[0]: c for c in cases('kitti', tmp)}
+        with open(a.from_jsonl) as f:
+            for line in f:
+                if line.startswith('{'):
+                    r = json.loads(line)
+                    _, _, label, keys = spec[r['speed_compare']]
+                    add(r, label, keys, r['version'])
+        kitti = None
+    for rnd in range(0 if a.from_jsonl else a.rounds):
         for name, args, label, keys in cases(kitti, tmp):
             for v in ('before', 'after'):
                 exe = os.path.join(a.before, 'bin', args[0]) if v == 'before' else \
@@ -114,14 +136,7 @@ def main():
                     r = json.loads(line)
                     r.update({'speed_compare': name, 'version': v, 'round': rnd + 1})
                     print(json.dumps(r), flush=True)
-                    for k in keys:
-                        x = get(r, k)
-                        if x is None:
-                            continue
-                        key = (name, label(r), k)
-                        if key not in order:
-                            order.append(key)
-                        values.setdefault(key + (v,), []).append(x)
+                    add(r, label, keys, v)
     lines = ['| case | metric | before | after | after / before |', '| --- | --- | --- | --- | --- |']
     for key in order:
         b = values.get(key + ('before',))
