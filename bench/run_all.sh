@@ -17,10 +17,10 @@ run() {  # run NAME CMD...: stream JSON lines into $out, tagged with the run's s
 }
 echo "{\"bench_run\": \"$(date -u +%FT%TZ)\", \"host_cores\": $(nproc)}" >> "$out"
 run sim bash bench/sim_bench.sh
-run features rosrun sigma_robot features_bench
-run odometry rosrun sigma_robot odometry_bench
-run mcl rosrun sigma_robot mcl_bench 60 1
-run slam_filter rosrun sigma_robot slam_filter_bench --frames 40
+run features rosrun sigma_robot features_bench --frames 10
+run odometry rosrun sigma_robot odometry_bench --frames 20
+run mcl rosrun sigma_robot mcl_bench 30 1   # each case also on 1 thread (the baseline)
+run slam_filter rosrun sigma_robot slam_filter_bench --frames 30
 run perception rosrun sigma_robot perception_bench
 run nav rosrun sigma_robot nav_bench 3 1
 run kitti bash bench/kitti_bench.sh
