@@ -5,11 +5,9 @@ add_library(sigma_slam
   src/slam/landmark_catalog.cc src/slam/global_proposal.cc src/slam/sigma_slam.cc
   src/slam/synthetic_scenario.cc src/slam/occupancy_grid.cc src/slam/dense_mapper.cc
   src/slam/map_io.cc src/slam/slam_param_table.cc)
-find_package(OpenMP)
-target_link_libraries(sigma_slam sigma_common ${OpenCV_LIBS} ${OCTOMAP_LIBRARIES} yaml-cpp stdc++fs)
-if(OpenMP_CXX_FOUND)  # particles are weighted and updated in parallel (deterministically)
-  target_link_libraries(sigma_slam OpenMP::OpenMP_CXX)
-endif()
+find_package(Threads REQUIRED)  # particles weighted and updated in parallel (common/parallel_for.h)
+target_link_libraries(sigma_slam sigma_common ${OpenCV_LIBS} ${OCTOMAP_LIBRARIES} yaml-cpp stdc++fs
+  Threads::Threads)
 
 sigma_gtest(slam_test
   src/slam/shared_landmark_map_test.cc src/slam/observation_model_test.cc
@@ -40,3 +38,7 @@ add_executable(slam_grid_check src/slam/tools/slam_grid_check_main.cc)
 target_link_libraries(slam_grid_check sigma_slam sigma_sim)
 target_compile_definitions(slam_grid_check PRIVATE SIGMA_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 install(TARGETS slam_grid_check RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+# bench/slam_filter_bench: the filter's stages per frame on the synthetic room (JSON lines).
+add_executable(slam_filter_bench bench/slam_filter_bench.cc)
+target_link_libraries(slam_filter_bench sigma_slam)

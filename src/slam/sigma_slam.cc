@@ -6,8 +6,14 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "common/parallel_for.h"
+
 namespace sigma {
 namespace slam {
+
+// Particles per thread of the parallel loops: a particle's weight or EKF updates take tens of
+// microseconds, about what starting a thread costs (common/parallel_for.h).
+constexpr int kMinParticlesPerThread = 16;
 
 // Trajectories are persistent linked lists shared between particles (resampling copies a
 // pointer). The destructor unlinks iteratively so that long chains cannot overflow the stack.
@@ -58,6 +64,7 @@ StepReport SigmaSlam::process(const StereoFrame& frame, const MotionEstimate& vo
   const double t = frame.stamp;
 
   // Data association by descriptor (the same for every particle).
+  StageTimer assoc_timer(times_, "associate");
   const Association a = catalog_.associate(frame.features);
   std::vector<Correspondence> z;
   int old = 0;
@@ -70,9 +77,11 @@ StepReport SigmaSlam::process(const StereoFrame& frame, const MotionEstimate& vo
   }
   r.matches = static_cast<int>(z.size());
   r.old_share = z.empty() ? 0.0 : double(old) / z.size();
+  assoc_timer.stop();
 
   if (frame_ > 0) {
     // Motion model: VO, else wheel odometry, else identity with a wide spread.
+    StageTimer proposal_timer(times_, "proposal");
     Eigen::Isometry3d delta = Eigen::Isometry3d::Identity();
     Matrix6d cov = Matrix6d::Zero();
     if (vo.ok()) {
@@ -129,7 +138,9 @@ StepReport SigmaSlam::process(const StereoFrame& frame, const MotionEstimate& vo
     r.phi = phi;
     r.mixture_used = phi > 0;
 
-    // Sampling is sequential (one seeded generator); the weights are computed in parallel.
+    // Sampling is sequential (one seeded generator); the weights are computed in parallel
+    // (sleeping threads, not an OpenMP team: its spinning workers made the filter slower
+    // than one thread on the shared 2-core machine, bench/slam_filter_bench.cc).
     std::uniform_real_distribution<double> u01(0.0, 1.0);
     const int n = static_cast<int>(particles_.size());
     std::vector<Eigen::Isometry3d> prev(n);
@@ -140,14 +151,30 @@ StepReport SigmaSlam::process(const StereoFrame& frame, const MotionEstimate& vo
                                                          : motion.sample(prev[i], rng_);
       p.pose = params_.planar ? projectPlanar(s) : s;
     }
-#pragma omp parallel for schedule(static)
-    for (int i = 0; i < n; ++i) {
-      Particle& p = particles_[i];
-      const double ll = observationLogLikelihood(p.pose, z, p.map, params_.max_innovation);
-      p.log_w += phi > 0 ? mixtureLogWeight(ll, motion.logDensity(prev[i], p.pose),
-                                            global.logDensity(p.pose), phi)
-                         : ll;
-    }
+    proposal_timer.stop();
+    StageTimer weights_timer(times_, "weights");
+    const size_t nz = z.size();
+    gate_pass_.resize(static_cast<size_t>(n) * nz);
+    gate_row_.resize(n);
+    parallelFor(n, params_.threads, kMinParticlesPerThread, [&](int i0, int i1) {
+      for (int i = i0; i < i1; ++i) {
+        Particle& p = particles_[i];
+        // observationLogLikelihood(), keeping the distances for the EKF gate.
+        char* pass = gate_pass_.data() + static_cast<size_t>(i) * nz;
+        double ll = 0;
+        for (size_t k = 0; k < nz; ++k) {
+          const Correspondence& c = z[k];
+          const double m2 =
+              correspondenceMahalanobis2(p.pose, c.P_local, c.C_local, p.map.get(c.landmark));
+          ll += -0.5 * std::min(params_.max_innovation, m2);
+          pass[k] = !(m2 > params_.ekf_gate);
+        }
+        gate_row_[i] = i;
+        p.log_w += phi > 0 ? mixtureLogWeight(ll, motion.logDensity(prev[i], p.pose),
+                                              global.logDensity(p.pose), phi)
+                           : ll;
+      }
+    });
   } else {
     r.motion_source = "first";
   }
@@ -157,6 +184,7 @@ StepReport SigmaSlam::process(const StereoFrame& frame, const MotionEstimate& vo
   }
 
   // Normalise (underflow-safe), pick the most likely particle, resample if degenerate.
+  StageTimer resample_timer(times_, "resample");
   std::vector<double> lw;
   for (const auto& p : particles_) lw.push_back(p.log_w);
   const std::vector<double> w = normalizeLogWeights(lw);
@@ -181,7 +209,10 @@ StepReport SigmaSlam::process(const StereoFrame& frame, const MotionEstimate& vo
     for (auto& p : particles_) p.log_w -= shift;
   }
 
+  resample_timer.stop();
+  StageTimer map_timer(times_, "map_update");
   updateMaps(frame, a, z, &r);
+  gate_row_.clear();
   for (auto& p : particles_) {
     auto node = std::make_shared<TrajNode>();
     node->stamp = t;
@@ -200,16 +231,19 @@ void SigmaSlam::resample(const std::vector<double>& w) {
   const double start = u(rng_);
   std::vector<Particle> next;
   next.reserve(n);
+  std::vector<int> parents(gate_row_.empty() ? 0 : n);
   double c = w[0];
   size_t i = 0, new_best = 0;
   for (size_t m = 0; m < n; ++m) {
     const double target = start + double(m) / n;
     while (target > c && i + 1 < n) c += w[++i];
     if (i == best_) new_best = m;
+    if (!gate_row_.empty()) parents[m] = gate_row_[i];
     next.push_back(particles_[i]);
     next.back().log_w = 0;
   }
   particles_.swap(next);
+  gate_row_.swap(parents);
   best_ = new_best;
 }
 
@@ -220,15 +254,25 @@ void SigmaSlam::updateMaps(const StereoFrame& frame, const Association& a,
   // parallel: a particle only writes nodes it owns alone (use_count() == 1 cannot change
   // while other particles only drop references), and copies the shared ones first.
   const int n = static_cast<int>(particles_.size());
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i < n; ++i) {
-    Particle& p = particles_[i];
-    for (const Correspondence& c : z) {
-      const LandmarkEstimate& l = p.map.get(c.landmark);
-      if (correspondenceMahalanobis2(p.pose, c.P_local, c.C_local, l) > params_.ekf_gate) continue;
-      updateLandmark(p.pose, c.P_local, c.C_local, &p.map.mutate(c.landmark));
+  // Gate decisions from the weights of this frame (each landmark is in z at most once, so the
+  // earlier updates of this loop do not change them).
+  const bool cached = gate_row_.size() == particles_.size() && !z.empty() &&
+                      gate_pass_.size() >= particles_.size() * z.size();
+  parallelFor(n, params_.threads, kMinParticlesPerThread, [&](int i0, int i1) {
+    for (int i = i0; i < i1; ++i) {
+      Particle& p = particles_[i];
+      const char* pass =
+          cached ? gate_pass_.data() + static_cast<size_t>(gate_row_[i]) * z.size() : nullptr;
+      for (size_t k = 0; k < z.size(); ++k) {
+        const Correspondence& c = z[k];
+        if (pass ? !pass[k]
+                 : correspondenceMahalanobis2(p.pose, c.P_local, c.C_local,
+                                              p.map.get(c.landmark)) > params_.ekf_gate)
+          continue;
+        updateLandmark(p.pose, c.P_local, c.C_local, &p.map.mutate(c.landmark));
+      }
     }
-  }
+  });
   for (const Correspondence& c : z) catalog_.markSeen(c.landmark, t, frame_);
 
   // New landmarks: unmatched, unambiguous, stable (near enough, well enough triangulated).
@@ -245,11 +289,14 @@ void SigmaSlam::updateMaps(const StereoFrame& frame, const Association& a,
     catalog_.add(f, t, frame_);
     added.push_back(static_cast<int>(j));
   }
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i < n; ++i)
-    for (int j : added)
-      particles_[i].map.push_back(initLandmark(particles_[i].pose, frame.features[j].P,
-                                               params_.observation_cov_scale * frame.features[j].C));
+  if (!added.empty())
+    parallelFor(n, params_.threads, kMinParticlesPerThread, [&](int i0, int i1) {
+      for (int i = i0; i < i1; ++i)
+        for (int j : added)
+          particles_[i].map.push_back(initLandmark(
+              particles_[i].pose, frame.features[j].P,
+              params_.observation_cov_scale * frame.features[j].C));
+    });
   r->new_landmarks = static_cast<int>(added.size());
   r->pruned = catalog_.prune(frame_, params_.prune_window);
 }

@@ -20,6 +20,7 @@
 #include <Eigen/Geometry>
 
 #include "common/landmark.h"
+#include "common/stage_timer.h"
 #include "common/stereo_frame.h"
 #include "common/tum_io.h"
 #include "slam/global_proposal.h"
@@ -65,6 +66,9 @@ struct SlamParams {
   double lost_sigma_rot = 0.05;       // neither VO nor odometry: identity motion with this
   double lost_sigma_trans = 0.10;     //   spread [rad], [m]
   uint64_t seed = 0;
+  // Particle weights and landmark updates over this many threads (0 = all cores); the
+  // particles do not depend on it (each thread writes only its own particles).
+  int threads = 0;
 };
 
 // What happened in one update (for logs, tests, the progress line).
@@ -116,8 +120,14 @@ class SigmaSlam {
   size_t liveLandmarks() const { return catalog_.aliveCount(); }
   // Bytes held by all particles' landmark maps (shared nodes once).
   size_t mapBytes() const;
+  // Benches: wall time per stage of process() added to *times (nullptr = off, the default):
+  // "associate" (descriptor data association), "proposal" (mixing ratio, q_global, sampling),
+  // "weights", "resample" (normalisation, best particle, resampling), "map_update" (EKFs,
+  // new landmarks, pruning, trajectories). The caller keeps *times alive.
+  void setStageTimes(StageTimes* times) { times_ = times; }
 
  private:
+  StageTimes* times_ = nullptr;
   struct TrajNode;
   struct Particle {
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
@@ -125,7 +135,7 @@ class SigmaSlam {
     SharedLandmarkMap map;
     std::shared_ptr<TrajNode> traj;
   };
-  void resample(const std::vector<double>& w);
+  void resample(const std::vector<double>& w);  // also remaps gate_row_ to the parents
   void updateMaps(const StereoFrame& frame, const Association& a,
                   const std::vector<Correspondence>& z, StepReport* r);
   Eigen::Isometry3d projectPlanar(const Eigen::Isometry3d& T_map_cam) const;
@@ -137,6 +147,12 @@ class SigmaSlam {
   size_t best_ = 0;
   int frame_ = 0;
   double plane_z_ = 0;  // base_link height of the first pose (planar option)
+  // This frame's EKF gate decisions (squared Mahalanobis distance <= ekf_gate) from the
+  // distances the weights computed, particle-major (row r: one per correspondence); particle
+  // i's update reuses row gate_row_[i] (its own, or after resampling its parent's: same pose,
+  // same map). Empty = compute anew.
+  std::vector<char> gate_pass_;
+  std::vector<int> gate_row_;
   bool have_prev_odom_ = false;
   Eigen::Isometry3d prev_odom_ = Eigen::Isometry3d::Identity();
 };
