@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """The messenger's 20-delivery evaluation on the in-process mock (issue 15 acceptance, mock
-only: the real simulator stack is not wired for the messenger). For seeds 1..N runs
+only: the real-stack runs are bench/messenger_eval_real.py). For seeds 1..N runs
 `run_task messenger` (in-process) under the POMDP and the MS-MDP with both arbiters; the seed
 sets the scenario (receiver at location 1 + seed % 2; a missing answer when seed % 5 == 3;
 the localization degraded when seed % 5 == 4). Prints one JSON line per run and a summary
@@ -36,7 +36,7 @@ def main():
         for seed in range(1, a.seeds + 1):
             buf = io.StringIO()
             with contextlib.redirect_stdout(buf):
-                messenger_main(args + ['--world', 'office', '--seed', str(seed), '--out',
+                messenger_main(args + ['--mock', '--world', 'office', '--seed', str(seed), '--out',
                                        os.path.join(out, '%s_%d' % (name.replace(' ', '_'),
                                                                     seed))])
             r = json.loads(buf.getvalue().strip().splitlines()[-1])

@@ -95,7 +95,7 @@ class MessengerTaskTest(unittest.TestCase):
         out = os.path.join(self.tmp, 'out')
         shutil.rmtree(out, ignore_errors=True)
         r = subprocess.run([sys.executable, '-c', RUN_TASK, 'messenger', '--world', 'office',
-                            '--out', out] + list(args), stdout=subprocess.PIPE,
+                            '--out', out] + list(args) + ([] if '--sim' in args else ['--mock']), stdout=subprocess.PIPE,
                            stderr=subprocess.PIPE, universal_newlines=True, timeout=120)
         res = json.loads(r.stdout.strip().splitlines()[-1])
         if 'error' in res:
@@ -119,9 +119,9 @@ class MessengerTaskTest(unittest.TestCase):
             self.assertTrue(res['right_person'])
             self.assertEqual(res['lost_after_s'], 10)                               # seed 4
             self.assertIn('localize/mute', res['actions'])
-        code, res = self.cli('--policy', 'msmdp', '--sim')
+        code, res = self.cli('--policy', 'msmdp', '--sim', '--met-after', '5')
         self.assertEqual(code, 2)
-        self.assertIn('not wired', res['error'])
+        self.assertIn('mock-only', res['error'])
 
 
 if __name__ == '__main__':

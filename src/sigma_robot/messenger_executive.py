@@ -40,10 +40,11 @@ class _Task(object):
         if self.receiver is None:
             return None
         self.goal = self.gen.next_goal()
-        if self.goal is None:
-            self.gave_up = True
-            return 'nomore'
-        return 'val'
+        g = 'val' if self.goal is not None else 'nomore'
+        self.gave_up = self.goal is None
+        if hasattr(self.world, 'announce_goal'):      # the ROS world: messenger/goal
+            self.world.announce_goal(g)
+        return g
 
     def result(self, t):
         w = self.world
@@ -94,6 +95,8 @@ class PomdpExecutive(_Task):
                                        self.k > MAX_DURATIONS[a]):
                 self.start(a, goal)                 # a whole new one-step action
         self.running = a
+        if hasattr(self.world, 'set_action'):         # the ROS world: messenger/action
+            self.world.set_action(a)
         out = self.world.tick()
         out.goal = goal[0] if goal else None
         self.heard(out)
@@ -130,6 +133,7 @@ class MsmdpExecutive(_Task):
         self.agent = agent
         self.state = MsmdpState(db)
         self.nav_running = None
+        self.route = None          # 'goal' | 'home': where the running route goes
         self.expressions = []
 
     def ask_next(self):
@@ -152,10 +156,12 @@ class MsmdpExecutive(_Task):
         elif nav == 'navigate' and self.goal is not None and w.nav_left is None and \
                 s['at_location'] == 'false':
             w.nav_start(self.goal)
+            self.route = 'goal'
         elif nav == 'localize' and w.loc_left is None:
             w.localize_start()
         elif nav == 'go_home' and w.nav_left is None:
             w.nav_start(self.db.home)
+            self.route = 'home'
         self.nav_running = nav if nav in ('navigate', 'go_home') and w.nav_left is not None \
             else None
         if dlg == 'ask':
@@ -167,8 +173,13 @@ class MsmdpExecutive(_Task):
             w.give_message()
             self.state.delivered()
         self.expressions.append(ges)
+        if hasattr(w, 'set_action'):
+            w.set_action({'localize': 'L', 'get_new_goal': 'GNG'}.get(
+                nav, 'N' if self.nav_running else 'W'))
         out = w.tick()
         out.goal = goal
+        if out.nav is not None and self.route == 'home':
+            out.nav = None         # home (the charger) is no target location
         self.heard(out)
         self.timeline.append({'t': t, 'action': [nav, dlg, ges],
                               'state': dict((k, v) for k, v in s.items()

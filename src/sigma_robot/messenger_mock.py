@@ -23,7 +23,7 @@ from sigma_robot.supervisor.navigate import NavResult
 class MockMessengerWorld(object):
     def __init__(self, db, sender, receiver, seed=0, receiver_at=1, missing_answer=False,
                  lost_after_s=None, lost_route=2, speed=0.3, detour=1.3, answer_s=3,
-                 localize_s=5, arrival=None, met_after_s=None):
+                 localize_s=5, arrival=None, met_after_s=None, battery=None):
         rng = random.Random(seed)
         self.db, self.sender, self.receiver = db, sender, receiver
         self.receiver_at = receiver_at
@@ -46,6 +46,7 @@ class MockMessengerWorld(object):
         self.said = []
         self.delivered = self.wrong_delivery = False
         self.path = [(0,) + tuple(self.pose[:2])]
+        self.battery = battery     # messenger_battery.Battery or None (no battery output)
         self._out = Outputs()
 
     # ------------------------------------------------------------ who is where
@@ -133,6 +134,9 @@ class MockMessengerWorld(object):
                 self.loc_left = None
                 self.lost = False
                 self.loc_result = LocalizeResult(True, 'converged', 0.05, 0.02, self.pose)
+        if self.battery is not None:   # charges standing at home
+            out.battery = self.battery.update(self.t, self.pose[:2], charging=(
+                self.place == 'home' and self.nav_left is None))
         who = self.person_here()
         out.face_visible = who is not None
         out.std_xy = 1.5 if self.lost else 0.1

@@ -77,6 +77,7 @@ def pomdp_observation(action, out):
 class MsmdpState(object):
     """The MS-MDP's global state from the behaviours' outputs (most likely values)."""
     BATTERY_LOW = 0.2       # level below which battery_low
+    BATTERY_OK = 0.5        # ... and above which no more (ours: hysteresis, charge before going on)
     UNCERTAIN_XY = 0.5      # σMCL spread [m] above which uncertain_location
 
     def __init__(self, db=None):
@@ -147,7 +148,10 @@ class MsmdpState(object):
         elif driving:
             s['at_location'] = 'false'
         if out.battery is not None:
-            s['battery_low'] = 'true' if out.battery < self.BATTERY_LOW else 'false'
+            if out.battery < self.BATTERY_LOW:
+                s['battery_low'] = 'true'
+            elif out.battery >= self.BATTERY_OK:
+                s['battery_low'] = 'false'
         if out.std_xy is not None:
             s['uncertain_location'] = 'true' if out.std_xy > self.UNCERTAIN_XY else 'false'
         return dict(s)

@@ -3,9 +3,10 @@
 (delivered, right_person, contacts, sim_time_s, questions, locations_tried, ...) and writing
 DIR/timeline.json (per second: action, observation / state) and DIR/run.png (the route).
 
-Only the in-process mock (messenger_mock: 1-Hz kinematic robot, scripted people, no
-obstacles) is wired: the real simulator stack for the messenger is not (yet); without --mock
-the runner says so and exits 2. The seed picks the sender and receiver from the people
+By default on the real simulator stack (messenger_real: sim.launch with the database's people,
+the navigator, ground-truth localization or σMCL, the face detector, the observation node, the
+page, the executive node); --mock runs the in-process mock instead (messenger_mock: 1-Hz
+kinematic robot, scripted people, no obstacles). The seed picks the sender and receiver from the people
 database and, unless given, the scenario: receiver at location 1 + seed % 2; a missing answer
 when seed % 5 == 3; the localization degraded 10 s into the route to the receiver when
 seed % 5 == 4.
@@ -33,13 +34,22 @@ def find_mdp():
                        'sigma_robot (build the package and source devel/setup.bash)')
 
 
+def model_hash():
+    with open(MODEL, 'rb') as f:
+        return hashlib.sha1(f.read()).hexdigest()[:12]
+
+
+def alpha_path(cache_dir):
+    """Where pomdp_policy caches the solved policy."""
+    return os.path.join(cache_dir, 'messenger_%s_perseus.alpha' % model_hash())
+
+
 def pomdp_policy(cache_dir, policy_file=None):
     """(policy, FactoredBelief): the model flattened and its Perseus policy solved once, cached
     in cache_dir by the model's hash (policy_file: an already solved alpha file)."""
     from sigma_robot import pomdp
     from sigma_robot.factored import FactoredBelief
-    with open(MODEL, 'rb') as f:
-        h = hashlib.sha1(f.read()).hexdigest()[:12]
+    h = model_hash()
     os.makedirs(cache_dir, exist_ok=True)
     flat = os.path.join(cache_dir, 'messenger_%s.pomdp' % h)
     if not os.path.exists(flat):
@@ -60,6 +70,7 @@ def scenario(seed, names, receiver_at=None, missing=None, lost_after=None):
     sender, receiver = rng.sample(names, 2)
     receiver_at = receiver_at or 1 + seed % 2
     return dict(sender=sender, receiver=receiver, receiver_at=receiver_at,
+                arrival_s=float(random.Random(seed + 1000).randint(2, 6)),
                 lost_route=receiver_at,   # degraded on the route to the receiver
                 missing_answer=(seed % 5 == 3) if missing is None else missing,
                 lost_after_s=(10 if seed % 5 == 4 else None) if lost_after is None
@@ -99,9 +110,17 @@ def main(argv=None):
     ap.add_argument('--world', default='office')
     ap.add_argument('--seed', type=int, default=0)
     ap.add_argument('--out', required=True)
-    ap.add_argument('--mock', action='store_true', default=True,
-                    help='the in-process mock world (the only one wired; default)')
-    ap.add_argument('--sim', action='store_true', help='the real simulator stack (not wired)')
+    ap.add_argument('--mock', action='store_true',
+                    help='the in-process mock world instead of the real simulator stack')
+    ap.add_argument('--sim', action='store_true', help='the real simulator stack (default)')
+    ap.add_argument('--localization', choices=['ground_truth', 'mcl'], default='ground_truth',
+                    help='real stack: navigation.launch localization')
+    ap.add_argument('--map-dir', default='', help='real stack: sigma-MCL map (localization mcl)')
+    ap.add_argument('--faces', choices=['detector', 'truth'], default='detector',
+                    help="real stack: the face detector or the simulator's true faces")
+    ap.add_argument('--realtime-factor', type=float, default=1.0)
+    ap.add_argument('--wait-stack', type=float, default=90.0, help='wall seconds')
+    ap.add_argument('--wall-limit', type=float, default=3600.0, help='wall seconds')
     ap.add_argument('--receiver-at', type=int, choices=[1, 2])
     ap.add_argument('--missing-answer', type=int, choices=[0, 1])
     ap.add_argument('--lost-after', type=int,
@@ -119,9 +138,8 @@ def main(argv=None):
         print(json.dumps({'delivered': False, 'error': msg}))
         sys.stdout.flush()
         return 2
-    if a.sim:
-        return fail('run_task messenger: the real simulator stack is not wired for the '
-                    'messenger yet; only the in-process mock (--mock) runs')
+    if a.mock and a.sim:
+        return fail('run_task messenger: --mock and --sim exclude each other')
     people = a.world if a.world.endswith('.yaml') else os.path.join(
         REPO, 'worlds', a.world + '_people.yaml')
     try:
@@ -130,6 +148,17 @@ def main(argv=None):
         return fail('run_task messenger: %s' % e)
     sc = scenario(a.seed, db.names(), a.receiver_at,
                   None if a.missing_answer is None else bool(a.missing_answer), a.lost_after)
+    if not a.mock:
+        from sigma_robot.messenger_real import run
+        if a.lost_after or a.met_after:
+            return fail('run_task messenger: --lost-after / --met-after are mock-only')
+        pf = None
+        if a.policy == 'pomdp':          # solve (or load the cached policy) before the sim
+            pf = a.policy_file or alpha_path(a.cache)
+            if not a.policy_file:
+                pomdp_policy(a.cache)
+        return run(a, db, sc, pf)
+    sc.pop('arrival_s')
     world = MockMessengerWorld(db, seed=a.seed, met_after_s=a.met_after, **sc)
     if a.policy == 'pomdp':
         policy, belief = pomdp_policy(a.cache, a.policy_file)
