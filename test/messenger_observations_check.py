@@ -147,4 +147,4 @@ class ObservationNodeCheck(unittest.TestCase):
 
 
 if __name__ == '__main__':
-    rostest.rosrun('sigma_robot', 'messenger_observations', ObservationNodeCheck)
+    rostest.rosrun('sigma_robot', 'messenger_observations_check', ObservationNodeCheck)

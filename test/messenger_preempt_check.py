@@ -12,10 +12,12 @@ import urllib.request
 
 import rospy
 import rostest
+from sigma_robot.supervisor.geometry import yaw_of
+from geometry_msgs.msg import Point
 from nav_msgs.msg import Odometry
 from std_msgs.msg import String
 
-from sigma_robot.msg import FaceDetection, FaceDetections
+from sigma_robot.msg import FaceDetection, FaceDetections, PersonClusters
 
 GOAL = (14.0, 7.5)        # carol's first location (worlds/office_people.yaml)
 
@@ -33,7 +35,9 @@ class PreemptCheck(unittest.TestCase):
         rospy.Subscriber('messenger/result', String, lambda m: res.append(json.loads(m.data)))
         rospy.Subscriber('screen/url', String, lambda m: st.update(url=m.data))
         rospy.Subscriber('/ground_truth/odom', Odometry, lambda m: st.update(
-            pose=(m.pose.pose.position.x, m.pose.pose.position.y)), queue_size=1)
+            pose=(m.pose.pose.position.x, m.pose.pose.position.y, yaw_of(m.pose.pose.orientation))),
+            queue_size=1)
+        truth = rospy.Publisher('/sim/people', PersonClusters, queue_size=2)
         faces = rospy.Publisher('faces', FaceDetections, queue_size=2)
         press = rospy.Publisher('screen/press', String, queue_size=5)
         answers = {'sender_name': 'dave', 'receiver_name': 'carol',
@@ -46,8 +50,14 @@ class PreemptCheck(unittest.TestCase):
                 t_nav = time.time()
             if t_nav is not None and t_met is None and time.time() - t_nav > 12:
                 t_met = time.time()
+                # the receiver 0.8 m in front of the robot (mock_stack slides to the goal
+                # keeping its heading: ~1 m more before the cancel)
+                p = st['pose']
+                met_at = Point(p[0] + 0.8 * math.cos(p[2]), p[1] + 0.8 * math.sin(p[2]), 0.0)
+            if t_met is not None:     # the simulator's truth, for judging the delivery
+                truth.publish(PersonClusters(positions=[met_at], weights=[1.0]))
             # the face: the sender at home until the route starts, the receiver once met
-            if (t_nav is None and len(answered) >= 0) or t_met is not None:
+            if t_nav is None or t_met is not None:
                 m = FaceDetections()
                 m.faces.append(FaceDetection(score=0.9))
                 faces.publish(m)
@@ -83,6 +93,7 @@ class PreemptCheck(unittest.TestCase):
         self.assertNotIn('nav_result', [k for k in kinds[i_nav:i_cancel]])
         self.assertEqual(res[0]['locations_tried'], 1)
         self.assertEqual(res[0]['questions'], 4, res[0])
+        self.assertTrue(res[0]['right_person'], (res[0], st['pose'], met_at))
 
 
 if __name__ == '__main__':

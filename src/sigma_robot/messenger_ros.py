@@ -16,7 +16,8 @@ question, give_message, tick() -> Outputs), with the real behaviours:
   (the running POMDP action, or the MS-MDP's navigator action mapped to N / W) for the node.
 
 Judging (ground truth, not seen by the executives): give_message is a delivery to whoever
-the robot faces within 2 m (messenger_sim.facing over `/sim/people`, roles by index).
+the robot faces within 2 m (messenger_sim.facing over `/sim/people`, roles by index); to
+anyone else or to nobody it ends the task as a wrong delivery.
 """
 import json
 import math
@@ -149,7 +150,7 @@ class RosMessengerWorld(object):
         role = self.roles[who] if who is not None and who < len(self.roles) else None
         if role == 'receiver':
             self.delivered = True
-        elif role is not None:
+        else:                      # someone else, or nobody there: the task ends, failed
             self.wrong_delivery = True
         self.say('I have a message for you: Meeting moved to 3 pm.', 'happy')
         self.event('give_message', to=role, person=who)

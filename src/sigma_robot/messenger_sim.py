@@ -134,12 +134,14 @@ def run_world(db, sender, receiver, receiver_at=1, arrival=4.0, world='office', 
     roles.append('sender')
     loc = db.person(receiver).locations
     r_pose = loc[receiver_at - 1]
-    people.append(person_entry(app(receiver), at=stand(r_pose), yaw=math.degrees(r_pose[2]) + 180.0))
+    people.append(person_entry(app(receiver), at=stand(r_pose),
+                               yaw=math.degrees(r_pose[2]) + 180.0))
     roles.append('receiver')
     if receiver_at == 2:
         other = [n for n in db.names() if n not in (sender, receiver)][0]
         o_pose = loc[0]
-        people.append(person_entry(app(other), at=stand(o_pose), yaw=math.degrees(o_pose[2]) + 180.0))
+        people.append(person_entry(app(other), at=stand(o_pose),
+                                   yaw=math.degrees(o_pose[2]) + 180.0))
         roles.append('someone')
     w['people'] = people
     w['start'] = [home[0], home[1], round(math.degrees(home[2]), 3)]

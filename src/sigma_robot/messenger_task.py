@@ -3,9 +3,9 @@
 (delivered, right_person, contacts, sim_time_s, questions, locations_tried, ...) and writing
 DIR/timeline.json (per second: action, observation / state) and DIR/run.png (the route).
 
-By default on the real simulator stack (messenger_real: sim.launch with the database's people,
-the navigator, ground-truth localization or σMCL, the face detector, the observation node, the
-page, the executive node); --mock runs the in-process mock instead (messenger_mock: 1-Hz
+By default on the real simulator stack (messenger_real: sim.launch with the database's
+people, the navigator, ground-truth localization or σMCL, the face detector, the observation
+node, the page, the executive node); --mock runs the in-process mock instead (messenger_mock: 1-Hz
 kinematic robot, scripted people, no obstacles). The seed picks the sender and receiver from the people
 database and, unless given, the scenario: receiver at location 1 + seed % 2; a missing answer
 when seed % 5 == 3; the localization degraded 10 s into the route to the receiver when
