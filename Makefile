@@ -1,5 +1,6 @@
 # sigma_robot: two commands do all set-up on a fresh Debian 12 machine.
-#   make demo   install what is missing, build, run the simulator demo (out/)
+#   make demo   install what is missing, build, HOMER delivers one message in the simulator
+#   make demo-mapping  the mapping demo (simulated office tour -> σSLAM map, out/)
 #   make test   install what is missing, build, run every gtest, rostest and Python test
 #               (-Wall -Wextra, warnings are errors: -DSIGMA_WERROR=ON)
 #   make test-fast  the same build, only the gtests and rostests (minutes; no Python evaluations)
@@ -24,7 +25,7 @@ export CCACHE_NOHASHDIR := 1
 endif
 CATKIN_MAKE = catkin_make -C $(WS) -j$(JOBS) $(CMAKE_ARGS)
 
-.PHONY: deps venv build test test-fast demo bench clean rviz-shot eval-waiter eval-nav eval-messenger eval-robustness
+.PHONY: deps venv build test test-fast demo demo-mapping bench clean rviz-shot eval-waiter eval-nav eval-messenger eval-robustness
 
 deps:
 	@bash scripts/install_deps.sh
@@ -53,7 +54,10 @@ test: build venv
 test-fast: build
 	@bash scripts/run_tests.sh $(WS) "$(CMAKE_ARGS)" $(JOBS) -E nosetests
 
-demo: build venv
+demo: build
+	@source $(WS)/devel/setup.bash && bash scripts/demo_messenger.sh
+
+demo-mapping: build venv
 	@source $(WS)/devel/setup.bash && bash scripts/demo.sh
 
 bench: build venv

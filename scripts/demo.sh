@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# demo.sh - the `make demo` task (run with the devel space sourced, cwd = the repository root).
+# demo.sh - the `make demo-mapping` task (run with the devel space sourced, cwd = the repository root).
 # 1. The simulator drives the robot through the office tour (worlds/paths/office_tour.csv) in
 #    simulated time and records everything it publishes to out/demo.bag (+ out/demo.gt.tum);
 #    per-topic message counts and rates are printed.

@@ -30,6 +30,12 @@ REQUIRED = [
 ]
 
 
+BAG_TOPICS = ['/ground_truth/odom', '/amcl_pose', '/faces', '/screen/answer', '/screen/press',
+              '/messenger/observation', '/messenger/action', '/messenger/event',
+              '/messenger/result', '/move_base/goal', '/move_base/result', '/move_base/cancel',
+              '/battery/level', '/sim/contacts', '/sim/people', '/speech/utterance', '/head/tilt']
+
+
 def launch_xml(a, sc, world_yaml, roles, out, policy_file):
     L = ['<launch>',
          '  <include file="$(find sigma_robot)/launch/sim.launch">',
@@ -51,7 +57,11 @@ def launch_xml(a, sc, world_yaml, roles, out, policy_file):
                 wav_dir=os.path.join(out, 'speech'))
     for k, v in args.items():
         L.append('    <arg name="%s" value="%s"/>' % (k, str(v).replace('"', '&quot;')))
-    L += ['  </include>', '</launch>']
+    L.append('  </include>')
+    if a.bag:
+        L.append('  <node pkg="rosbag" type="record" name="record" args="-O %s %s"/>' % (
+            os.path.join(out, 'run.bag'), ' '.join(BAG_TOPICS)))
+    L.append('</launch>')
     return '\n'.join(L) + '\n'
 
 

@@ -121,6 +121,9 @@ def main(argv=None):
     ap.add_argument('--realtime-factor', type=float, default=1.0)
     ap.add_argument('--wait-stack', type=float, default=90.0, help='wall seconds')
     ap.add_argument('--wall-limit', type=float, default=3600.0, help='wall seconds')
+    ap.add_argument('--bag', action='store_true',
+                    help='real stack: record DIR/run.bag (poses, faces, page, observations, '
+                    'actions, navigation; no images)')
     ap.add_argument('--receiver-at', type=int, choices=[1, 2])
     ap.add_argument('--missing-answer', type=int, choices=[0, 1])
     ap.add_argument('--lost-after', type=int,
