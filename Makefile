@@ -25,7 +25,7 @@ export CCACHE_NOHASHDIR := 1
 endif
 CATKIN_MAKE = catkin_make -C $(WS) -j$(JOBS) $(CMAKE_ARGS)
 
-.PHONY: deps venv build test test-fast demo demo-mapping bench clean rviz-shot eval-waiter eval-nav eval-messenger eval-robustness
+.PHONY: deps venv build test test-fast demo demo-mapping bench clean rviz-shot eval-waiter eval-nav eval-messenger eval-messenger-real eval-robustness
 
 deps:
 	@bash scripts/install_deps.sh
@@ -79,6 +79,11 @@ eval-nav: build
 eval-messenger: build
 	@mkdir -p out && source $(WS)/devel/setup.bash && nice -n 10 /usr/bin/python3 bench/messenger_eval.py \
 	  --seeds 20 --table out/messenger_eval.md > out/messenger_eval.jsonl && cat out/messenger_eval.md
+
+# ... and seeded deliveries on the real simulator stack, one at a time (resumable run log).
+eval-messenger-real: build
+	@source $(WS)/devel/setup.bash && nice -n 10 /usr/bin/python3 bench/messenger_eval_real.py \
+	  --seeds 1-10 --policies pomdp,msmdp --table out/messenger_eval_real.md
 
 rviz-shot: build
 	@source $(WS)/devel/setup.bash && bash scripts/rviz_screenshot.sh

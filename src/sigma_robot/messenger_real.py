@@ -81,9 +81,11 @@ def plot(out, world, db, path, sc, people_at):
         for i, loc in enumerate(p.locations):
             ax.plot(loc[0], loc[1], 'o', mfc='none', color='tab:orange')
             ax.annotate('%s %d' % (p.name, i + 1), loc[:2], fontsize=7)
+    shown = set()
     for role, (x, y) in people_at:
         ax.plot(x, y, '^', color={'receiver': 'tab:green', 'sender': 'tab:purple'}.get(
-            role, 'tab:red'), ms=8)
+            role, 'tab:red'), ms=8, label=None if role in shown else role)
+        shown.add(role)
     ax.plot(db.home[0], db.home[1], 'rx', ms=10, mew=2, label='home')
     ax.legend(loc='upper right', fontsize=7)
     ax.set_title('messenger (%s): %s -> %s at location %d' % (
