@@ -105,7 +105,7 @@ def run_world(db, sender, receiver, receiver_at=1, arrival=4.0, world='office', 
     ('sender' | 'receiver' | 'someone' | 'walker' for the world's own people)."""
     base = os.path.join(REPO, 'worlds', world + '.yaml')
     with open(base) as f:
-        w = yaml.safe_load(f)
+        w = yaml.load(f, Loader=getattr(yaml, 'CSafeLoader', yaml.SafeLoader))
     grid = Grid(os.path.join(REPO, 'worlds', world + '_grid.yaml'))
     people = list(w.get('people', []))
     roles = ['walker'] * len(people)
@@ -155,7 +155,8 @@ def run_world(db, sender, receiver, receiver_at=1, arrival=4.0, world='office', 
                 item['texture'] = os.path.join(REPO, 'worlds', item['texture'])
     if out:
         with open(out, 'w') as f:
-            yaml.safe_dump(w, f, default_flow_style=None, sort_keys=False)
+            yaml.dump(w, f, Dumper=getattr(yaml, 'CSafeDumper', yaml.SafeDumper),
+                      default_flow_style=None, sort_keys=False)
     return w, roles
 
 
