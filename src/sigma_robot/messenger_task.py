@@ -114,7 +114,8 @@ def main(argv=None):
                     help='the in-process mock world instead of the real simulator stack')
     ap.add_argument('--sim', action='store_true', help='the real simulator stack (default)')
     ap.add_argument('--localization', choices=['ground_truth', 'mcl'], default='ground_truth',
-                    help='real stack: navigation.launch localization')
+                    help='real stack: navigation.launch localization (mcl: with the pipeline '
+                    'and --map-dir; not tried on messenger runs)')
     ap.add_argument('--map-dir', default='', help='real stack: sigma-MCL map (localization mcl)')
     ap.add_argument('--faces', choices=['detector', 'truth'], default='detector',
                     help="real stack: the face detector or the simulator's true faces")
