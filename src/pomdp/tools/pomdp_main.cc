@@ -3,12 +3,12 @@
 //         [--out POLICY.alpha] [--history]
 //       perseus: [--collection expand|random|qmdp] [--selection su|sm|hm] [--beliefs N]
 //         [--max-beliefs N] [--round-iterations K] [--iterations N] [--epsilon E] [--target V]
-//         [--seed N] [--trajectory-length L] [--explore EPS] [--improvement strict|perseus]
+//         [--seed N] [--trajectory-length L] [--explore EPS] [--improvement strict|perseus] [--score stage|total]
 //       hsvi: [--trials N]
 //     prints {"algorithm","value_b0","upper_b0","gap","backups",...,"stalled"}; a warning
 //     line on stderr for every stage in which V(b0) stayed flat while the gap was large
 //     (--history: one extra JSON line per Perseus stage / HSVI report first).
-//   pomdp evaluate MODEL POLICY.alpha [--runs N] [--horizon H] [--seed N]
+//   pomdp evaluate MODEL POLICY.alpha [--runs N] [--horizon H] [--seed N] [--action greedy|lookahead]
 //     prints {"mean_discounted_reward","stderr","ci95","runs","horizon","value_b0",
 //             "positive_reward_share"}
 //   pomdp mdp MODEL [--algorithm vi|pi] [--epsilon E]   flat-MDP solve, prints U(b0), iterations
@@ -55,9 +55,9 @@ int usage() {
                "         perseus: [--collection expand|random|qmdp] [--selection su|sm|hm]\n"
                "         [--beliefs N] [--max-beliefs N] [--round-iterations K]\n"
                "         [--iterations N] [--epsilon E] [--target V] [--seed N]\n"
-               "         [--trajectory-length L] [--explore EPS] [--improvement strict|perseus]\n"
+               "         [--trajectory-length L] [--explore EPS] [--improvement strict|perseus] [--score stage|total]\n"
                "         hsvi: [--trials N]\n"
-               "       pomdp evaluate MODEL POLICY.alpha [--runs N] [--horizon H] [--seed N]\n"
+               "       pomdp evaluate MODEL POLICY.alpha [--runs N] [--horizon H] [--seed N] [--action greedy|lookahead]\n"
                "       pomdp mdp MODEL [--algorithm vi|pi] [--epsilon E]\n"
                "       pomdp info MODEL\n"
                "       (any MODEL: --absorb-unspecified for files with unspecified T rows)\n"
@@ -139,6 +139,10 @@ int solve(const Args& args) {
   if (rule != "strict" && rule != "perseus")
     throw std::invalid_argument("--improvement: strict or perseus, not " + rule);
   o.strict_improvement = rule == "strict";
+  const std::string score = args.get("score", "stage");
+  if (score != "stage" && score != "total")
+    throw std::invalid_argument("--score: stage or total, not " + score);
+  o.cumulative_score = score == "total";
   o.target_value = args.num("target", std::numeric_limits<double>::quiet_NaN());
   ro.collection = parseCollection(args.get("collection", "expand"));
   // --explore: random-action probability of guided trajectories; with --collection random a
@@ -185,15 +189,16 @@ int evaluate(const Args& args) {
   ValueFunction vf = ValueFunction::read(args.positional[1], m.num_states, m.num_actions);
   int runs = static_cast<int>(args.num("runs", 1000));
   int horizon = static_cast<int>(args.num("horizon", 100));
-  EvaluationResult r =
-      evaluatePolicy(m, vf, runs, horizon, static_cast<uint64_t>(args.num("seed", 1)));
+  const std::string rule = args.get("action", "greedy");
+  EvaluationResult r = evaluatePolicy(m, vf, runs, horizon,
+                                      static_cast<uint64_t>(args.num("seed", 1)), actionRule(rule));
   char buf[384];
   std::snprintf(buf, sizeof buf,
                 "{\"mean_discounted_reward\": %.6f, \"stderr\": %.6f, \"ci95\": %.6f, "
                 "\"runs\": %d, \"horizon\": %d, \"value_b0\": %.6f, "
-                "\"positive_reward_share\": %.4f}",
+                "\"positive_reward_share\": %.4f, \"action\": \"%s\"}",
                 r.mean_discounted_reward, r.stderr_, 1.96 * r.stderr_, runs, horizon,
-                vf.value(m.b0), r.positiveRewardShare());
+                vf.value(m.b0), r.positiveRewardShare(), rule.c_str());
   std::cout << buf << std::endl;
   return 0;
 }
