@@ -27,6 +27,7 @@
   <arg name="publish_depth" default="false" doc="true depth image on stereo/left/depth"/>
   <arg name="publish_clock" default="false" doc="publish /clock and set /use_sim_time"/>
   <arg name="realtime_factor" default="1.0" doc="simulated seconds per wall second"/>
+  <arg name="start" default="" doc="robot start pose '[x, y, yaw_deg]' (default: the world's start)"/>
   <arg name="manager" default="" doc="load the simulator into this nodelet manager instead of running sim_node"/>
 
   <arg name="_with_pipeline" value="$(eval arg('pipeline') or arg('slam') or arg('mcl'))"/>
@@ -50,6 +51,7 @@
     <param name="publish_clock" value="$(arg publish_clock)"/>
     <param name="realtime_factor" value="$(arg realtime_factor)"/>
     <param name="world_tf" value="$(arg _world_tf)"/>
+    <rosparam unless="$(eval start == '')" param="start" subst_value="true">$(arg start)</rosparam>
   </node>
   <node unless="$(eval manager == '')" pkg="nodelet" type="nodelet" name="sim" output="screen"
         args="load sigma_robot/SimNodelet $(arg manager)" required="true">
@@ -63,6 +65,7 @@
     <param name="publish_clock" value="$(arg publish_clock)"/>
     <param name="realtime_factor" value="$(arg realtime_factor)"/>
     <param name="world_tf" value="$(arg _world_tf)"/>
+    <rosparam unless="$(eval start == '')" param="start" subst_value="true">$(arg start)</rosparam>
   </node>
 
   <include if="$(arg _with_pipeline)" file="$(find sigma_robot)/launch/pipeline.launch">

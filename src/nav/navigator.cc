@@ -9,6 +9,7 @@ namespace nav {
 
 namespace {
 double wrap(double a) { return std::remainder(a, 2 * M_PI); }
+constexpr double kAheadBand = 20 * M_PI / 180;  // the path POMDP's bearing bin val1
 std::string fmt1(double x) {
   char b[32];
   std::snprintf(b, sizeof b, "%.1f", x);
@@ -82,7 +83,7 @@ NavCommand Navigator::setGoal(const Eigen::Vector3d& goal, double now, const Eig
   cancel();
   goal_ = goal;
   replans_ = recoveries_ = 0;
-  in_approach_ = false;
+  in_approach_ = behind_turning_ = false;
   recovery_until_ = wait_since_ = short_by_ = -1;
   best_dist_ = 1e9;
   progress_time_ = last_pose_time_ = now;
@@ -256,6 +257,7 @@ NavCommand Navigator::follow(const Eigen::Vector3d& pose, const WindowOccupancy*
   c.status = NavStatus::kActive;
   const Eigen::Vector2d xy = pose.head<2>();
   const Eigen::Vector2d wp = nextWaypoint(xy);
+  last_wp_ = wp;
   const double bearing = wrap(std::atan2(wp.y() - xy.y(), wp.x() - xy.x()) - pose.z());
   const WindowOccupancy clear;
   const WindowOccupancy& w = view ? *view : clear;
@@ -263,12 +265,18 @@ NavCommand Navigator::follow(const Eigen::Vector3d& pose, const WindowOccupancy*
     // The POMDP's bearing observation "behind" (beyond +-90 deg) does not say which side the
     // waypoint is on: its belief is symmetric and the policy dithers left / right. Such a
     // waypoint is turned to in place first (toward its side); the belief restarts after.
-    if (std::abs(bearing) > p_.behind_turn) {
+    // The turn goes on until the waypoint is within the observation's "ahead" band (val1,
+    // +-20 deg): stopping at behind_turn left a waypoint at +-90 deg with a door jamb in a
+    // side window, the policy turned away from the jamb, the waypoint fell "behind" again and
+    // the robot dithered in the doorway for ever (office goal 18).
+    if (std::abs(bearing) > p_.behind_turn || (behind_turning_ && std::abs(bearing) > kAheadBand)) {
+      behind_turning_ = true;
       c.w = bearing > 0 ? p_.max_rot : -p_.max_rot;
       c.text = "pomdp: waypoint behind, rotate toward it";
       pomdp_->reset();
       return c;
     }
+    behind_turning_ = false;
     const int z = pathObservation(occupancyBin(w.left), occupancyBin(w.right), occupancyBin(w.centre),
                                   bearingBin(bearing));
     pomdp_action_ = pomdp_->step(z);

@@ -97,6 +97,8 @@ class Navigator {
   bool docking() const { return dock_; }
   const Eigen::Vector2d& predock() const { return predock_; }
   int replans() const { return replans_; }
+  // The waypoint the follower last steered to (debug output).
+  const Eigen::Vector2d& waypoint() const { return last_wp_; }
   int recoveries() const { return recoveries_; }
   // Plans from `start` to `goal` without changing the active goal (make_plan).
   PlanResult makePlan(const Eigen::Vector2d& start, const Eigen::Vector2d& goal) const;
@@ -131,8 +133,8 @@ class Navigator {
   size_t wp_ = 0;
   double last_plan_ = 0, last_pose_time_ = 0, progress_time_ = 0, best_dist_ = 1e9;
   double recovery_until_ = -1, recovery_left_ = 0, wait_since_ = -1, short_by_ = -1;
-  bool in_approach_ = false, reached_xy_ = false, dock_ = false;
-  Eigen::Vector2d predock_ = Eigen::Vector2d::Zero();
+  bool in_approach_ = false, reached_xy_ = false, dock_ = false, behind_turning_ = false;
+  Eigen::Vector2d predock_ = Eigen::Vector2d::Zero(), last_wp_ = Eigen::Vector2d::Zero();
   int replans_ = 0, recoveries_ = 0, pomdp_action_ = kForward, progress_replans_ = -1;
 };
 

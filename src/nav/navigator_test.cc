@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
 
 #include "pomdp/pomdp_reader.h"
 
@@ -292,6 +293,56 @@ TEST(Navigator, ReplansWhenAnObstacleBlocksThePath) {
   nav.update(2.0, &q, nullptr);
   EXPECT_EQ(nav.replans(), before + 1);
   for (const auto& pt : nav.path()) EXPECT_FALSE(std::abs(pt.x() - 1.8) < 0.05 && std::abs(pt.y() - 1.0) < 0.45);
+}
+
+// The office's true grid (worlds/office_grid.pgm: 0.15 m cells, origin (-0.1, -0.1)) with the
+// navigator's default costmap (robot 0.25 m + clearance 0.1 m, inflation 1 m).
+std::shared_ptr<Costmap> officeMap() {
+  const std::string path = std::string(SIGMA_SOURCE_DIR) + "/worlds/office_grid.pgm";
+  const cv::Mat img = cv::imread(path, cv::IMREAD_UNCHANGED);
+  if (img.empty()) throw std::runtime_error("cannot read " + path);
+  GridMap m(img.cols, img.rows, 0.15, Eigen::Vector2d(-0.1, -0.1));
+  for (int y = 0; y < img.rows; ++y)
+    for (int x = 0; x < img.cols; ++x) {
+      const int v = img.at<unsigned char>(img.rows - 1 - y, x);
+      m.at(x, y) = v < 50 ? 100 : (v == 205 ? -1 : 0);
+    }
+  return std::make_shared<Costmap>(m, CostmapParams());
+}
+
+// The goals of `nav_eval` seed 1 that ended "blocked" before a door or in a room corner
+// (docs/navigation.md, closed loop), each from the previous goal's pose, driven kinematically
+// on the office's true grid with the synthetic view: every one is reached within 0.1 m / 5 deg,
+// the robot's disc (0.25 m) never touches a wall.
+struct OfficeLeg {
+  int goal;
+  Eigen::Vector3d from, to;
+};
+const OfficeLeg kOfficeLegs[] = {
+    {6, {16.62, 6.28, 64 * M_PI / 180}, {1.17, 7.78, 154 * M_PI / 180}},
+    {7, {1.17, 7.78, 154 * M_PI / 180}, {0.72, 11.82, 122 * M_PI / 180}},
+    {9, {16.92, 10.62, -4 * M_PI / 180}, {0.72, 1.48, -11 * M_PI / 180}},
+    {10, {0.72, 1.48, -11 * M_PI / 180}, {14.52, 18.58, 125 * M_PI / 180}},
+    {12, {17.08, 9.12, -15 * M_PI / 180}, {14.38, 7.18, 57 * M_PI / 180}},
+    {13, {14.38, 7.18, 57 * M_PI / 180}, {4.92, 16.47, 165 * M_PI / 180}},
+    {18, {16.32, 5.08, -56 * M_PI / 180}, {3.42, 2.38, -120 * M_PI / 180}},
+    {19, {3.42, 2.38, -120 * M_PI / 180}, {11.08, 14.38, 163 * M_PI / 180}},
+};
+
+TEST_P(NavigatorFollowers, OfficeGoalsThroughTheDoors) {
+  NavigatorParams p;
+  p.follower = GetParam();
+  for (const OfficeLeg& leg : kOfficeLegs) {
+    Navigator nav(p, PlannerParams(), pomdp());
+    nav.setCostmap(officeMap());
+    const DriveResult r = drive(nav, leg.from, leg.to, 600);
+    EXPECT_EQ(r.status, NavStatus::kSucceeded) << "goal " << leg.goal << ": " << r.text << " at "
+                                               << r.pose.transpose();
+    EXPECT_LT((r.pose.head<2>() - leg.to.head<2>()).norm(), p.xy_goal_tolerance + 1e-9) << leg.goal;
+    EXPECT_GT(r.min_clearance, 0.25 + 0.075) << "goal " << leg.goal << ": the disc touched a wall";
+    std::printf("[ %s ] office goal %d: %.1f s, min clearance %.2f m, %s\n", GetParam().c_str(), leg.goal,
+                r.time, r.min_clearance, r.text.c_str());
+  }
 }
 
 }  // namespace

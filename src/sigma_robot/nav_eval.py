@@ -96,26 +96,10 @@ def client(args):
         p.pose.orientation.z, p.pose.orientation.w = math.sin(yaw / 2), math.cos(yaw / 2)
         return p
 
-    rng = random.Random(args.seed)
-    free = np.argwhere((dist >= 0.6) & ~unknown)
-    regions = list(REGIONS) if args.world.startswith('office') else [None]
-    goals = [tuple(g) for g in json.loads(args.goals_json)] if args.goals_json else []
-    for k in range(len(goals) if goals else args.goals):
-        start = state['gt']
-        if goals:
-            gx, gy, gyaw = goals[k]
-        else:
-            for _ in range(1000):  # the next region in turn, reachable, >= 3 m away
-                cy, cx = free[rng.randrange(len(free))]
-                gx, gy = origin[0] + (cx + 0.5) * res, origin[1] + (cy + 0.5) * res
-                reg = regions[k % len(regions)]
-                if reg and not (REGIONS[reg][0] <= gx < REGIONS[reg][2] and REGIONS[reg][1] <= gy < REGIONS[reg][3]):
-                    continue
-                if math.hypot(gx - start[0], gy - start[1]) < 3.0:
-                    continue
-                if make_plan(start=PoseStamped(), goal=pose(gx, gy, 0), tolerance=0.0).plan.poses:
-                    break
-            gyaw = rng.uniform(-math.pi, math.pi)
+    goals = [tuple(g) for g in json.loads(args.goals_json)] if args.goals_json else \
+        office_goals(args.grid, args.world, args.goals, args.seed, state['gt'])
+    for k in range(len(goals)):
+        gx, gy, gyaw = goals[k]
         plan = make_plan(start=PoseStamped(), goal=pose(gx, gy, gyaw), tolerance=0.0).plan.poses
         length = sum(math.hypot(b.pose.position.x - a.pose.position.x, b.pose.position.y - a.pose.position.y)
                      for a, b in zip(plan, plan[1:]))
@@ -133,7 +117,7 @@ def client(args):
         x, y = state['gt']
         err = math.hypot(x - gx, y - gy)
         yaw_err = abs(math.remainder(state['yaw'] - gyaw, 2 * math.pi))
-        row = {'yaw_error_deg': round(math.degrees(yaw_err), 2), 'goal': k, 'x': round(gx, 2), 'y': round(gy, 2), 'yaw_deg': round(math.degrees(gyaw), 1),
+        row = {'yaw_error_deg': round(math.degrees(yaw_err), 2), 'goal': args.goal_index[k] if args.goal_index else k, 'x': round(gx, 2), 'y': round(gy, 2), 'yaw_deg': round(math.degrees(gyaw), 1),
                'plan_m': round(length, 2), 'state': GoalStatus.to_string(s) if hasattr(GoalStatus, 'to_string') else s,
                'text': ac.get_goal_status_text() if finished else 'timeout',
                'error_m': round(err, 3), 'success': bool(s == GoalStatus.SUCCEEDED and err < 0.3),
@@ -141,6 +125,46 @@ def client(args):
                'seconds': round(secs, 1), 's_per_m': round(secs / max(length, 1e-6), 2)}
         print(json.dumps(row), flush=True)
     return 0
+
+
+def office_goals(grid, world, n, seed, start, inscribed=0.35):
+    """n seeded goals (x, y, yaw): free cells with >= 0.6 m clearance, alternating the office's
+    regions, >= 3 m from the previous goal (the start for the first), connected to the start
+    through cells outside the inscribed radius (the planner's traversable cells). Each goal is
+    drawn from where the previous one *is*, not from where the robot ended, so the sequence is
+    the same whatever the robot does (and goal K can be run alone from goal K-1: --only)."""
+    from scipy import ndimage
+    occ, unknown, res, origin = read_grid(grid)
+    dist = ndimage.distance_transform_edt(~occ) * res
+    labels, _ = ndimage.label((dist > inscribed + 1e-9) & ~unknown, structure=np.ones((3, 3)))
+    rng = random.Random(seed)
+    free = np.argwhere((dist >= 0.6) & ~unknown)
+    regions = list(REGIONS) if world.startswith('office') else [None]
+    cell = lambda x, y: (int((y - origin[1]) / res), int((x - origin[0]) / res))
+    comp = labels[cell(*start[:2])]
+    goals, prev = [], start[:2]
+    for k in range(n):
+        for _ in range(10000):
+            cy, cx = free[rng.randrange(len(free))]
+            gx, gy = origin[0] + (cx + 0.5) * res, origin[1] + (cy + 0.5) * res
+            reg = regions[k % len(regions)]
+            if reg and not (REGIONS[reg][0] <= gx < REGIONS[reg][2] and REGIONS[reg][1] <= gy < REGIONS[reg][3]):
+                continue
+            if math.hypot(gx - prev[0], gy - prev[1]) >= 3.0 and (not comp or labels[cy, cx] == comp):
+                break
+        goals.append((gx, gy, rng.uniform(-math.pi, math.pi)))
+        prev = (gx, gy)
+    return goals
+
+
+def world_start(world):
+    import yaml
+    share = subprocess.run(['rospack', 'find', 'sigma_robot'], stdout=subprocess.PIPE,
+                           universal_newlines=True, check=True).stdout.strip()
+    path = world if world.endswith('.yaml') else os.path.join(share, 'worlds', world + '.yaml')
+    with open(path) as f:
+        x, y, yaw_deg = yaml.safe_load(f)['start']
+    return share, (float(x), float(y), math.radians(yaw_deg))
 
 
 def free_port():
@@ -151,15 +175,25 @@ def free_port():
     return port
 
 
-def run_one(world, follower, n_goals, seed, localization, rate, goals_json=None, log=None):
-    """One roslaunch + client for `follower`; returns the per-goal rows."""
+def run_one(world, follower, n_goals, seed, localization, rate, goals_json=None, log=None,
+            start=None, goal_index=None, debug=False):
+    """One roslaunch + client for `follower`; returns the per-goal rows. `start` (x, y, yaw
+    [rad]) places the robot (default: the world's start); `goal_index` numbers the rows; `debug`
+    turns on the navigator's DEBUG output (pose, phase, windows, local layer, 1 Hz) into `log`."""
     port = free_port()
     env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % port)
+    if debug:
+        conf = os.path.join(os.environ.get('ROS_HOME', '/tmp'), 'nav_eval_debug.config')
+        os.makedirs(os.path.dirname(conf), exist_ok=True)
+        with open(conf, 'w') as f:
+            f.write('log4j.logger.ros=INFO\nlog4j.logger.ros.sigma_robot=DEBUG\n')
+        env['ROSCONSOLE_CONFIG_FILE'] = conf
     share = subprocess.run(['rospack', 'find', 'sigma_robot'], stdout=subprocess.PIPE,
                            universal_newlines=True, check=True).stdout.strip()
     launch = subprocess.Popen(
         ['roslaunch', '-p', str(port), 'sigma_robot', 'sim.launch', 'world:=' + world, 'nav:=true',
-         'nav_localization:=' + localization, 'rate:=%g' % rate, 'seed:=%d' % seed],
+         'nav_localization:=' + localization, 'rate:=%g' % rate, 'seed:=%d' % seed] +
+        (['start:=[%.3f, %.3f, %.1f]' % (start[0], start[1], math.degrees(start[2]))] if start else []),
         env=env, stdout=log or subprocess.DEVNULL, stderr=subprocess.STDOUT)
     rows = []
     try:
@@ -171,6 +205,8 @@ def run_one(world, follower, n_goals, seed, localization, rate, goals_json=None,
                '--goals', str(n_goals), '--seed', str(seed)]
         if goals_json:
             cmd += ['--goals-json', goals_json]
+        if goal_index:
+            cmd += ['--goal-index', ','.join(map(str, goal_index))]
         proc = subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, universal_newlines=True)
         for line in proc.stdout:  # streamed: rows appear as goals finish
             if line.startswith('{'):
@@ -225,6 +261,7 @@ def main(argv=None):
     ap.add_argument('--grid', help=argparse.SUPPRESS)
     ap.add_argument('--goals-json', help=argparse.SUPPRESS)
     ap.add_argument('--robot-radius', type=float, default=0.25, help=argparse.SUPPRESS)
+    ap.add_argument('--goal-index', type=lambda v: [int(i) for i in v.split(',')], help=argparse.SUPPRESS)
     ap.add_argument('--timeout-base', type=float, default=90.0, help=argparse.SUPPRESS)
     ap.add_argument('--world', default='office')
     ap.add_argument('--goals', type=int, default=20)
@@ -234,6 +271,9 @@ def main(argv=None):
     ap.add_argument('--rate', type=float, default=10.0, help='simulator frame rate [Hz]')
     ap.add_argument('--walker', action='store_true', help='also the office_walker scenario')
     ap.add_argument('--dock', type=int, default=0, help='also N docking approaches in reception')
+    ap.add_argument('--only', type=lambda v: [int(i) for i in v.split(',')],
+                    help='run only these goals (comma-separated indices), each alone from the previous goal\'s pose')
+    ap.add_argument('--debug', action='store_true', help="the navigator's DEBUG output into OUT.log")
     ap.add_argument('--out', default='out/nav_eval.md')
     a = ap.parse_args(argv)
     if a.client:
@@ -242,8 +282,19 @@ def main(argv=None):
     all_rows, table, dock_line = [], [], ''
     with open(a.out + '.log', 'w') as log:
         for f in a.followers.split(','):
-            if a.goals > 0:
-                rows = run_one(a.world, f, a.goals, a.seed, a.localization, a.rate, log=log)
+            if a.only:
+                share, st = world_start(a.world)
+                goals = office_goals(os.path.join(share, 'worlds', a.world + '_grid.yaml'), a.world,
+                                     max(a.only) + 1, a.seed, st)
+                rows = []
+                for k in a.only:
+                    rows += run_one(a.world, f, 1, a.seed, a.localization, a.rate, log=log,
+                                    goals_json=json.dumps([goals[k]]), start=goals[k - 1] if k else st,
+                                    goal_index=[k], debug=a.debug)
+                all_rows += rows
+                table.append((f, a.world, summary(rows)))
+            elif a.goals > 0:
+                rows = run_one(a.world, f, a.goals, a.seed, a.localization, a.rate, log=log, debug=a.debug)
                 all_rows += rows
                 table.append((f, a.world, summary(rows)))
             if a.walker:

@@ -31,6 +31,10 @@ void SimRobot::step(double dt) {
   base_.step(dt);
   bumped_ = false;
   const Eigen::Vector3d q = base_.truePose();
+  if (p_.walkers_yield)
+    for (const Person& person : world_.people)
+      if (walkerYields(person, t_, dt, q.head<2>(), p_.robot_radius, p_.walker_safety))
+        person.waited += dt;
   const bool touch = world_.collides(q.x(), q.y(), p_.robot_radius) ||
                      world_.collidesPerson(q.x(), q.y(), p_.robot_radius, t_ + dt);
   if (touch && !touching_) ++contacts_;

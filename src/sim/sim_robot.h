@@ -28,6 +28,10 @@ struct SimRobotParams {
   double tilt_max = 0.8;
   double robot_radius = 0.25;   // collision disc [m]
   bool collisions = true;       // stop at walls/boxes instead of driving through them
+  // Scripted walkers stop for the robot (walkerYields): a walker whose next step would bring
+  // it closer than walker_safety to the robot's disc waits until it would not.
+  bool walkers_yield = true;
+  double walker_safety = 0.3;   // [m] between the walker's and the robot's discs
   double exposure = 0.0;        // [s]; > 0 adds motion blur of |yaw rate| * fx * exposure px
   // Illumination changes: gain(t) = gain * (1 + amplitude * sin(2 pi t / period)).
   double illumination_amplitude = 0.0;

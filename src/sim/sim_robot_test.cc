@@ -118,6 +118,7 @@ TEST(SimRobot, ClosedRoomsHaveNoCracks) {
               isolated);
 }
 
+
 }  // namespace
 }  // namespace sim
 }  // namespace sigma
@@ -149,7 +150,9 @@ TEST(SimRobotContacts, CountsWallAndPersonContacts) {
   w.people[0].poseAt(100, &xy, &yaw);
   EXPECT_NEAR(xy.y(), 0.5, 1e-9) << "once: stays at the end";
   const StereoCamera cam = StereoCamera::fromFov(64, 48, 1.0, 0.12);
-  SimRobot r(w, cam, Eigen::Vector3d(2.5, 2.0, 0.0));
+  SimRobotParams rp;
+  rp.walkers_yield = false;  // a walker that does not stop for the robot (SimRobotWalkers below)
+  SimRobot r(w, cam, Eigen::Vector3d(2.5, 2.0, 0.0), rp);
   // The walker crosses y = 2 at x = 6 at t = 6.5 s, when the robot (0.5 m/s) gets there.
   r.setCommand(0.5, 0.0);
   double first = -1;
@@ -169,6 +172,78 @@ TEST(SimRobotContacts, CountsWallAndPersonContacts) {
   r.setCommand(0.5, 0.0);
   for (int k = 0; k < 30; ++k) r.step(0.1);
   EXPECT_EQ(r.contacts(), 3u) << "backing off and touching again is a new contact";
+}
+
+// Walkers stop for the robot (~walkers_yield, default on): a walker on a line through a
+// standing robot waits 0.3 m (walker_safety) before its disc would touch the robot's, walks
+// on once the robot has backed away, and never touches it; with the rule off it walks into it.
+World walkerWorld() {
+  World w;
+  w.min_x = 0;
+  w.min_y = 0;
+  w.max_x = 10;
+  w.max_y = 6;
+  Person p;
+  p.path = {{6.0, 5.5}, {6.0, 0.5}};
+  p.speed = 1.0;
+  p.once = true;
+  w.people.push_back(p);
+  return w;
+}
+
+TEST(SimRobotWalkers, YieldRule) {
+  const World w = walkerWorld();
+  const Person& p = w.people[0];
+  // At t = 2 s the walker is at (6, 3.5) walking toward -y; robot at (6, 2.58): the next
+  // 0.1 s step brings it to 0.82 m, more than 0.25 + 0.25 + 0.3 = 0.8: it walks on.
+  EXPECT_FALSE(walkerYields(p, 2.0, 0.1, Eigen::Vector2d(6, 2.58), 0.25, 0.3));
+  EXPECT_TRUE(walkerYields(p, 2.0, 0.1, Eigen::Vector2d(6, 2.65), 0.25, 0.3));  // 0.75 m after
+  // Walking away from a robot just behind it: no yield.
+  EXPECT_FALSE(walkerYields(p, 2.0, 0.1, Eigen::Vector2d(6, 3.9), 0.25, 0.3));
+  // Passing beside the robot 0.9 m off its line: no yield (0.98 m after the step); 0.6 m off:
+  // yield (0.72 m after the step).
+  EXPECT_FALSE(walkerYields(p, 2.0, 0.1, Eigen::Vector2d(6.9, 3.0), 0.25, 0.3));
+  EXPECT_TRUE(walkerYields(p, 2.0, 0.1, Eigen::Vector2d(6.6, 3.0), 0.25, 0.3));
+  // Standing (before its start time, or at the end of a `once` walk): never.
+  Person q = p;
+  q.start_time = 10;
+  EXPECT_FALSE(walkerYields(q, 2.0, 0.1, Eigen::Vector2d(6, 5.0), 0.25, 0.3));
+  EXPECT_FALSE(walkerYields(p, 50.0, 0.1, Eigen::Vector2d(6, 1.0), 0.25, 0.3));
+}
+
+TEST(SimRobotWalkers, WalkerWaitsForTheRobotThenWalksOn) {
+  const StereoCamera cam = StereoCamera::fromFov(64, 48, 1.0, 0.12);
+  for (const bool yield : {true, false}) {
+    World w = walkerWorld();
+    SimRobotParams rp;
+    rp.walkers_yield = yield;
+    SimRobot r(w, cam, Eigen::Vector3d(6.0, 2.0, 0.0), rp);  // standing on the walker's line
+    double closest = 1e9;
+    Eigen::Vector2d xy;
+    double yaw;
+    for (int k = 0; k < 100; ++k) {  // 10 s standing
+      r.step(0.1);
+      w.people[0].poseAt(r.time(), &xy, &yaw);
+      closest = std::min(closest, (xy - r.base().truePose().head<2>()).norm());
+    }
+    if (!yield) {
+      EXPECT_EQ(r.contacts(), 1u) << "without the rule the walker walks into the robot";
+      continue;
+    }
+    EXPECT_EQ(r.contacts(), 0u);
+    EXPECT_GE(closest, 0.8 - 1e-9) << "stopped walker_safety or more from the robot's disc";
+    EXPECT_LE(closest, 0.9 + 1e-9) << "... within one 0.1 m step of it";
+    EXPECT_NEAR(xy.y(), 2.0 + closest, 1e-9) << "still waiting on its line";
+    EXPECT_GT(w.people[0].waited, 5.0);
+    // The robot backs off the line (+x): the walker walks on to its end (6, 0.5).
+    r.setCommand(0.5, 0.0);
+    for (int k = 0; k < 20; ++k) r.step(0.1);
+    r.setCommand(0.0, 0.0);
+    for (int k = 0; k < 60; ++k) r.step(0.1);
+    w.people[0].poseAt(r.time(), &xy, &yaw);
+    EXPECT_NEAR(xy.y(), 0.5, 1e-9);
+    EXPECT_EQ(r.contacts(), 0u);
+  }
 }
 
 }  // namespace

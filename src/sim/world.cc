@@ -261,7 +261,7 @@ void Person::poseAt(double t, Eigen::Vector2d* xy, double* yaw_out) const {
     *yaw_out = yaw;
     return;
   }
-  const double walked = std::max(0.0, t - start_time) * speed;
+  const double walked = std::max(0.0, t - start_time - waited) * speed;
   double s = once ? std::min(walked, L) : std::fmod(walked, 2 * L);
   const bool back = s > L;
   if (back) s = 2 * L - s;
@@ -276,6 +276,17 @@ void Person::poseAt(double t, Eigen::Vector2d* xy, double* yaw_out) const {
     }
     s -= len;
   }
+}
+
+bool walkerYields(const Person& p, double t, double dt, const Eigen::Vector2d& robot,
+                  double robot_radius, double safety) {
+  Eigen::Vector2d a, b;
+  double ya, yb;
+  p.poseAt(t, &a, &ya);
+  p.poseAt(t + dt, &b, &yb);
+  if ((b - a).squaredNorm() < 1e-18) return false;
+  const double db = (b - robot).norm();
+  return db < robot_radius + Person::kRadius + safety && db < (a - robot).norm();
 }
 
 void World::peopleQuads(double t, std::vector<Quad>* out) const {

@@ -91,11 +91,21 @@ struct Person {
   // then stands at the last point (default: back and forth for ever).
   double start_time = 0;
   bool once = false;
+  // Time [s] this walker has stood still yielding to the robot (walkerYields; simulation
+  // state advanced by SimRobot::step, hence mutable): its walk runs that much later.
+  mutable double waited = 0;
   static constexpr double kRadius = 0.25;  // collision disc of the body [m]
 
   // Position and facing direction at sim time t (path: ping-pong along the waypoints).
   void poseAt(double t, Eigen::Vector2d* xy, double* yaw_out) const;
 };
+
+// Walkers stop for the robot, as real people do: true if the walker's step from sim time t to
+// t + dt would bring its body disc closer than `safety` [m] to the robot's disc (centre
+// `robot`, radius `robot_radius`) and closer than it is now. A walker that stands still, or
+// moves away from the robot, never yields.
+bool walkerYields(const Person& p, double t, double dt, const Eigen::Vector2d& robot,
+                  double robot_radius, double safety);
 
 // Upright footprint of an obstacle on the floor (for the occupancy grid): a rectangle.
 struct Footprint {

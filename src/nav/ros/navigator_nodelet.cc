@@ -315,9 +315,16 @@ class NavigatorNodelet : public nodelet::Nodelet {
     t.linear.x = c.v;
     t.angular.z = c.w;
     cmd_pub_.publish(t);
-    NODELET_DEBUG_THROTTLE(1.0, "navigator: (%.2f, %.2f, %.0f deg) %s, windows L %.2f C %.2f R %.2f",
-                           q.x(), q.y(), q.z() * 180 / M_PI, c.text.c_str(), view_.left, view_.centre,
-                           view_.right);
+    if (have) {
+      int cx = 0, cy = 0;
+      nav::Costmap* cm = nav_->costmap();
+      const double clear = cm->cellOf(q.head<2>(), &cx, &cy) ? cm->obstacleDistance(cx, cy) : -1.0;
+      NODELET_DEBUG_THROTTLE(1.0, "navigator: (%.2f, %.2f, %.0f deg) %s, windows L %.2f C %.2f R %.2f, "
+                             "wp (%.2f, %.2f), obstacle dist %.2f m, local cells %d, recoveries %d",
+                             q.x(), q.y(), q.z() * 180 / M_PI, c.text.c_str(), view_.left, view_.centre,
+                             view_.right, nav_->waypoint().x(), nav_->waypoint().y(), clear,
+                             cm->obstacleCells(), nav_->recoveries());
+    }
     if (nav_->replans() != published_replans_) publishPlan();
     if (have && as_->isActive()) {
       move_base_msgs::MoveBaseFeedback fb;

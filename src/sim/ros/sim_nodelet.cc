@@ -47,6 +47,8 @@
 //   ~tilt 0.0              initial tilt [rad] (positive looks down)
 //   ~camera_x 0.1 ~camera_z 1.0  camera_link position on the base [m]
 //   ~robot_radius 0.25     collision disc [m]    ~collisions true
+//   ~walkers_yield true    scripted walkers stop for the robot: a walker whose next step would
+//                          come closer than ~walker_safety 0.3 [m] to the robot's disc waits
 //   ~publish_depth false   ~publish_color false  ~publish_clock false  ~realtime_factor 1.0
 //   ~world_tf ""          odom | map_start | map: static tf parent of the ground truth's world frame
 #include <algorithm>
@@ -156,6 +158,8 @@ void SimNodelet::onInit() {
   pnh.param("camera_z", rp.camera_z, 1.0);
   pnh.param("robot_radius", rp.robot_radius, 0.25);
   pnh.param("collisions", rp.collisions, true);
+  pnh.param("walkers_yield", rp.walkers_yield, true);
+  pnh.param("walker_safety", rp.walker_safety, 0.3);
   double tilt;
   pnh.param("tilt", tilt, 0.0);
   rp.base.seed = static_cast<unsigned>(seed);
