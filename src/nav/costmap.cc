@@ -97,8 +97,23 @@ void Costmap::inflate() {
   }
 }
 
+bool Costmap::explainedByStatic(const Eigen::Vector2d& eye, const Eigen::Vector2d& q) const {
+  const Eigen::Vector2d d = q - eye;
+  const double r = d.norm();
+  if (r < 1e-6) return false;
+  const double end = r + p_.obstacle_static_margin + p_.obstacle_range_error * r * r;
+  const double step = 0.5 * map_.resolution;
+  for (double s = 0; s <= end; s += step) {
+    int x, y;
+    if (!map_.cellOf(eye + (s / r) * d, &x, &y)) return s < r;  // off the map before the point
+    if (static_obstacle_[size_t(y) * map_.width + x]) return true;
+  }
+  return false;
+}
+
 void Costmap::updateObstacles(const std::vector<Eigen::Vector2d>& obstacles,
-                              const std::vector<Eigen::Vector2d>& free_points, double now) {
+                              const std::vector<Eigen::Vector2d>& free_points, double now,
+                              const Eigen::Vector2d* eye) {
   const size_t n = hits_.size();
   std::vector<uint8_t> in_view;
   if (!p_.obstacle_memory) in_view.assign(n, 0);
@@ -106,11 +121,19 @@ void Costmap::updateObstacles(const std::vector<Eigen::Vector2d>& obstacles,
     int x, y;
     if (map_.cellOf(q, &x, &y)) hits_[size_t(y) * map_.width + x] = 0;
   }
+  // The line-of-sight test once per cell (at its first point): 0 untested, 1 explained, 2 not.
+  std::vector<uint8_t> los;
+  const bool test_los = eye && p_.obstacle_range_error >= 0;
+  if (test_los) los.assign(n, 0);
   for (const auto& q : obstacles) {
     int x, y;
     if (!map_.cellOf(q, &x, &y)) continue;
     const size_t i = size_t(y) * map_.width + x;
     if (static_dist_[i] < p_.obstacle_static_margin) continue;
+    if (test_los) {
+      if (!los[i]) los[i] = explainedByStatic(*eye, q) ? 1 : 2;
+      if (los[i] == 1) continue;
+    }
     if (!in_view.empty()) {
       if (in_view[i]) continue;
       in_view[i] = 1;
@@ -147,6 +170,15 @@ int Costmap::obstacleCells() const {
   const int need = std::max(1, p_.obstacle_hits);
   return static_cast<int>(std::count_if(hits_.begin(), hits_.end(),
                                         [need](uint8_t h) { return h >= need; }));
+}
+
+std::vector<Eigen::Vector2d> Costmap::obstacleCellCentres() const {
+  const int need = std::max(1, p_.obstacle_hits);
+  std::vector<Eigen::Vector2d> out;
+  for (int y = 0; y < map_.height; ++y)
+    for (int x = 0; x < map_.width; ++x)
+      if (hits_[size_t(y) * map_.width + x] >= need) out.push_back(map_.centre(x, y));
+  return out;
 }
 
 std::vector<int8_t> Costmap::toOccupancy() const {

@@ -55,6 +55,13 @@ struct CostmapParams {
   // Obstacle points closer than this to a static obstacle are not marked: the static layer
   // has them already, and stereo errors at wall and door edges would narrow doors.
   double obstacle_static_margin = 0.3;  // [m]
+  // Stereo depth error grows with the range r: an obstacle point whose line of sight from the
+  // camera meets a static obstacle before it (seen "through" a wall: an SGBM mismatch) or
+  // within obstacle_static_margin + obstacle_range_error * r^2 beyond it (the wall itself, its
+  // disparity overestimated) is explained by the static map and not marked. Only when the
+  // camera position is given to updateObstacles. 0.07 / m = 2 px of disparity for the
+  // simulator camera (f 246 px, baseline 0.12 m: dz = z^2 dd / (f b)); < 0: off.
+  double obstacle_range_error = 0.07;  // [1/m]
 };
 
 class Costmap {
@@ -87,12 +94,18 @@ class Costmap {
   // Local obstacle layer. One view at time `now` [s]: `obstacles` are floor projections of
   // obstacle pixels, `free_points` of floor pixels, both in the map frame; cells under free
   // points lose their marks (ray clearing by the floor detector's free pixels). Re-inflates.
+  // `eye` (optional): the camera's floor position, for the line-of-sight test above.
   void updateObstacles(const std::vector<Eigen::Vector2d>& obstacles,
-                       const std::vector<Eigen::Vector2d>& free_points, double now);
+                       const std::vector<Eigen::Vector2d>& free_points, double now,
+                       const Eigen::Vector2d* eye = nullptr);
+  // The line-of-sight test: true if the static map explains an obstacle point at q seen
+  // from `eye` (a static obstacle on the ray before it or within the range tolerance after).
+  bool explainedByStatic(const Eigen::Vector2d& eye, const Eigen::Vector2d& q) const;
   // Forgets marks older than obstacle_decay at `now`; re-inflates if anything changed.
   void decay(double now);
   void clearObstacles();  // the local layer only (the `~clear_costmaps` service)
   int obstacleCells() const;  // cells marked in the local layer
+  std::vector<Eigen::Vector2d> obstacleCellCentres() const;  // their centres (debug output)
 
   // nav_msgs/OccupancyGrid data for rviz: 0..100 from the cost (254/253 -> 100/99, 255 -> -1).
   std::vector<int8_t> toOccupancy() const;

@@ -111,6 +111,56 @@ TEST(Costmap, LocalObstaclesBesideStaticOnesAreNotMarked) {
   EXPECT_NE(cm.cost(12, 10), Costmap::kLethal);
 }
 
+// The door case (office goals 6-19 "blocked" before doors, docs/navigation.md): 0.15 m cells
+// as the office's grid, the navigator's defaults (robot 0.25 + 0.1 m), a wall at x 3.9-4.2 m
+// with a 1.2 m door at y 2.4-3.6 m. SGBM's errors seen from the corridor (x > 4.2) put
+// obstacle points behind the wall and in front of it, 0.45-0.9 m off it at 2-3 m range,
+// outside obstacle_static_margin (0.3 m): they used to be marked and narrowed or shut the door.
+TEST(Costmap, StereoErrorsNearWallsAndDoorsAreExplainedByTheStaticMap) {
+  GridMap m(54, 40, 0.15);
+  for (int j = 0; j < 40; ++j)
+    if (j < 16 || j >= 24) m.at(26, j) = m.at(27, j) = 100;
+  const Eigen::Vector2d behind(3.0, 3.9), front(4.65, 1.0), door(4.05, 3.0);
+  const Eigen::Vector2d eye_b(5.0, 4.5), eye_far(6.6, 1.0), eye_near(5.4, 1.0), eye_d(5.4, 3.0);
+  {  // Without the camera position: the old rule (static margin only) marks all of them.
+    Costmap cm(m, CostmapParams());
+    int x, y;
+    ASSERT_TRUE(cm.cellOf(front, &x, &y));
+    EXPECT_NEAR(cm.staticObstacleDistance(x, y), 0.6, 1e-6);  // > the 0.3 m margin
+    for (int k = 0; k < 2; ++k) cm.updateObstacles({behind, front}, {}, k);
+    EXPECT_EQ(cm.obstacleCells(), 2);
+  }
+  Costmap cm(m, CostmapParams());
+  // Seen through the wall: the ray from (5, 4.5) crosses the wall at y 4.2-4.3 (above the door).
+  EXPECT_TRUE(cm.explainedByStatic(eye_b, behind));
+  // 0.45 m in front of the wall face at 1.95 m range: tolerance 0.3 + 0.07 * 1.95^2 = 0.57 m.
+  EXPECT_TRUE(cm.explainedByStatic(eye_far, front));
+  // The same point at 0.75 m range: tolerance 0.34 m < 0.45 m: a real obstacle, marked.
+  EXPECT_FALSE(cm.explainedByStatic(eye_near, front));
+  // In the doorway, seen straight through it (1.35 m, the room behind is free): marked.
+  EXPECT_FALSE(cm.explainedByStatic(eye_d, door));
+  for (int k = 0; k < 2; ++k) {
+    cm.updateObstacles({behind}, {}, k, &eye_b);
+    cm.updateObstacles({front}, {}, k, &eye_far);
+  }
+  EXPECT_EQ(cm.obstacleCells(), 0) << "phantoms behind / in front of the wall not marked";
+  int dx, dy;
+  ASSERT_TRUE(cm.cellOf(Eigen::Vector2d(4.05, 3.0), &dx, &dy));
+  EXPECT_TRUE(cm.traversable(dx, dy)) << "the door stays open";
+  EXPECT_NEAR(cm.obstacleDistance(dx, dy), 0.6, 1e-6);  // 4 cells to the jamb
+  for (int k = 0; k < 2; ++k) cm.updateObstacles({front}, {}, 2 + k, &eye_near);
+  EXPECT_EQ(cm.obstacleCells(), 1) << "close to the camera the same point is an obstacle";
+  for (int k = 0; k < 2; ++k) cm.updateObstacles({door}, {}, 4 + k, &eye_d);
+  EXPECT_EQ(cm.obstacleCells(), 2);
+  EXPECT_FALSE(cm.traversable(dx, dy)) << "someone standing in the doorway closes it";
+  // obstacle_range_error < 0: the test is off, as without the camera position.
+  CostmapParams off;
+  off.obstacle_range_error = -1;
+  Costmap cm2(m, off);
+  for (int k = 0; k < 2; ++k) cm2.updateObstacles({behind}, {}, k, &eye_b);
+  EXPECT_EQ(cm2.obstacleCells(), 1);
+}
+
 TEST(Costmap, WithoutMemoryObstaclesLeaveWithTheView) {
   GridMap m(20, 20, 0.1);
   CostmapParams p = handParams();

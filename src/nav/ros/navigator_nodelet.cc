@@ -172,6 +172,7 @@ class NavigatorNodelet : public nodelet::Nodelet {
     cp_.obstacle_decay = c.obstacle_decay;
     cp_.obstacle_hits = c.obstacle_hits;
     cp_.obstacle_static_margin = c.obstacle_static_margin;
+    cp_.obstacle_range_error = c.obstacle_range_error;
     mask_median_ = c.mask_median;
     proj_.max_range = c.max_range;
     windows_.top = c.window_top;
@@ -324,6 +325,17 @@ class NavigatorNodelet : public nodelet::Nodelet {
                              q.x(), q.y(), q.z() * 180 / M_PI, c.text.c_str(), view_.left, view_.centre,
                              view_.right, nav_->waypoint().x(), nav_->waypoint().y(), clear,
                              cm->obstacleCells(), nav_->recoveries());
+      if (ros::Time::now().toSec() - last_cells_debug_ > 1.0) {  // (a 1 Hz scan of the grid)
+        last_cells_debug_ = ros::Time::now().toSec();
+        std::string cells;
+        for (const Eigen::Vector2d& p : cm->obstacleCellCentres())
+          if ((p - q.head<2>()).norm() < 3.0) {
+            char b[48];
+            std::snprintf(b, sizeof b, " (%.2f, %.2f)", p.x(), p.y());
+            cells += b;
+          }
+        NODELET_DEBUG("navigator: local cells within 3 m:%s", cells.c_str());
+      }
     }
     if (nav_->replans() != published_replans_) publishPlan();
     if (have && as_->isActive()) {
@@ -352,6 +364,14 @@ class NavigatorNodelet : public nodelet::Nodelet {
     }
     published_replans_ = nav_->replans();
     plan_pub_.publish(p);
+    std::string via;
+    const auto& path = nav_->path();
+    for (size_t i = 0; i < path.size(); i += std::max<size_t>(1, path.size() / 8)) {
+      char b[48];
+      std::snprintf(b, sizeof b, " (%.2f, %.2f)", path[i].x(), path[i].y());
+      via += b;
+    }
+    NODELET_DEBUG("navigator: plan %d, %zu points:%s", nav_->replans(), path.size(), via.c_str());
   }
 
   void publishCostmap() {
@@ -412,7 +432,8 @@ class NavigatorNodelet : public nodelet::Nodelet {
       view_ = nav::windowOccupancy(mask, windows_);
       have_view_ = true;
       if (costmap_) {
-        costmap_->updateObstacles(obstacles, free_pts, now);
+        const Eigen::Vector2d eye = T_map_cam.translation().head<2>();
+        costmap_->updateObstacles(obstacles, free_pts, now, &eye);
         costmap_dirty_ = true;
       }
     }
@@ -483,7 +504,8 @@ class NavigatorNodelet : public nodelet::Nodelet {
   std::mutex mutex_;
   boost::recursive_mutex reconf_mutex_;
   std::string global_frame_, base_frame_;
-  double control_rate_ = 5, costmap_rate_ = 1, head_tilt_ = 0.5, idle_view_period_ = 1, last_view_ = -1e9;
+  double control_rate_ = 5, costmap_rate_ = 1, head_tilt_ = 0.5, idle_view_period_ = 1, last_view_ = -1e9,
+         last_cells_debug_ = -1e9;
   bool command_tilt_ = true, simple_goal_ = false, costmap_dirty_ = false, have_view_ = false;
   int mask_median_ = 5, published_replans_ = -1;
   nav::NavigatorParams np_;
