@@ -311,7 +311,8 @@ std::shared_ptr<Costmap> officeMap() {
 }
 
 // The goals of `nav_eval` seed 1 that ended "blocked" before a door or in a room corner
-// (docs/navigation.md, closed loop), each from the previous goal's pose, driven kinematically
+// (docs/navigation.md, closed loop; 11 and 15: the two the simulator still failed after the
+// fixes, with the stereo view), each from the previous goal's pose, driven kinematically
 // on the office's true grid with the synthetic view: every one is reached within 0.1 m / 5 deg,
 // the robot's disc (0.25 m) never touches a wall.
 struct OfficeLeg {
@@ -323,8 +324,10 @@ const OfficeLeg kOfficeLegs[] = {
     {7, {1.17, 7.78, 154 * M_PI / 180}, {0.72, 11.82, 122 * M_PI / 180}},
     {9, {16.92, 10.62, -4 * M_PI / 180}, {0.72, 1.48, -11 * M_PI / 180}},
     {10, {0.72, 1.48, -11 * M_PI / 180}, {14.52, 18.58, 125 * M_PI / 180}},
+    {11, {14.52, 18.58, 125 * M_PI / 180}, {17.08, 9.12, -15 * M_PI / 180}},
     {12, {17.08, 9.12, -15 * M_PI / 180}, {14.38, 7.18, 57 * M_PI / 180}},
     {13, {14.38, 7.18, 57 * M_PI / 180}, {4.92, 16.47, 165 * M_PI / 180}},
+    {15, {17.52, 10.92, 102 * M_PI / 180}, {8.68, 3.72, 7 * M_PI / 180}},
     {18, {16.32, 5.08, -56 * M_PI / 180}, {3.42, 2.38, -120 * M_PI / 180}},
     {19, {3.42, 2.38, -120 * M_PI / 180}, {11.08, 14.38, 163 * M_PI / 180}},
 };
