@@ -28,8 +28,11 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "bench_util.h"
 #include "common/timing.h"
 #include "features/sift_stereo_matcher.h"
+
+using sigma::bench::cpuMs;
 
 namespace {
 
@@ -44,12 +47,6 @@ double mean(const std::vector<double>& v) {
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v.empty() ? 0 : v[v.size() / 2];
-}
-
-double cpuMs() {
-  timespec ts;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
 }
 
 struct CaseResult {

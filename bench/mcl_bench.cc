@@ -21,6 +21,7 @@
 #include <opencv2/features2d.hpp>
 #include <opencv2/flann.hpp>
 
+#include "bench_util.h"
 #include "common/stage_timer.h"
 #include "mcl/sigma_mcl.h"
 #include "mcl/synthetic_scene.h"
@@ -28,25 +29,10 @@
 using namespace sigma;
 using namespace sigma::mcl;
 
+using sigma::bench::cpuMs;
+using sigma::bench::parseList;
+
 namespace {
-
-// CPU time of this process [ms], summed over threads: the total work per update (robust to
-// other load on a shared machine); ms_per_update_* is wall time (what a robot waits for).
-double cpuMs() {
-  timespec ts;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
-}
-
-std::vector<int> parseList(const char* s) {
-  std::vector<int> out;
-  for (const char* p = s; *p;) {
-    out.push_back(std::atoi(p));
-    while (*p && *p != ',') ++p;
-    if (*p == ',') ++p;
-  }
-  return out;
-}
 
 struct RunResult {
   double mean = 0, p95 = 0, cpu = 0, err = 0;

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_util.h"
 #include "common/stage_timer.h"
 #include "slam/sigma_slam.h"
 #include "slam/synthetic_scenario.h"
@@ -24,23 +25,10 @@
 using namespace sigma;
 using namespace sigma::slam;
 
+using sigma::bench::cpuMs;
+using sigma::bench::parseList;
+
 namespace {
-
-double cpuMs() {
-  timespec ts;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
-}
-
-std::vector<int> parseList(const char* s) {
-  std::vector<int> out;
-  for (const char* p = s; *p;) {
-    out.push_back(std::atoi(p));
-    while (*p && *p != ',') ++p;
-    if (*p == ',') ++p;
-  }
-  return out;
-}
 
 struct RunResult {
   double mean = 0, p95 = 0, cpu = 0, ate = 0;
