@@ -10,10 +10,7 @@ ground truth: prints one JSON line (delivered, right_person, contacts, sim_time_
 locations_tried, ...), writes DIR/timeline.json, DIR/run.png (route over the occupancy map),
 DIR/trace.txt (Fig 4.6/4.7-style lines: time, what was observed, the new action)."""
 import json
-import math
 import os
-import re
-import subprocess
 import sys
 import time
 
@@ -110,7 +107,7 @@ def trace_lines(timeline):
 
 def run(a, db, sc, pomdp_policy_file):
     """One delivery on the real stack; returns the exit code (prints the JSON line)."""
-    from sigma_robot.supervisor.run_task import free_port, missing_interfaces
+    from sigma_robot.supervisor.run_task import run_launch
     out = os.path.abspath(a.out)
     os.makedirs(out, exist_ok=True)
 
@@ -127,38 +124,8 @@ def run(a, db, sc, pomdp_policy_file):
     with open(os.path.join(out, 'run.launch'), 'w') as f:
         f.write(launch_xml(a, sc, os.path.join(out, 'world.yaml'), roles, out,
                            pomdp_policy_file))
-    port = free_port()
-    env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % port)
-    os.environ['ROS_MASTER_URI'] = env['ROS_MASTER_URI']
-    log = open(os.path.join(out, 'roslaunch.log'), 'w')
-    procs = [subprocess.Popen(['roscore', '-p', str(port)], env=env, stdout=log, stderr=log)]
-    wall0 = time.time()
-    try:
-        import rosgraph
-        while not rosgraph.is_master_online() and time.time() - wall0 < 30:
-            time.sleep(0.2)
-        procs.append(subprocess.Popen(['roslaunch', os.path.join(out, 'run.launch')], env=env,
-                                      stdout=log, stderr=log))
-        miss = missing_interfaces(a.wait_stack, REQUIRED, alive=lambda: procs[-1].poll() is None)
-        if procs[-1].poll() is not None:
-            log.flush()
-            with open(os.path.join(out, 'roslaunch.log')) as f:
-                tail = [re.sub(r'\x1b\[[0-9;]*m', '', l).strip() for l in f if l.strip()][-3:]
-            return fail('run_task messenger: roslaunch %s exited (%d): %s' % (
-                os.path.join(out, 'run.launch'), procs[-1].returncode, ' | '.join(tail)))
-        if miss:
-            return fail('run_task messenger: missing after %.0f s: %s' % (a.wait_stack, '; '.join(
-                '%s %s (%s)' % (k, n, w) for k, n, w in miss)))
-        return monitor(a, db, sc, roles, out, wall0)
-    finally:
-        for p in reversed(procs):
-            if p.poll() is None:
-                p.send_signal(2)
-                try:
-                    p.wait(20)
-                except subprocess.TimeoutExpired:
-                    p.kill()
-        log.close()
+    return run_launch(os.path.join(out, 'run.launch'), out, a.wait_stack, 'run_task messenger',
+                      fail, lambda wall0: monitor(a, db, sc, roles, out, wall0), REQUIRED)
 
 
 def monitor(a, db, sc, roles, out, wall0):

@@ -138,6 +138,44 @@ def missing_interfaces(timeout, required=REQUIRED, alive=lambda: True):
         time.sleep(0.5)
 
 
+def run_launch(launch, out, wait_stack, label, fail, body, required=REQUIRED):
+    """Starts roscore on a free port and `roslaunch launch` (both logged to out/roslaunch.log),
+    waits up to wait_stack s for the `required` interfaces, then returns body(wall0) (wall0 =
+    when roscore was started); a roslaunch that exits or a missing interface is reported by
+    fail(text) naming them. Everything started is stopped (SIGINT, then kill) at the end."""
+    port = free_port()
+    env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % port)
+    os.environ['ROS_MASTER_URI'] = env['ROS_MASTER_URI']
+    log = open(os.path.join(out, 'roslaunch.log'), 'w')
+    procs = [subprocess.Popen(['roscore', '-p', str(port)], env=env, stdout=log, stderr=log)]
+    wall0 = time.time()
+    try:
+        import rosgraph
+        while not rosgraph.is_master_online() and time.time() - wall0 < 30:
+            time.sleep(0.2)
+        procs.append(subprocess.Popen(['roslaunch', launch], env=env, stdout=log, stderr=log))
+        miss = missing_interfaces(wait_stack, required, alive=lambda: procs[-1].poll() is None)
+        if procs[-1].poll() is not None:
+            log.flush()
+            with open(os.path.join(out, 'roslaunch.log')) as f:
+                tail = [re.sub(r'\x1b\[[0-9;]*m', '', l).strip() for l in f if l.strip()][-3:]
+            return fail('%s: roslaunch %s exited (%d): %s' % (
+                label, launch, procs[-1].returncode, ' | '.join(tail)))
+        if miss:
+            return fail('%s: missing after %.0f s: %s' % (label, wait_stack, '; '.join(
+                '%s %s (%s)' % (k, n, w) for k, n, w in miss)))
+        return body(wall0)
+    finally:
+        for p in reversed(procs):
+            if p.poll() is None:
+                p.send_signal(2)
+                try:
+                    p.wait(20)
+                except subprocess.TimeoutExpired:
+                    p.kill()
+        log.close()
+
+
 def plot(out, world, path, offers, groups, hb):
     import matplotlib
     matplotlib.use('Agg')
@@ -205,40 +243,12 @@ def main(argv=None):
                     'pass --stack FILE' % args.stack)
     with open(os.path.join(out, 'run.launch'), 'w') as f:
         f.write(launch_xml(args, world_path, world, out))
-    port = free_port()
-    env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % port)
-    os.environ['ROS_MASTER_URI'] = env['ROS_MASTER_URI']
-    log = open(os.path.join(out, 'roslaunch.log'), 'w')
-    procs = [subprocess.Popen(['roscore', '-p', str(port)], env=env, stdout=log, stderr=log)]
-    try:
-        import rosgraph
-        t = time.time()
-        while not rosgraph.is_master_online() and time.time() - t < 30:
-            time.sleep(0.2)
-        procs.append(subprocess.Popen(['roslaunch', os.path.join(out, 'run.launch')], env=env,
-                                      stdout=log, stderr=log))
-        miss = missing_interfaces(args.wait_stack, alive=lambda: procs[-1].poll() is None)
-        if procs[-1].poll() is not None:
-            log.flush()
-            with open(os.path.join(out, 'roslaunch.log')) as f:
-                tail = [re.sub(r'\x1b\[[0-9;]*m', '', l).strip() for l in f if l.strip()][-3:]
-            return fail('run_task: roslaunch %s exited (%d): %s' % (
-                os.path.join(out, 'run.launch'), procs[-1].returncode, ' | '.join(tail)))
-        if miss:
-            return fail('run_task: missing after %.0f s: %s' % (args.wait_stack, '; '.join(
-                '%s %s (%s)' % (k, n, w) for k, n, w in miss)))
+    def ready(_wall0):
         optional_missing = missing_interfaces(0.0, OPTIONAL)
         return monitor(args, out, world, math.radians(world['home_base'][2]),
                        global_localization=not optional_missing)
-    finally:
-        for p in reversed(procs):
-            if p.poll() is None:
-                p.send_signal(2)
-                try:
-                    p.wait(20)
-                except subprocess.TimeoutExpired:
-                    p.kill()
-        log.close()
+    return run_launch(os.path.join(out, 'run.launch'), out, args.wait_stack, 'run_task', fail,
+                      ready)
 
 
 def monitor(args, out, world, hb_yaw, global_localization=True):
