@@ -4,6 +4,8 @@
 #include <ctime>
 #include <vector>
 
+#include <Eigen/Geometry>
+
 namespace sigma {
 namespace bench {
 
@@ -24,6 +26,15 @@ inline std::vector<int> parseList(const char* s) {
     if (*p == ',') ++p;
   }
   return out;
+}
+
+// Bit-identical particle poses (the 1-thread vs 2-thread checks of the benches).
+inline bool identical(const std::vector<Eigen::Isometry3d>& a,
+                      const std::vector<Eigen::Isometry3d>& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i)
+    if (!(a[i].matrix().array() == b[i].matrix().array()).all()) return false;
+  return true;
 }
 
 }  // namespace bench

@@ -30,6 +30,7 @@ using namespace sigma;
 using namespace sigma::mcl;
 
 using sigma::bench::cpuMs;
+using sigma::bench::identical;
 using sigma::bench::parseList;
 
 namespace {
@@ -98,13 +99,6 @@ double openCvFlannMs(const std::vector<Landmark>& lms, const std::vector<StereoF
     ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
   }
   return ms / (fs.size() - 1);
-}
-
-bool identical(const std::vector<Eigen::Isometry3d>& a, const std::vector<Eigen::Isometry3d>& b) {
-  if (a.size() != b.size()) return false;
-  for (size_t i = 0; i < a.size(); ++i)
-    if (!(a[i].matrix().array() == b[i].matrix().array()).all()) return false;
-  return true;
 }
 
 }  // namespace

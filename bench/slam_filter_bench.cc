@@ -26,6 +26,7 @@ using namespace sigma;
 using namespace sigma::slam;
 
 using sigma::bench::cpuMs;
+using sigma::bench::identical;
 using sigma::bench::parseList;
 
 namespace {
@@ -62,13 +63,6 @@ RunResult runFilter(const SyntheticScenario& sc, int n, int threads, uint64_t se
   res.landmarks = slam.liveLandmarks();
   res.particles = slam.particlePoses();
   return res;
-}
-
-bool identical(const std::vector<Eigen::Isometry3d>& a, const std::vector<Eigen::Isometry3d>& b) {
-  if (a.size() != b.size()) return false;
-  for (size_t i = 0; i < a.size(); ++i)
-    if (!(a[i].matrix().array() == b[i].matrix().array()).all()) return false;
-  return true;
 }
 
 }  // namespace
