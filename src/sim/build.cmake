@@ -1,7 +1,7 @@
 # sim: headless stereo simulator (worlds, software stereo renderer, differential-drive base,
 # waypoint driver), its ROS shells (SimNodelet, sim_node) and tools (sim_record, ...).
 add_library(sigma_sim
-  src/sim/world.cc src/sim/stereo_renderer.cc src/sim/diff_drive.cc src/sim/sim_robot.cc
+  src/sim/world.cc src/sim/person_motion.cc src/sim/stereo_renderer.cc src/sim/diff_drive.cc src/sim/sim_robot.cc
   src/sim/waypoint_driver.cc src/sim/true_grid.cc src/sim/people_truth.cc src/sim/tray_scene.cc
   src/sim/random_path.cc)
 target_link_libraries(sigma_sim sigma_common ${OpenCV_LIBS} yaml-cpp)
