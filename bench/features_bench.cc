@@ -13,7 +13,8 @@
 //    extract_ms = the matcher's left + right extraction (concurrent), stereo_match_ms = row
 //    search + ratio/mutual + uniqueness/subpixel checks, of which checks_ms; ratios
 //    extract_vs_opencv_sift (pair vs one image: 1 = both images for the price of one) and
-//    total_vs_opencv_sift.
+//    total_vs_opencv_sift; each size twice, `first_octave` -1 (default: cv::SIFT's doubled
+//    image) and 0 (SIFT from the image's own resolution; the floor stays cv::SIFT's default).
 //  "features_sift_stereo" (320x240 and 640x480, unless --stages-only): budgets 600 and
 //    unlimited, with the disparity uniqueness check and without it (match_ms_vs_no_check).
 // ms_per_frame is wall time; cpu_ms_per_frame the process CPU time (all threads).
@@ -161,24 +162,28 @@ int main(int argc, char** argv) {
     cv::Mat l, r;
     cv::resize(L, l, size, 0, 0, cv::INTER_AREA);
     cv::resize(R, r, size, 0, 0, cv::INTER_AREA);
+    for (const int first_octave : {-1, 0}) {
     sigma::SiftStereoParams p;  // defaults: budget per 320x240, scaled with the area
     p.max_disparity = size.width * 0.3;
+    p.first_octave = first_octave;  // -1 = the default; 0 = SIFT from the image's own size
     const sigma::SiftStereoMatcher matcher(p);
     const auto cam = sigma::StereoCamera::fromFov(size.width, size.height, 1.0, 0.12);
     const OpenCvSift cv_sift = runOpenCvSift(matcher, l, frames);
     const CaseResult c = runMatcher(matcher, l, r, cam, frames);
-    std::printf("{\"bench\":\"features_stages\",\"width\":%d,\"height\":%d,\"frames\":%d,"
+    std::printf("{\"bench\":\"features_stages\",\"width\":%d,\"height\":%d,\"first_octave\":%d,\"frames\":%d,"
                 "\"keypoint_budget\":%d,\"left_keypoints\":%d,\"matches\":%zu,"
                 "\"detect_ms\":%.2f,\"describe_ms\":%.2f,\"opencv_sift_ms\":%.2f,"
                 "\"extract_ms\":%.2f,\"stereo_match_ms\":%.2f,\"checks_ms\":%.2f,"
                 "\"ms_per_frame\":%.2f,\"median_ms\":%.2f,\"cpu_ms_per_frame\":%.2f,"
                 "\"extract_vs_opencv_sift\":%.3f,\"total_vs_opencv_sift\":%.3f}\n",
-                size.width, size.height, frames, matcher.keypointBudget(size.width, size.height),
+                size.width, size.height, first_octave, frames,
+                matcher.keypointBudget(size.width, size.height),
                 c.left_keypoints, c.matches, cv_sift.detect, cv_sift.describe,
                 cv_sift.detect_and_compute, c.extract, c.match, c.checks, c.total, c.median_total,
                 c.cpu, c.extract / cv_sift.detect_and_compute,
                 c.total / cv_sift.detect_and_compute);
     std::fflush(stdout);
+    }
   }
   if (stages_only) return 0;
   for (const cv::Size size : {cv::Size(320, 240), cv::Size(640, 480)}) {

@@ -3,6 +3,8 @@
 # --params params/kitti.yaml). Measured in docs/robustness.md (KITTI).
 sift_stereo:
   max_disparity: 200        # nearest point fx * b / 200 = 1.9 m (default 96: 4 m)
+  first_octave: 0           # SIFT from the 1226 x 370 image itself, not cv::SIFT's doubled
+                            # 2452 x 740: front end 4.6x faster, end drift 0.63 % -> 0.51 %
 visual_odometry:
   frame_rate: 10.0
   max_speed: 30.0           # [m/s] 108 km/h

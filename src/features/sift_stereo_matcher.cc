@@ -256,7 +256,26 @@ void SiftStereoMatcher::extract(const cv::Mat& image, std::vector<cv::KeyPoint>*
       cv::SIFT::create(keypointBudget(grey.cols, grey.rows), params_.octave_layers,
                        params_.contrast_threshold, params_.edge_threshold, params_.sift_sigma);
   keypoints->clear();
-  sift->detectAndCompute(grey, cv::noArray(), *keypoints, *descriptors);
+  if (params_.first_octave == 0) {
+    // cv::SIFT always doubles its input: give it the image halved (2x2 means), so its octave
+    // -1 is this image's octave 0. Half pixel i is centred on x = 2i + 0.5; cv::SIFT reports
+    // half/doubled coordinates 0.25 px right of the truth (its bilinear doubling puts doubled
+    // pixel j at j/2 - 0.25, and it halves j): x = 2 (x' - 0.25) + 0.5 = 2 x'. (The default
+    // pyramid's keypoints keep that +0.25 px, in u and v of both images alike.)
+    cv::Mat half;
+    cv::resize(grey, half, cv::Size(grey.cols / 2, grey.rows / 2), 0, 0, cv::INTER_AREA);
+    sift->detectAndCompute(half, cv::noArray(), *keypoints, *descriptors);
+    for (cv::KeyPoint& k : *keypoints) {
+      k.pt = cv::Point2f(2.f * k.pt.x, 2.f * k.pt.y);
+      k.size *= 2.f;
+      k.octave += 1;  // the octave byte: one octave coarser in this image's pyramid
+    }
+  } else if (params_.first_octave == -1) {
+    sift->detectAndCompute(grey, cv::noArray(), *keypoints, *descriptors);
+  } else {
+    throw std::invalid_argument("sift_stereo: first_octave must be -1 or 0, got " +
+                                std::to_string(params_.first_octave));
+  }
   if (descriptors->empty()) *descriptors = cv::Mat(0, 128, CV_32F);
 }
 

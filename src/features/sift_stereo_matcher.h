@@ -20,6 +20,11 @@ struct SiftStereoParams {
   int keypoint_reference_area = 76800;  // larger images keep max_keypoints * area / this
                                     // (the budget scales with the image; 0 = fixed budget)
   int octave_layers = 3;            // DoG layers per octave
+  int first_octave = -1;            // -1: cv::SIFT's own pyramid, which starts from the image
+                                    // doubled (octave -1, 3/4 of its work); 0: start at the
+                                    // image's own resolution (SIFT runs on the image halved,
+                                    // which cv::SIFT doubles back: the same octave 0 and up,
+                                    // the finest keypoints dropped, ~4x less work)
   double contrast_threshold = 0.03; // DoG contrast threshold (lower = more keypoints)
   double edge_threshold = 10;       // principal-curvature ratio for edge rejection
   double sift_sigma = 1.6;          // Gaussian of octave 0

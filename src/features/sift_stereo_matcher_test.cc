@@ -140,6 +140,58 @@ TEST(SiftStereoMatcher, SlantedPlaneWithinClaimedCovariance) {
   }
 }
 
+// first_octave 0 (SIFT from the image itself, not cv::SIFT's doubled image): the same plane at
+// 640x480 stays within the claimed covariance, and its keypoints sit where the default
+// pyramid puts the same features, less the default's own +0.25 px (see extract()).
+TEST(SiftStereoMatcher, FirstOctaveZeroKeepsGeometryAndPositions) {
+  const cv::Mat tex = loadGrey("graf1.png");
+  ASSERT_FALSE(tex.empty());
+  const StereoCamera cam = StereoCamera::fromFov(640, 480, 66.0 * M_PI / 180.0, 0.12);
+  TexturedPlane plane;
+  const double a = 35.0 * M_PI / 180.0;
+  plane.e1 = Eigen::Vector3d(std::cos(a), 0, std::sin(a));
+  plane.e2 = Eigen::Vector3d(0, 1, 0);
+  plane.m = 4.0 / tex.cols;
+  plane.O = Eigen::Vector3d(0, 0, 2.6) - plane.e1 * (0.5 * tex.cols * plane.m) -
+            plane.e2 * (0.5 * tex.rows * plane.m);
+  cv::Mat left, right;
+  renderPair(plane, tex, cam, 7, &left, &right);
+  SiftStereoParams p;
+  p.max_disparity = 192;
+  const StereoFrame ref = SiftStereoMatcher(p).match(left, right, cam);
+  p.first_octave = 0;
+  const SiftStereoMatcher fast(p);
+  const StereoFrame frame = fast.match(left, right, cam);
+  const PlaneErrors e = evaluate(frame, plane, cam);
+  ASSERT_GE(e.n, 100);
+  EXPECT_LT(frame.left_keypoints, ref.left_keypoints);  // the finest octave is gone
+  EXPECT_LT(e.outliers, 0.05 * e.n);
+  EXPECT_GE(e.inside3, 0.90 * e.n);
+  EXPECT_LT(e.median_depth_error, 0.05);
+  // The same features in both runs: nearest default feature within 1 px.
+  double du = 0, dv = 0, dd = 0;
+  int same = 0;
+  for (const StereoFeature& f : frame.features) {
+    const StereoFeature* best = nullptr;
+    double bd = 1.0;
+    for (const StereoFeature& g : ref.features) {
+      const double d = std::hypot(f.u_left - g.u_left, f.v_left - g.v_left);
+      if (d < bd) bd = d, best = &g;
+    }
+    if (!best) continue;
+    ++same;
+    du += f.u_left - best->u_left;
+    dv += f.v_left - best->v_left;
+    dd += (f.u_left - f.u_right) - (best->u_left - best->u_right);
+  }
+  ASSERT_GE(same, 50);
+  EXPECT_NEAR(du / same, -0.25, 0.1);
+  EXPECT_NEAR(dv / same, -0.25, 0.1);
+  EXPECT_LT(std::abs(dd / same), 0.1);
+  p.first_octave = 1;
+  EXPECT_THROW(SiftStereoMatcher(p).match(left, right, cam), std::invalid_argument);
+}
+
 // A fronto-parallel plane tiled with one 96x96 crop of graf1 (period 16 px in the image, true
 // disparity ~1 period): SIFT descriptors repeat, so ratio + mutual let wrong disparities
 // through; the uniqueness check along the row drops them (and the ambiguous right ones).

@@ -7,6 +7,7 @@ ParamTable siftStereoParamTable(SiftStereoParams* p) {
   t.add("max_keypoints", &p->max_keypoints)
       .add("keypoint_reference_area", &p->keypoint_reference_area)
       .add("octave_layers", &p->octave_layers)
+      .add("first_octave", &p->first_octave)
       .add("contrast_threshold", &p->contrast_threshold)
       .add("edge_threshold", &p->edge_threshold)
       .add("ratio", &p->ratio)

@@ -129,6 +129,7 @@ class SiftStereoNodelet : public nodelet::Nodelet {
     p.max_keypoints = c.max_keypoints;
     p.keypoint_reference_area = c.keypoint_reference_area;
     p.octave_layers = c.octave_layers;
+    p.first_octave = c.first_octave;
     p.contrast_threshold = c.contrast_threshold;
     p.edge_threshold = c.edge_threshold;
     p.ratio = c.ratio;
