@@ -37,7 +37,7 @@ void FilterFrontEnd::reset() {
   queue_.clear();
   vo_.clear();
   have_last_vo_ = false;
-  last_processed_ = last_in_ = -1;
+  last_processed_ = last_in_ = last_update_ = -1;
   diffs_.clear();
   period_ = 0;
   acc_empty_ = true;
@@ -119,6 +119,7 @@ FilterStep FilterFrontEnd::step(Queued& q) {
     acc_empty_ = true;
     s.motion = m.motion;
     s.update = true;
+    last_update_ = t;
   } else {
     if (acc_empty_) {
       acc_ = m.motion;
@@ -139,9 +140,13 @@ FilterStep FilterFrontEnd::step(Queued& q) {
     const bool every = params_.update_min_d <= 0 && params_.update_min_a <= 0;
     s.update = every || always_update_ || !acc_.ok() ||
                (params_.update_min_d > 0 && d > params_.update_min_d) ||
-               (params_.update_min_a > 0 && a > params_.update_min_a);
+               (params_.update_min_a > 0 && a > params_.update_min_a) ||
+               (params_.update_period > 0 && t - last_update_ >= params_.update_period);
     s.motion = acc_;
-    if (s.update) acc_empty_ = true;
+    if (s.update) {
+      acc_empty_ = true;
+      last_update_ = t;
+    }
   }
   s.frame = std::move(q.frame);
   return s;

@@ -21,6 +21,8 @@ struct FilterFrontEndParams {
   double vo_wait = 0.5;      // [s] a frame waits this long (sensor time) for its vo/odom
   double update_min_d = 0;   // [m] the filter updates once the camera moved this far ...
   double update_min_a = 0;   // [rad] ... or turned this much (both 0: every frame)
+  double update_period = 0;  // [s] ... or this long passed since the last update (gmapping's
+                             // temporalUpdate; 0 = off; only with a distance/angle gate)
   // Wheel odometry for frames without vo/odom (fuse is forced off: vo/odom is already the
   // fused motion of the visual_odometry front end).
   MotionSourceParams source;
@@ -85,6 +87,7 @@ class FilterFrontEnd {
   bool have_last_vo_ = false;
   VoSample last_vo_;               // the vo/odom of the previous processed frame
   double last_processed_ = -1;     // stamp of the previous processed frame
+  double last_update_ = -1;        // stamp of the last frame that updated the filter
   double last_in_ = -1;
   std::deque<double> diffs_;
   double period_ = 0;

@@ -100,5 +100,37 @@ TEST(FilterFrontEnd, GatesUpdatesAndAccumulatesTheMotion) {
   EXPECT_EQ(updates[1].frame.stamp, 3 / 15.0);
 }
 
+TEST(FilterFrontEnd, TemporalUpdateWhileStandingStill) {
+  FilterFrontEndParams p;
+  p.update_min_d = 0.5;      // never reached: the robot stands still ...
+  p.update_period = 0.3;     // ... so only the clock updates the filter (gmapping's temporalUpdate)
+  FilterFrontEnd fe(p);
+  std::vector<double> stamps;
+  int gated = 0;
+  for (int k = 0; k < 15; ++k) {
+    const double t = k * 0.1;
+    fe.addVo(sampleAt(t, Eigen::Isometry3d::Identity(), "visual"));
+    fe.addFrame(frameAt(t), nullptr, Eigen::Isometry3d::Identity());
+    for (auto& s : fe.poll(t)) {
+      if (s.update) stamps.push_back(s.frame.stamp);
+      else ++gated;
+    }
+  }
+  // t = 0 (first), then every 0.3 s: 0.3, 0.6, 0.9, 1.2 (within float: k * 0.1).
+  ASSERT_EQ(stamps.size(), 5u) << gated;
+  EXPECT_EQ(gated, 10);
+  for (size_t i = 1; i < stamps.size(); ++i) EXPECT_NEAR(stamps[i] - stamps[i - 1], 0.3, 0.11);
+  p.update_period = 0;  // off: standing still never updates
+  fe.setParams(p);
+  int more = 0;
+  for (int k = 15; k < 25; ++k) {
+    const double t = k * 0.1;
+    fe.addVo(sampleAt(t, Eigen::Isometry3d::Identity(), "visual"));
+    fe.addFrame(frameAt(t), nullptr, Eigen::Isometry3d::Identity());
+    for (auto& s : fe.poll(t)) more += s.update;
+  }
+  EXPECT_EQ(more, 0);
+}
+
 }  // namespace
 }  // namespace sigma

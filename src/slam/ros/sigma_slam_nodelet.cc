@@ -25,8 +25,11 @@
 //   uses wheel odometry) ~map_update_interval (5 s: grid/landmark publishing) ~dense_grid (true)
 //   ~match_ratio (0.8) ~match_max_distance (300) ~global_subset (4) ~max_new_sigma (0.8 m)
 //   ~min_observations_to_save (2) ~rectified ("auto"), ~delta (0.15 m: grid cell, gmapping's
-//   name), and every cfg/SigmaSlam.cfg parameter (dynamic_reconfigure; planar on by default).
+//   name), ~linearUpdate (0 m) ~angularUpdate (0 rad) ~temporalUpdate (-1 s: off) (gmapping's
+//   update gates, in FilterFrontEnd; 0 / 0 = every frame, the thesis), and every
+//   cfg/SigmaSlam.cfg parameter (dynamic_reconfigure; planar on by default).
 //   ~particles is fixed for a run (the filter is built with the first frame).
+#include <algorithm>
 #include <cstdlib>
 #include <deque>
 #include <filesystem>
@@ -100,6 +103,14 @@ class SigmaSlamNodelet : public nodelet::Nodelet {
     pnh.param<std::string>("map_dir", map_dir_, "");  // set: ~save_map with no name writes here
     sigma::FilterFrontEndParams fp;
     pnh.param("vo_wait", fp.vo_wait, 0.5);
+    // gmapping's update gates: the filter updates once the camera moved linearUpdate [m] or
+    // turned angularUpdate [rad] since the last update, or temporalUpdate [s] passed (< 0 off);
+    // 0 / 0: every frame (the thesis; the default). Gated frames re-publish map -> odom.
+    double temporal = -1.0;
+    pnh.param("linearUpdate", fp.update_min_d, 0.0);
+    pnh.param("angularUpdate", fp.update_min_a, 0.0);
+    pnh.param("temporalUpdate", temporal, -1.0);
+    fp.update_period = std::max(0.0, temporal);
     front_.setParams(fp);
     pnh.param("map_update_interval", map_update_interval_, 5.0);
     pnh.param("dense_grid", dense_grid_, true);
@@ -273,6 +284,10 @@ class SigmaSlamNodelet : public nodelet::Nodelet {
       cam_frame_ = frame_id;
       slam_.reset(new SigmaSlam(params_, odom_base * base_cam));  // map = odom at the start
     }
+    if (!s.update) {  // gated: no filter update; the motion accumulates in the front end
+      if (have_map_odom_) sendMapOdom(t);
+      return;
+    }
     const sigma::StereoFrame& frame = s.frame;
     // The motion comes ready from the front end (vo/odom, else wheels, else none).
     const sigma::slam::StepReport r = slam_->process(frame, s.motion, false, odom_base);
@@ -304,17 +319,22 @@ class SigmaSlamNodelet : public nodelet::Nodelet {
       }
     }
     if (has_odom) {  // map -> odom such that map -> odom -> base_link = best * cam_to_base
-      const Eigen::Isometry3d map_odom = best * cam_to_base * odom_base.inverse();
-      geometry_msgs::TransformStamped ts = tf2::eigenToTransform(map_odom);
-      ts.header.stamp = t + ros::Duration(transform_tolerance_);
-      ts.header.frame_id = map_frame_;
-      ts.child_frame_id = odom_frame_;
-      tf_broadcaster_.sendTransform(ts);
+      map_odom_ = best * cam_to_base * odom_base.inverse();
+      have_map_odom_ = true;
+      sendMapOdom(t);
     }
     particles_pub_.publish(sigma::slam::poseArray(slam_->particlePoses(), cam_to_base, map_frame_, t));
     std_msgs::Float64 e;
     e.data = slam_->poseEntropy();
     entropy_pub_.publish(e);
+  }
+
+  void sendMapOdom(const ros::Time& t) {
+    geometry_msgs::TransformStamped ts = tf2::eigenToTransform(map_odom_);
+    ts.header.stamp = t + ros::Duration(transform_tolerance_);
+    ts.header.frame_id = map_frame_;
+    ts.child_frame_id = odom_frame_;
+    tf_broadcaster_.sendTransform(ts);
   }
 
   bool currentGrid(sigma::slam::OccupancyGrid* g) {
@@ -394,6 +414,8 @@ class SigmaSlamNodelet : public nodelet::Nodelet {
   double transform_tolerance_ = 0.1, map_update_interval_ = 5.0, grid_delta_ = 0.15;
   bool dense_grid_ = true;
   sigma::FilterFrontEnd front_;
+  Eigen::Isometry3d map_odom_ = Eigen::Isometry3d::Identity();  // the last one sent
+  bool have_map_odom_ = false;
   std::map<double, std::pair<ros::Time, std::string>> frame_ids_;  // frames queued in front_
   std::map<ros::Time, std::pair<cv::Mat, cv::Mat>> pairs_;
   sensor_msgs::CameraInfoConstPtr left_info_, right_info_;
