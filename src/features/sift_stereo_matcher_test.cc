@@ -100,11 +100,8 @@ PlaneErrors evaluate(const StereoFrame& frame, const TexturedPlane& plane,
   return e;
 }
 
-TEST(SiftStereoMatcher, SlantedPlaneWithinClaimedCovariance) {
-  const cv::Mat tex = loadGrey("graf1.png");
-  ASSERT_FALSE(tex.empty());
-  const StereoCamera cam = StereoCamera::fromFov(320, 240, 66.0 * M_PI / 180.0, 0.12);
-  // Plane 2..3.5 m away, slanted 35 degrees about the vertical axis.
+// The texture on a plane 2..3.5 m away, slanted 35 degrees about the vertical axis.
+TexturedPlane slantedPlane(const cv::Mat& tex) {
   TexturedPlane plane;
   const double a = 35.0 * M_PI / 180.0;
   plane.e1 = Eigen::Vector3d(std::cos(a), 0, std::sin(a));
@@ -112,6 +109,14 @@ TEST(SiftStereoMatcher, SlantedPlaneWithinClaimedCovariance) {
   plane.m = 4.0 / tex.cols;
   plane.O = Eigen::Vector3d(0, 0, 2.6) - plane.e1 * (0.5 * tex.cols * plane.m) -
             plane.e2 * (0.5 * tex.rows * plane.m);
+  return plane;
+}
+
+TEST(SiftStereoMatcher, SlantedPlaneWithinClaimedCovariance) {
+  const cv::Mat tex = loadGrey("graf1.png");
+  ASSERT_FALSE(tex.empty());
+  const StereoCamera cam = StereoCamera::fromFov(320, 240, 66.0 * M_PI / 180.0, 0.12);
+  const TexturedPlane plane = slantedPlane(tex);
   cv::Mat left, right;
   renderPair(plane, tex, cam, 7, &left, &right);
 
@@ -147,13 +152,7 @@ TEST(SiftStereoMatcher, FirstOctaveZeroKeepsGeometryAndPositions) {
   const cv::Mat tex = loadGrey("graf1.png");
   ASSERT_FALSE(tex.empty());
   const StereoCamera cam = StereoCamera::fromFov(640, 480, 66.0 * M_PI / 180.0, 0.12);
-  TexturedPlane plane;
-  const double a = 35.0 * M_PI / 180.0;
-  plane.e1 = Eigen::Vector3d(std::cos(a), 0, std::sin(a));
-  plane.e2 = Eigen::Vector3d(0, 1, 0);
-  plane.m = 4.0 / tex.cols;
-  plane.O = Eigen::Vector3d(0, 0, 2.6) - plane.e1 * (0.5 * tex.cols * plane.m) -
-            plane.e2 * (0.5 * tex.rows * plane.m);
+  const TexturedPlane plane = slantedPlane(tex);
   cv::Mat left, right;
   renderPair(plane, tex, cam, 7, &left, &right);
   SiftStereoParams p;
