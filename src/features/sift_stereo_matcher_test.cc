@@ -112,13 +112,25 @@ TexturedPlane slantedPlane(const cv::Mat& tex) {
   return plane;
 }
 
+// graf1 on the slanted plane seen by a w x h stereo camera (66 degrees, 0.12 m baseline).
+struct PlaneScene {
+  cv::Mat tex, left, right;
+  StereoCamera cam;
+  TexturedPlane plane;
+  PlaneScene(int w, int h) : tex(loadGrey("graf1.png")) {
+    cam = StereoCamera::fromFov(w, h, 66.0 * M_PI / 180.0, 0.12);
+    if (tex.empty()) return;
+    plane = slantedPlane(tex);
+    renderPair(plane, tex, cam, 7, &left, &right);
+  }
+};
+
 TEST(SiftStereoMatcher, SlantedPlaneWithinClaimedCovariance) {
-  const cv::Mat tex = loadGrey("graf1.png");
-  ASSERT_FALSE(tex.empty());
-  const StereoCamera cam = StereoCamera::fromFov(320, 240, 66.0 * M_PI / 180.0, 0.12);
-  const TexturedPlane plane = slantedPlane(tex);
-  cv::Mat left, right;
-  renderPair(plane, tex, cam, 7, &left, &right);
+  const PlaneScene sc(320, 240);
+  ASSERT_FALSE(sc.tex.empty());
+  const StereoCamera& cam = sc.cam;
+  const TexturedPlane& plane = sc.plane;
+  const cv::Mat &left = sc.left, &right = sc.right;
 
   SiftStereoMatcher matcher;
   StereoMatchStats stats;
@@ -149,19 +161,15 @@ TEST(SiftStereoMatcher, SlantedPlaneWithinClaimedCovariance) {
 // 640x480 stays within the claimed covariance, and its keypoints sit where the default
 // pyramid puts the same features, less the default's own +0.25 px (see extract()).
 TEST(SiftStereoMatcher, FirstOctaveZeroKeepsGeometryAndPositions) {
-  const cv::Mat tex = loadGrey("graf1.png");
-  ASSERT_FALSE(tex.empty());
-  const StereoCamera cam = StereoCamera::fromFov(640, 480, 66.0 * M_PI / 180.0, 0.12);
-  const TexturedPlane plane = slantedPlane(tex);
-  cv::Mat left, right;
-  renderPair(plane, tex, cam, 7, &left, &right);
+  const PlaneScene sc(640, 480);
+  ASSERT_FALSE(sc.tex.empty());
   SiftStereoParams p;
   p.max_disparity = 192;
-  const StereoFrame ref = SiftStereoMatcher(p).match(left, right, cam);
+  const StereoFrame ref = SiftStereoMatcher(p).match(sc.left, sc.right, sc.cam);
   p.first_octave = 0;
   const SiftStereoMatcher fast(p);
-  const StereoFrame frame = fast.match(left, right, cam);
-  const PlaneErrors e = evaluate(frame, plane, cam);
+  const StereoFrame frame = fast.match(sc.left, sc.right, sc.cam);
+  const PlaneErrors e = evaluate(frame, sc.plane, sc.cam);
   ASSERT_GE(e.n, 100);
   EXPECT_LT(frame.left_keypoints, ref.left_keypoints);  // the finest octave is gone
   EXPECT_LT(e.outliers, 0.05 * e.n);
@@ -188,7 +196,7 @@ TEST(SiftStereoMatcher, FirstOctaveZeroKeepsGeometryAndPositions) {
   EXPECT_NEAR(dv / same, -0.25, 0.1);
   EXPECT_LT(std::abs(dd / same), 0.1);
   p.first_octave = 1;
-  EXPECT_THROW(SiftStereoMatcher(p).match(left, right, cam), std::invalid_argument);
+  EXPECT_THROW(SiftStereoMatcher(p).match(sc.left, sc.right, sc.cam), std::invalid_argument);
 }
 
 // A fronto-parallel plane tiled with one 96x96 crop of graf1 (period 16 px in the image, true
