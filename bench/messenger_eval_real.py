@@ -4,8 +4,10 @@ simulation at a time: for each seed and policy `run_task messenger --seed N --ou
 (realtime factor 2), one JSON line per run appended to --jsonl (resumable: runs already there
 are skipped), then the Markdown table (--table) of every run in the file and a summary per
 policy. The seed sets the scenario as on the mock (receiver at location 1 + seed % 2, the
-receiver's name left empty at the first ask when seed % 5 == 3; the degraded localization of
-seed % 5 == 4 is mock-only).
+receiver's name left empty at the first ask when seed % 5 == 3; when seed % 5 == 4 the run is
+localized by sigma-MCL in the shipped map and nodes/localization_degrader gives sigma-MCL a
+wrong, uncertain pose 10 s into the route to the receiver; the other runs use ground-truth
+localization).
 
   nice -n 10 bench/messenger_eval_real.py --seeds 1-8 --policies pomdp,msmdp \
       --jsonl bench/messenger_eval_real.jsonl --table out/messenger_eval_real.md
@@ -37,14 +39,16 @@ def name_of(r):
 
 
 def table(runs):
-    lines = ['| seed | policy | sender -> receiver (location) | missing answer | delivered | '
-             'right person | contacts | sim time [s] | questions | locations tried | '
-             'actions / note |', '|' + '---|' * 11]
+    lines = ['| seed | policy | sender -> receiver (location) | missing answer | degraded | '
+             'delivered | right person | contacts | sim time [s] | questions | '
+             'locations tried | actions / note |', '|' + '---|' * 12]
     for r in runs:
         note = r.get('error') or ' '.join(r.get('actions', []))
-        lines.append('| %d | %s | %s -> %s (%s) | %s | %s | %s | %s | %s | %s | %s | %s |' % (
+        d = r.get('degraded')
+        lines.append('| %d | %s | %s -> %s (%s) | %s | %s | %s | %s | %s | %s | %s | %s | %s |' % (
             r['seed'], name_of(r), r.get('sender'), r.get('receiver'), r.get('receiver_at'),
-            r.get('missing_answer'), r.get('delivered'), r.get('right_person'),
+            r.get('missing_answer'), 'route %d, t %s' % (d['route'], d['t']) if d else '-',
+            r.get('delivered'), r.get('right_person'),
             r.get('contacts'), r.get('sim_time_s'), r.get('questions'),
             r.get('locations_tried'), note))
     lines += ['', '| policy | runs | right person | wrong / none | contacts (runs with any) | '
@@ -86,7 +90,8 @@ def main():
             r = subprocess.run([exe('run_task'), 'messenger', '--world', 'office', '--seed',
                                 str(seed), '--out', out, '--time-limit', str(a.time_limit),
                                 '--realtime-factor', str(a.realtime_factor),
-                                '--wall-limit', str(3 * a.time_limit)] + POLICY_ARGS[pol],
+                                '--wall-limit', str(3 * a.time_limit)] + POLICY_ARGS[pol] +
+                               (['--localization', 'mcl'] if seed % 5 == 4 else []),
                                stdout=subprocess.PIPE, universal_newlines=True)
             lines = r.stdout.strip().splitlines()
             res = json.loads(lines[-1]) if lines else {'error': 'no output (%d)' % r.returncode}

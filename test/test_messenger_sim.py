@@ -117,3 +117,42 @@ class AnswererTest(unittest.TestCase):
 
 if __name__ == '__main__':
     unittest.main()
+
+
+class DegradedLocalizationLaunchTest(unittest.TestCase):
+    """The real stack's "localization degraded" runs: nodes/localization_degrader only when
+    sigma-MCL localizes (ground truth cannot be degraded), on the route to the receiver."""
+
+    def args(self, localization):
+        import types
+        return types.SimpleNamespace(world='office', seed=4, realtime_factor=2.0,
+                                     localization=localization, map_dir='', policy='pomdp',
+                                     arbiter='priority', time_limit=480, faces='detector',
+                                     bag=False)
+
+    def test_degrader_only_with_mcl(self):
+        from sigma_robot.messenger_real import launch_xml
+        from sigma_robot.messenger_task import scenario
+        db = PeopleDatabase.load(os.path.join(REPO, 'worlds', 'office_people.yaml'))
+        sc = scenario(4, db.names())
+        self.assertEqual(sc['lost_after_s'], 10)          # seed % 5 == 4
+        xml = launch_xml(self.args('mcl'), sc, '/tmp/w.yaml', ['walker'], '/tmp/o', None)
+        self.assertIn('type="localization_degrader"', xml)
+        self.assertIn('<param name="route" value="%d"/>' % sc['receiver_at'], xml)
+        self.assertIn('<param name="after" value="10"/>', xml)
+        xml = launch_xml(self.args('ground_truth'), sc, '/tmp/w.yaml', ['walker'], '/tmp/o', None)
+        self.assertNotIn('localization_degrader', xml)
+        sc = scenario(3, db.names())
+        xml = launch_xml(self.args('mcl'), sc, '/tmp/w.yaml', ['walker'], '/tmp/o', None)
+        self.assertNotIn('localization_degrader', xml)
+
+    def test_lost_after_on_ground_truth_is_refused(self):
+        import contextlib
+        import io
+        from sigma_robot.messenger_task import main
+        buf = io.StringIO()
+        with contextlib.redirect_stdout(buf):
+            rc = main(['--policy', 'msmdp', '--seed', '1', '--out', tempfile.mkdtemp(),
+                       '--lost-after', '10'])
+        self.assertEqual(rc, 2)
+        self.assertIn('--localization mcl', buf.getvalue())

@@ -58,6 +58,11 @@ def launch_xml(a, sc, world_yaml, roles, out, policy_file):
     for k, v in args.items():
         L.append('    <arg name="%s" value="%s"/>' % (k, str(v).replace('"', '&quot;')))
     L.append('  </include>')
+    if sc.get('lost_after_s') and a.localization == 'mcl':
+        # the "localization degraded" runs: sigma-MCL given a wrong, uncertain pose mid-route
+        L += ['  <node pkg="sigma_robot" type="localization_degrader" name="localization_degrader">',
+              '    <param name="route" value="%d"/>' % sc['lost_route'],
+              '    <param name="after" value="%g"/>' % sc['lost_after_s'], '  </node>']
     if a.bag:
         L.append('  <node pkg="rosbag" type="record" name="record" args="-O %s %s"/>' % (
             os.path.join(out, 'run.bag'), ' '.join(BAG_TOPICS)))
@@ -137,6 +142,9 @@ def monitor(a, db, sc, roles, out, wall0):
     rospy.Subscriber('/sim/contacts', UInt32, lambda m: st.update(contacts=m.data))
     rospy.Subscriber('/messenger/result', String,
                      lambda m: st.update(result=json.loads(m.data)))
+    st['degraded'] = None
+    rospy.Subscriber('/localization_degrader/degraded', String,
+                     lambda m: st.update(degraded=json.loads(m.data)))
     rospy.Subscriber('/sim/people', PersonClusters,
                      lambda m: st.update(people=[(q.x, q.y) for q in m.positions]),
                      queue_size=1)
@@ -161,8 +169,9 @@ def monitor(a, db, sc, roles, out, wall0):
                arbiter=a.arbiter if a.policy == 'msmdp' else None, world=a.world,
                seed=a.seed, mock=False, localization=a.localization, faces=a.faces,
                contacts=st['contacts'], wall_time_s=round(time.time() - wall0, 1),
+               degraded=st['degraded'],
                **dict((k, sc[k]) for k in ('sender', 'receiver', 'receiver_at',
-                                           'missing_answer')))
+                                           'missing_answer', 'lost_after_s')))
     from sigma_robot.messenger_scenario import collapse
     tl = ex.get('timeline', [])
     res['actions'] = collapse([e['action'] if isinstance(e['action'], str)

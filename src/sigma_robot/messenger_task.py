@@ -128,7 +128,8 @@ def main(argv=None):
     ap.add_argument('--receiver-at', type=int, choices=[1, 2])
     ap.add_argument('--missing-answer', type=int, choices=[0, 1])
     ap.add_argument('--lost-after', type=int,
-                    help='localization degraded S s into the route to the receiver (0: never)')
+                    help='localization degraded S s into the route to the receiver (0: never; '
+                    'real stack: with --localization mcl, nodes/localization_degrader)')
     ap.add_argument('--met-after', type=int,
                     help='the receiver steps in front of the robot S s into the first route')
     ap.add_argument('--time-limit', type=int, default=1200, help='simulated seconds')
@@ -154,8 +155,13 @@ def main(argv=None):
                   None if a.missing_answer is None else bool(a.missing_answer), a.lost_after)
     if not a.mock:
         from sigma_robot.messenger_real import run
-        if a.lost_after or a.met_after:
-            return fail('run_task messenger: --lost-after / --met-after are mock-only')
+        if a.met_after:
+            return fail('run_task messenger: --met-after is mock-only')
+        if a.lost_after and a.localization != 'mcl':
+            return fail('run_task messenger: --lost-after on the real stack degrades sigma-MCL: '
+                        'give --localization mcl (ground-truth localization cannot be degraded)')
+        if sc['lost_after_s'] and a.localization != 'mcl':
+            sc['lost_after_s'] = None   # seed % 5 == 4 on ground truth: nothing to degrade
         pf = None
         if a.policy == 'pomdp':          # solve (or load the cached policy) before the sim
             pf = a.policy_file or alpha_path(a.cache)
