@@ -3,12 +3,77 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
+#include <mutex>
+#include <new>
 #include <stdexcept>
 #include <unordered_map>
 
+#include <sys/mman.h>
+
 namespace sigma {
 namespace dd {
+
+namespace {
+constexpr size_t kHugePage = size_t(2) << 20;
+}  // namespace
+
+namespace {
+// Freed huge blocks are kept (up to kPoolBlocks) and handed out again for the same rounded
+// size: the manager reallocates its tables at every collection, and faulting fresh huge pages
+// in (the kernel zeroes each) would cost more than the TLB misses they save.
+constexpr size_t kPoolBlocks = 8;
+struct Pool {
+  std::mutex mu;
+  std::vector<std::pair<void*, size_t>> blocks;
+  ~Pool() {
+    for (auto& b : blocks) std::free(b.first);
+  }
+};
+Pool& pool() {
+  static Pool p;
+  return p;
+}
+size_t roundHuge(size_t bytes) { return (bytes + kHugePage - 1) / kHugePage * kHugePage; }
+}  // namespace
+
+void* hugeAlloc(size_t bytes) {
+  if (bytes < kHugePage) {
+    void* p = std::malloc(bytes ? bytes : 1);
+    if (!p) throw std::bad_alloc();
+    return p;
+  }
+  const size_t len = roundHuge(bytes);
+  {
+    Pool& pl = pool();
+    std::lock_guard<std::mutex> lock(pl.mu);
+    for (size_t i = 0; i < pl.blocks.size(); ++i)
+      if (pl.blocks[i].second == len) {
+        void* p = pl.blocks[i].first;
+        pl.blocks.erase(pl.blocks.begin() + i);
+        return p;
+      }
+  }
+  void* p = nullptr;
+  if (posix_memalign(&p, kHugePage, len) != 0) throw std::bad_alloc();
+#ifdef MADV_HUGEPAGE
+  madvise(p, len, MADV_HUGEPAGE);  // a hint: ignored where THP is off
+#endif
+  return p;
+}
+
+void hugeFree(void* p, size_t bytes) {
+  if (bytes >= kHugePage) {
+    Pool& pl = pool();
+    std::lock_guard<std::mutex> lock(pl.mu);
+    pl.blocks.push_back({p, roundHuge(bytes)});
+    if (pl.blocks.size() <= kPoolBlocks) return;
+    p = pl.blocks.front().first;  // the oldest goes back to the system
+    pl.blocks.erase(pl.blocks.begin());
+  }
+  std::free(p);
+}
 
 namespace {
 constexpr NodeId kEmpty = 0xffffffffu;
@@ -56,7 +121,7 @@ Manager::Manager()
 void Manager::resizeCache(size_t entries) {
   entries = std::min(std::max(entries, kMinCache), kMaxCache);
   if (entries == cache_.size()) return;
-  std::vector<CacheEntry> old(entries);
+  HugeVector<CacheEntry> old(entries);
   old.swap(cache_);
   // Keep what fits (the slot depends on the size); entries are lossy anyway.
   for (const CacheEntry& e : old)
@@ -79,16 +144,20 @@ uint64_t Manager::hashNode(int var, const NodeId* kids, double v) const {
 }
 
 void Manager::growTable() {
-  std::vector<std::pair<NodeId, uint32_t>> t(table_.size() * 2, {kEmpty, 0});
-  const size_t mask = t.size() - 1;
+  HugeVector<std::pair<NodeId, uint32_t>> t(table_.size() * 2, {kEmpty, 0});
+  table_.swap(t);
+  rehash();
+}
+
+void Manager::rehash() {
+  const size_t mask = table_.size() - 1;
   for (NodeId id = 0; id < nodes_.size(); ++id) {
     const Node& n = nodes_[id];
     const uint64_t full = hashNode(n.var, n.var < 0 ? nullptr : &children_[n.first], n.value);
     size_t h = full & mask;
-    while (t[h].first != kEmpty) h = (h + 1) & mask;
-    t[h] = {id, static_cast<uint32_t>(full >> 32)};
+    while (table_[h].first != kEmpty) h = (h + 1) & mask;
+    table_[h] = {id, static_cast<uint32_t>(full >> 32)};
   }
-  table_.swap(t);
 }
 
 NodeId Manager::findOrAdd(int var, const NodeId* kids, double v) {
@@ -472,33 +541,39 @@ size_t Manager::collect(const std::vector<NodeId*>& roots) {
     if (!isLeaf(x))
       for (int i = 0; i < arity_[var(x)]; ++i) stack.push_back(child(x, i));
   }
-  // Children always have smaller ids than their parents, so one pass in id order renumbers.
+  // Children always have smaller ids than their parents, so one pass in id order renumbers,
+  // in place (a kept node's new id is never above its old one).
   std::vector<NodeId> remap(nodes_.size(), kEmpty);
-  std::vector<Node> nodes;
-  std::vector<NodeId> kids;
+  size_t kept = 0, kids = 0;
   for (NodeId id = 0; id < nodes_.size(); ++id) {
     if (!live[id]) continue;
     Node n = nodes_[id];
     if (n.var >= 0) {
-      uint32_t first = static_cast<uint32_t>(kids.size());
-      for (int i = 0; i < arity_[n.var]; ++i) kids.push_back(remap[children_[n.first + i]]);
+      const uint32_t first = static_cast<uint32_t>(kids);
+      for (int i = 0; i < arity_[n.var]; ++i) children_[kids++] = remap[children_[n.first + i]];
       n.first = first;
     }
-    remap[id] = static_cast<NodeId>(nodes.size());
-    nodes.push_back(n);
+    remap[id] = static_cast<NodeId>(kept);
+    nodes_[kept++] = n;
   }
-  nodes_.swap(nodes);
-  children_.swap(kids);
+  nodes_.resize(kept);
+  children_.resize(kids);
   // The table keeps its size (the next collection comes when as many nodes exist again), so
   // no growth steps are repeated between collections; it only grows past that.
   size_t cap = table_.size();
   while (cap < nodes_.size() * 2 + 2) cap *= 2;
-  table_.assign(cap / 2, {kEmpty, 0});  // growTable() doubles it
+  if (cap == table_.size())
+    std::fill(table_.begin(), table_.end(), std::make_pair(kEmpty, uint32_t(0)));
+  else
+    table_.assign(cap, {kEmpty, 0});
   table_used_ = nodes_.size();
-  growTable();
+  rehash();
   // Results in the cache name dead or renumbered nodes: start it afresh, sized to what lives.
-  std::vector<CacheEntry>(std::min(std::max(table_.size() / 2, kMinCache), kMaxCache))
-      .swap(cache_);
+  const size_t entries = std::min(std::max(table_.size() / 2, kMinCache), kMaxCache);
+  if (entries == cache_.size())
+    std::fill(cache_.begin(), cache_.end(), CacheEntry());
+  else
+    HugeVector<CacheEntry>(entries).swap(cache_);
   for (NodeId* r : roots) *r = remap[*r];
   return nodes_.size();
 }

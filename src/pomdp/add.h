@@ -20,6 +20,27 @@ namespace dd {
 
 using NodeId = uint32_t;
 
+// std::vector allocator for the manager's big arrays (unique table, operation cache, nodes):
+// blocks of >= 2 MB are 2 MB aligned and marked for transparent huge pages (madvise), so the
+// random probes of the hash tables miss the TLB far less often; smaller blocks use malloc.
+void* hugeAlloc(size_t bytes);
+void hugeFree(void* p, size_t bytes);
+template <class T>
+struct HugeAllocator {
+  using value_type = T;
+  HugeAllocator() = default;
+  template <class U>
+  HugeAllocator(const HugeAllocator<U>&) {}
+  T* allocate(size_t n) { return static_cast<T*>(hugeAlloc(n * sizeof(T))); }
+  void deallocate(T* p, size_t n) { hugeFree(p, n * sizeof(T)); }
+  template <class U>
+  bool operator==(const HugeAllocator<U>&) const { return true; }
+  template <class U>
+  bool operator!=(const HugeAllocator<U>&) const { return false; }
+};
+template <class T>
+using HugeVector = std::vector<T, HugeAllocator<T>>;
+
 enum class Op : uint8_t { Add, Sub, Mul, Div, Max, Min, GreaterEq };
 
 class Manager {
@@ -111,6 +132,7 @@ class Manager {
   uint64_t hashNode(int var, const NodeId* kids, double v) const;
   NodeId findOrAdd(int var, const NodeId* kids, double v);
   void growTable();
+  void rehash();  // inserts every node into the (empty) table_
   bool cacheLookup(uint32_t tag, NodeId f, NodeId g, NodeId* out);
   void resizeCache(size_t entries);
   // node() without the argument checks (internal callers build valid children).
@@ -121,13 +143,13 @@ class Manager {
 
   std::vector<int> arity_;
   std::vector<std::string> var_names_;
-  std::vector<Node> nodes_;
-  std::vector<NodeId> children_;
+  HugeVector<Node> nodes_;
+  HugeVector<NodeId> children_;
   // Open addressing; each slot holds a node id and the high 32 bits of its hash (so most
   // mismatching probes never touch nodes_); id kEmpty = free.
-  std::vector<std::pair<NodeId, uint32_t>> table_;
+  HugeVector<std::pair<NodeId, uint32_t>> table_;
   size_t table_used_ = 0;
-  std::vector<CacheEntry> cache_;  // power-of-two size, grows with the node count
+  HugeVector<CacheEntry> cache_;  // power-of-two size, grows with the node count
   size_t peak_nodes_ = 0;
   size_t cache_lookups_ = 0, cache_hits_ = 0;
   double snap_ = 0;
