@@ -151,9 +151,18 @@ void Manager::growTable() {
 
 void Manager::rehash() {
   const size_t mask = table_.size() - 1;
+  std::vector<NodeId> kids;
   for (NodeId id = 0; id < nodes_.size(); ++id) {
     const Node& n = nodes_[id];
-    const uint64_t full = hashNode(n.var, n.var < 0 ? nullptr : &children_[n.first], n.value);
+    uint64_t full;
+    if (n.var < 0) {
+      full = hashNode(-1, nullptr, n.leafValue());
+    } else {
+      kids.assign(n.k, n.k + 2);
+      kids.insert(kids.end(), children_.begin() + n.first,
+                  children_.begin() + n.first + arity_[n.var] - 2);
+      full = hashNode(n.var, kids.data(), 0.0);
+    }
     size_t h = full & mask;
     while (table_[h].first != kEmpty) h = (h + 1) & mask;
     table_[h] = {id, static_cast<uint32_t>(full >> 32)};
@@ -171,15 +180,22 @@ NodeId Manager::findOrAdd(int var, const NodeId* kids, double v) {
     const Node& n = nodes_[table_[h].first];
     if (n.var != var) continue;
     if (var < 0) {
-      if (bitsOf(n.value) == bitsOf(v)) return table_[h].first;
-    } else if (std::equal(kids, kids + ar, &children_[n.first])) {
+      if (bitsOf(n.leafValue()) == bitsOf(v)) return table_[h].first;
+    } else if (n.k[0] == kids[0] && n.k[1] == kids[1] &&
+               std::equal(kids + 2, kids + ar, &children_[n.first])) {
       return table_[h].first;
     }
   }
   if (nodes_.size() >= kEmpty - 1) throw std::length_error("dd::Manager: too many nodes");
   NodeId id = static_cast<NodeId>(nodes_.size());
-  Node n{var, static_cast<uint32_t>(children_.size()), var < 0 ? v : 0.0};
-  children_.insert(children_.end(), kids, kids + ar);
+  Node n{var, static_cast<uint32_t>(children_.size()), {0, 0}};
+  if (var < 0) {
+    std::memcpy(n.k, &v, sizeof v);
+  } else {
+    n.k[0] = kids[0];
+    n.k[1] = kids[1];
+    children_.insert(children_.end(), kids + 2, kids + ar);
+  }
   nodes_.push_back(n);
   table_[h] = {id, tag};
   peak_nodes_ = std::max(peak_nodes_, nodes_.size());
@@ -550,7 +566,9 @@ size_t Manager::collect(const std::vector<NodeId*>& roots) {
     Node n = nodes_[id];
     if (n.var >= 0) {
       const uint32_t first = static_cast<uint32_t>(kids);
-      for (int i = 0; i < arity_[n.var]; ++i) children_[kids++] = remap[children_[n.first + i]];
+      n.k[0] = remap[n.k[0]];
+      n.k[1] = remap[n.k[1]];
+      for (int i = 2; i < arity_[n.var]; ++i) children_[kids++] = remap[children_[n.first + i - 2]];
       n.first = first;
     }
     remap[id] = static_cast<NodeId>(kept);

@@ -11,6 +11,7 @@
 #pragma once
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <functional>
 #include <string>
 #include <vector>
@@ -69,9 +70,14 @@ class Manager {
   NodeId indicator(int var, int value);
 
   bool isLeaf(NodeId f) const { return nodes_[f].var < 0; }
-  double value(NodeId f) const { return nodes_[f].value; }
+  double value(NodeId f) const { return nodes_[f].leafValue(); }
   int var(NodeId f) const { return nodes_[f].var; }
-  NodeId child(NodeId f, int i) const { return children_[nodes_[f].first + i]; }
+  // The first two children are stored in the node itself (one memory access for a binary
+  // node), the others in children_.
+  NodeId child(NodeId f, int i) const {
+    const Node& n = nodes_[f];
+    return i < 2 ? n.k[i] : children_[n.first + i - 2];
+  }
 
   NodeId apply(Op op, NodeId f, NodeId g);
   NodeId add(NodeId f, NodeId g) { return apply(Op::Add, f, g); }
@@ -122,8 +128,13 @@ class Manager {
  private:
   struct Node {
     int32_t var;     // -1 for a leaf
-    uint32_t first;  // index of the first child in children_
-    double value;    // leaf value
+    uint32_t first;  // index in children_ of child 2 (arity > 2)
+    NodeId k[2];     // children 0 and 1; a leaf's value (the bits of a double)
+    double leafValue() const {
+      double v;
+      std::memcpy(&v, k, sizeof v);
+      return v;
+    }
   };
   struct CacheEntry {
     NodeId f = 0, g = 0, result = 0;
