@@ -255,6 +255,12 @@ double Manager::applyLeaf(Op op, double a, double b) {
   return 0.0;
 }
 
+void Manager::prefetch(uint32_t tag, NodeId f, NodeId g) const {
+  __builtin_prefetch(&nodes_[f]);
+  __builtin_prefetch(&nodes_[g]);
+  __builtin_prefetch(&cache_[fmix(mix(mix(tag, f), g)) & (cache_.size() - 1)]);
+}
+
 bool Manager::cacheLookup(uint32_t tag, NodeId f, NodeId g, NodeId* out) {
   ++cache_lookups_;
   const CacheEntry& e = cache_[fmix(mix(mix(tag, f), g)) & (cache_.size() - 1)];
@@ -311,9 +317,15 @@ NodeId Manager::apply(Op op, NodeId f, NodeId g) {
   const int vf = lf ? INT_MAX : var(f), vg = lg ? INT_MAX : var(g);
   const int top = std::min(vf, vg);
   const int ar = arity_[top];
-  Kids kids(ar);
-  for (int i = 0; i < ar; ++i)
-    kids.p[i] = apply(op, vf == top ? child(f, i) : f, vg == top ? child(g, i) : g);
+  Kids kids(ar), kg(ar);
+  const bool comm = op == Op::Add || op == Op::Mul || op == Op::Max || op == Op::Min;
+  for (int i = 0; i < ar; ++i) {  // the cofactors first, so their memory loads overlap
+    kids.p[i] = vf == top ? child(f, i) : f;
+    kg.p[i] = vg == top ? child(g, i) : g;
+    prefetch(tag, comm ? std::min(kids.p[i], kg.p[i]) : kids.p[i],
+             comm ? std::max(kids.p[i], kg.p[i]) : kg.p[i]);
+  }
+  for (int i = 0; i < ar; ++i) kids.p[i] = apply(op, kids.p[i], kg.p[i]);
   r = makeNode(top, kids.p);
   cacheStore(tag, f, g, r);
   return r;
@@ -337,9 +349,13 @@ NodeId Manager::sumProduct(NodeId f, NodeId g, int v) {
     r = mul(tf ? child(f, 0) : f, tg ? child(g, 0) : g);
     for (int i = 1; i < ar; ++i) r = add(r, mul(tf ? child(f, i) : f, tg ? child(g, i) : g));
   } else {
-    Kids kids(ar);
-    for (int i = 0; i < ar; ++i)
-      kids.p[i] = sumProduct(tf ? child(f, i) : f, tg ? child(g, i) : g, v);
+    Kids kids(ar), kg(ar);
+    for (int i = 0; i < ar; ++i) {
+      kids.p[i] = tf ? child(f, i) : f;
+      kg.p[i] = tg ? child(g, i) : g;
+      prefetch(tag, std::min(kids.p[i], kg.p[i]), std::max(kids.p[i], kg.p[i]));
+    }
+    for (int i = 0; i < ar; ++i) kids.p[i] = sumProduct(kids.p[i], kg.p[i], v);
     r = makeNode(top, kids.p);
   }
   cacheStore(tag, f, g, r);

@@ -145,6 +145,8 @@ class Manager {
   void growTable();
   void rehash();  // inserts every node into the (empty) table_
   bool cacheLookup(uint32_t tag, NodeId f, NodeId g, NodeId* out);
+  // Hints the CPU to load the nodes and the cache slot a coming apply(f, g) reads.
+  void prefetch(uint32_t tag, NodeId f, NodeId g) const;
   void resizeCache(size_t entries);
   // node() without the argument checks (internal callers build valid children).
   NodeId makeNode(int var, const NodeId* kids);
