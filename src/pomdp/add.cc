@@ -524,6 +524,26 @@ void forEachNode(const std::vector<NodeId>& roots, size_t n, Visit visit,
                   for (int i = 0; i < arity_[var(x)]; ++i) st->push_back(child(x, i)); \
               })
 
+double Manager::maxAbsDiff(NodeId f, NodeId g) const {
+  std::unordered_map<uint64_t, double> memo;
+  std::function<double(NodeId, NodeId)> rec = [&](NodeId a, NodeId b) -> double {
+    if (a == b) return 0.0;
+    const bool la = isLeaf(a), lb = isLeaf(b);
+    if (la && lb) return std::fabs(value(a) - value(b));
+    const uint64_t key = (static_cast<uint64_t>(a) << 32) | b;
+    auto it = memo.find(key);
+    if (it != memo.end()) return it->second;
+    const int va = la ? INT_MAX : var(a), vb = lb ? INT_MAX : var(b);
+    const int top = std::min(va, vb);
+    double m = 0;
+    for (int i = 0; i < arity_[top]; ++i)
+      m = std::max(m, rec(va == top ? child(a, i) : a, vb == top ? child(b, i) : b));
+    memo.emplace(key, m);
+    return m;
+  };
+  return rec(f, g);
+}
+
 double Manager::maxLeaf(NodeId f) const {
   double m = -HUGE_VAL;
   SIGMA_DD_WALK(std::vector<NodeId>{f}, if (isLeaf(x)) m = std::max(m, value(x)));

@@ -105,6 +105,8 @@ class Manager {
 
   // f at a full assignment (indexed by variable; only the variables f tests are read).
   double evaluate(NodeId f, const std::vector<int>& assignment) const;
+  // max_x |f(x) - g(x)| without building f - g (a memoised walk over the node pairs).
+  double maxAbsDiff(NodeId f, NodeId g) const;
   // Largest and smallest leaf of f.
   double maxLeaf(NodeId f) const;
   double minLeaf(NodeId f) const;

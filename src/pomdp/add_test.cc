@@ -105,6 +105,24 @@ TEST(Add, ApplyMatchesEnumeration) {
   }
 }
 
+TEST(Add, MaxAbsDiffEqualsLargestLeafOfTheDifference) {
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 30; ++trial) {
+    Fixture fx;
+    auto ta = fx.randomTable(rng), tb = fx.randomTable(rng);
+    NodeId a = fx.build(ta), b = fx.build(tb);
+    double want = 0;
+    for (size_t i = 0; i < ta.size(); ++i) want = std::max(want, std::fabs(ta[i] - tb[i]));
+    const size_t nodes = fx.mg.numNodes();
+    EXPECT_EQ(fx.mg.maxAbsDiff(a, b), want);
+    EXPECT_EQ(fx.mg.maxAbsDiff(b, a), want);
+    EXPECT_EQ(fx.mg.maxAbsDiff(a, a), 0.0);
+    EXPECT_EQ(fx.mg.numNodes(), nodes);  // builds nothing
+    NodeId d = fx.mg.apply(Op::Sub, a, b);
+    EXPECT_EQ(want, std::max(fx.mg.maxLeaf(d), -fx.mg.minLeaf(d)));
+  }
+}
+
 TEST(Add, RestrictSumOutMaxOutRename) {
   std::mt19937 rng(11);
   for (int trial = 0; trial < 20; ++trial) {

@@ -121,5 +121,29 @@ FactoredPolicyFile readFactoredPolicy(const std::string& path) {
   return p;
 }
 
+dd::NodeId valueFromPolicyFile(FactoredModel* m, const FactoredPolicyFile& p,
+                               const std::string& path) {
+  if (p.vars.size() != m->vars.size())
+    throw std::runtime_error(path + ": " + std::to_string(p.vars.size()) +
+                             " variables, the model has " + std::to_string(m->vars.size()));
+  for (size_t i = 0; i < p.vars.size(); ++i)
+    if (p.vars[i].name != m->vars[i].name || p.vars[i].values != m->vars[i].values)
+      throw std::runtime_error(path + ": variable " + std::to_string(i) + " is '" +
+                               p.vars[i].name + "', the model's is '" + m->vars[i].name + "'");
+  dd::Manager& mg = *m->mgr;
+  std::vector<dd::NodeId> ids(p.nodes.size());
+  for (size_t i = 0; i < p.nodes.size(); ++i) {
+    const auto& n = p.nodes[i];
+    if (n.var < 0) {
+      ids[i] = mg.constant(n.value);
+    } else {
+      std::vector<dd::NodeId> kids;
+      for (int c : n.kids) kids.push_back(ids[c]);
+      ids[i] = mg.node(m->vars[n.var].cur, kids);
+    }
+  }
+  return ids.at(p.value_root);
+}
+
 }  // namespace pomdp
 }  // namespace sigma

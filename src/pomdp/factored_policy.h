@@ -43,6 +43,10 @@ struct FactoredPolicyFile {
   double value(const std::vector<int>& values) const { return lookup(value_root, values); }
 };
 FactoredPolicyFile readFactoredPolicy(const std::string& path);
+// The file's value ADD rebuilt in m's manager over m's current-state variables (to resume
+// value iteration from a checkpoint); throws if the variables differ from m's.
+dd::NodeId valueFromPolicyFile(FactoredModel* m, const FactoredPolicyFile& p,
+                               const std::string& path);
 
 }  // namespace pomdp
 }  // namespace sigma

@@ -13,9 +13,6 @@ double now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
       .count();
 }
-double maxAbs(const dd::Manager& mg, dd::NodeId f) {
-  return std::max(std::fabs(mg.maxLeaf(f)), std::fabs(mg.minLeaf(f)));
-}
 }  // namespace
 
 int effectiveHorizon(const FactoredModel& m, const ValueIterationOptions& o) {
@@ -154,7 +151,8 @@ SpuddSolution spuddValueIteration(FactoredModel* m, const ValueIterationOptions&
   const double threshold = g > 0 ? eps * (1 - g) / g : HUGE_VAL;
   const int max_it = horizon > 0 ? std::min(horizon, opts.max_iterations) : opts.max_iterations;
   SpuddSolution sol;
-  sol.value = mg.constant(0.0);
+  sol.value = opts.start_iteration > 0 ? opts.start_value : mg.constant(0.0);
+  sol.iterations = std::max(0, opts.start_iteration);
   sol.policy = mg.constant(0.0);
   std::vector<dd::NodeId> Q;
   const double deadline = opts.time_limit > 0 ? t0 + opts.time_limit : 0;
@@ -162,7 +160,7 @@ SpuddSolution spuddValueIteration(FactoredModel* m, const ValueIterationOptions&
   const double old_snap = mg.leafSnap();
   mg.setLeafSnap(opts.leaf_snap);
   size_t live = mg.numNodes();
-  for (int it = 1; it <= max_it; ++it) {
+  for (int it = sol.iterations + 1; it <= max_it; ++it) {
     Backup b{m, sched, opts.gc_nodes, &live, {}, {}, {}, 0};
     for (auto& q : Q) b.extra.push_back(&q);  // the last complete backup (for the policy)
     if (!b.run(&sol.value, deadline)) break;  // out of time: keep V_{it-1} and its policy
@@ -170,7 +168,7 @@ SpuddSolution spuddValueIteration(FactoredModel* m, const ValueIterationOptions&
     dd::NodeId V = Q[0];
     for (size_t a = 1; a < Q.size(); ++a) V = mg.max(V, Q[a]);
     if (opts.approx_tolerance > 0) V = mg.approximate(V, opts.approx_tolerance);
-    sol.bellman_error = maxAbs(mg, mg.apply(dd::Op::Sub, V, sol.value));
+    sol.bellman_error = mg.maxAbsDiff(V, sol.value);
     sol.value = V;
     sol.iterations = it;
     sol.value_nodes = mg.size(sol.value);
@@ -221,7 +219,7 @@ FlatSolution flatValueIteration(const Model& m, int horizon, double epsilon, int
   FlatSolution sol;
   sol.U = Eigen::VectorXd::Zero(m.num_states);
   sol.policy.assign(m.num_states, 0);
-  for (int it = 1; it <= max_it; ++it) {
+  for (int it = sol.iterations + 1; it <= max_it; ++it) {
     Eigen::VectorXd best = Eigen::VectorXd::Constant(m.num_states, -HUGE_VAL);
     for (int a = 0; a < m.num_actions; ++a) {
       Eigen::VectorXd q = m.R.col(a) + g * (m.T[a] * sol.U);

@@ -38,6 +38,11 @@ struct ValueIterationOptions {
   // setLeafSnap), so values equal up to round-off share a leaf (traffic_dual3: 14 % fewer
   // V nodes, 40 % less time); the error it adds is <= leaf_snap / 2 per ADD operation.
   double leaf_snap = 1e-11;
+  // Resume: start from V_{start_iteration} = start_value (an ADD over the current-state
+  // variables in the model's manager, e.g. a checkpoint read by valueFromPolicyFile) instead
+  // of V_0 = 0; iterations count on from start_iteration. Used only when start_iteration > 0.
+  int start_iteration = 0;
+  dd::NodeId start_value = 0;
   // Called after every backup with the solution so far and the elapsed seconds (may be empty).
   std::function<void(const struct SpuddSolution&, double)> progress;
 };

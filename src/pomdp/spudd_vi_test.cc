@@ -141,6 +141,39 @@ TEST(SpuddVi, TimeLimitStopsInsideABackup) {
   EXPECT_GE(s.value_init, 0.0);
 }
 
+// A run resumed from a checkpointed V_n (written, read back, rebuilt) gives the same
+// iterates as one uninterrupted run: same iteration count, same values, same node.
+TEST(SpuddVi, ResumeFromCheckpointEqualsOneRun) {
+  FactoredModel whole = readSpuddFile(kDir + "coffee.90.SPUDD");
+  SpuddSolution one = spuddValueIteration(&whole, ValueIterationOptions());
+  ASSERT_TRUE(one.converged);
+  ASSERT_GT(one.iterations, 40);
+  FactoredModel m = readSpuddFile(kDir + "coffee.90.SPUDD");
+  ValueIterationOptions first;
+  first.max_iterations = 40;
+  SpuddSolution part = spuddValueIteration(&m, first);
+  ASSERT_EQ(part.iterations, 40);
+  ASSERT_FALSE(part.converged);
+  const std::string path = ::testing::TempDir() + "coffee_ck.policy";
+  writeFactoredPolicy(path, m, part.value, part.policy, part.value_init);
+  FactoredModel m2 = readSpuddFile(kDir + "coffee.90.SPUDD");
+  ValueIterationOptions rest;
+  rest.start_iteration = 40;
+  rest.start_value = valueFromPolicyFile(&m2, readFactoredPolicy(path), path);
+  SpuddSolution resumed = spuddValueIteration(&m2, rest);
+  EXPECT_TRUE(resumed.converged);
+  EXPECT_EQ(resumed.iterations, one.iterations);
+  EXPECT_EQ(resumed.bellman_error, one.bellman_error);
+  EXPECT_EQ(resumed.value_init, one.value_init);
+  for (long long st = 0; st < 432; ++st) {
+    std::vector<int> a = stateAssignment(m2, st);
+    ASSERT_EQ(m2.mgr->evaluate(resumed.value, a), whole.mgr->evaluate(one.value, a)) << st;
+    ASSERT_EQ(m2.mgr->evaluate(resumed.policy, a), whole.mgr->evaluate(one.policy, a)) << st;
+  }
+  FactoredModel other = readSpuddFile(kDir + "tiger.95.SPUDD");
+  EXPECT_THROW(valueFromPolicyFile(&other, readFactoredPolicy(path), path), std::runtime_error);
+}
+
 TEST(SpuddVi, PolicyFileRoundTrip) {
   FactoredModel m = readSpuddFile(kDir + "coffee.90.SPUDD");
   SpuddSolution s = spuddValueIteration(&m, ValueIterationOptions());

@@ -8,7 +8,11 @@
 //      "add_nodes","value_nodes","policy_nodes","peak_nodes","cache_hit_rate","states",
 //      "horizon"}.
 //     A POMDP file is solved as its fully observable MDP. --progress 1: one JSON line per
-//     SPUDD backup on stderr (iteration, bellman_error, seconds, value_nodes, manager_nodes).
+//     SPUDD backup on stderr (iteration, bellman_error, seconds, cpu_seconds, value_nodes,
+//     manager_nodes).
+//     --checkpoint FILE [--checkpoint-every N=25]: writes V_n (policy-file format, policy
+//     constant) and FILE.json {"iteration","bellman_error","cpu_seconds"} every N backups;
+//     --resume FILE continues value iteration from that V_n (the same iterates as one run).
 //   mdp flatten FILE --out FILE.pomdp [--discount G]
 //     Writes the enumerated POMDP in Cassandra's format (for `pomdp solve`); prints sizes.
 //   mdp info FILE      prints variables, actions, states, observations, dialect.
@@ -19,6 +23,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <map>
 #include <string>
 #include <vector>
@@ -43,7 +48,7 @@ Args parseArgs(int argc, char** argv, int first) {
 int usage() {
   std::cerr << "usage: mdp solve FILE [--method spudd|flat] [--horizon H] [--time-limit S]\n"
                "           [--epsilon E] [--approx T] [--order top-down|bottom-up] [--gc-nodes N]\n"
-               "           [--snap S]\n"
+               "           [--snap S] [--checkpoint FILE [--checkpoint-every N]] [--resume FILE]\n"
                "           [--out FILE.policy] [--progress 1]\n"
                "       mdp flatten FILE --out FILE.pomdp [--discount G]\n"
                "       mdp info FILE\n";
@@ -82,13 +87,49 @@ int solve(const Args& args) {
   o.bottom_up = order == "bottom-up";
   o.leaf_snap = args.num("snap", o.leaf_snap);
   if (args.flags.count("gc-nodes")) o.gc_nodes = static_cast<size_t>(args.num("gc-nodes", 0));
-  if (args.get("progress", "0") != "0")
-    o.progress = [&m](const SpuddSolution& s, double t) {
-      std::fprintf(stderr,
-                   "{\"iteration\": %d, \"bellman_error\": %.6g, \"seconds\": %.3f, "
-                   "\"value_nodes\": %zu, \"manager_nodes\": %zu, \"peak_rss_mb\": %.1f}\n",
-                   s.iterations, s.bellman_error, t, s.value_nodes, m.mgr->numNodes(),
-                   peakRssMb());
+  // Checkpoint / resume (long runs): V_n is written every N backups with its iteration.
+  const std::string checkpoint = args.get("checkpoint", "");
+  const int every = static_cast<int>(args.num("checkpoint-every", 25));
+  const std::string resume = args.get("resume", "");
+  double cpu_before = 0;
+  if (!resume.empty()) {
+    FactoredPolicyFile p = readFactoredPolicy(resume);
+    o.start_value = valueFromPolicyFile(&m, p, resume);
+    std::ifstream meta(resume + ".json");
+    std::string text((std::istreambuf_iterator<char>(meta)), std::istreambuf_iterator<char>());
+    const size_t at = text.find("\"iteration\": "), cpu = text.find("\"cpu_seconds\": ");
+    if (!meta || at == std::string::npos || cpu == std::string::npos)
+      throw std::runtime_error(resume + ".json: no \"iteration\" / \"cpu_seconds\" (written by "
+                               "--checkpoint)");
+    o.start_iteration = std::atoi(text.c_str() + at + 13);
+    cpu_before = std::atof(text.c_str() + cpu + 15);
+    if (o.start_iteration < 1) throw std::runtime_error(resume + ".json: bad iteration");
+  }
+  const bool progress = args.get("progress", "0") != "0";
+  if (progress || !checkpoint.empty())
+    o.progress = [&, progress](const SpuddSolution& s, double t) {
+      if (progress)
+        std::fprintf(stderr,
+                     "{\"iteration\": %d, \"bellman_error\": %.6g, \"seconds\": %.3f, "
+                     "\"cpu_seconds\": %.3f, \"value_nodes\": %zu, \"manager_nodes\": %zu, "
+                     "\"peak_rss_mb\": %.1f}\n",
+                     s.iterations, s.bellman_error, t, cpu_before + cpuSeconds(), s.value_nodes,
+                     m.mgr->numNodes(), peakRssMb());
+      if (!checkpoint.empty() && every > 0 && s.iterations % every == 0) {
+        writeFactoredPolicy(checkpoint, m, s.value, m.mgr->constant(0.0),
+                            expectOverInit(&m, s.value));
+        const std::string tmp = checkpoint + ".json.tmp";
+        {
+          std::ofstream meta(tmp);
+          meta.precision(17);
+          meta << "{\"iteration\": " << s.iterations << ", \"bellman_error\": "
+               << s.bellman_error << ", \"cpu_seconds\": " << cpu_before + cpuSeconds()
+               << "}\n";
+          if (!meta) throw std::runtime_error(tmp + ": write failed");
+        }
+        if (std::rename(tmp.c_str(), (checkpoint + ".json").c_str()) != 0)
+          throw std::runtime_error(checkpoint + ".json: cannot rename " + tmp);
+      }
     };
   const std::string method = args.get("method", "spudd");
   const std::string out = args.get("out", "");
@@ -130,12 +171,16 @@ int solve(const Args& args) {
               "\"peak_rss_mb\": %.1f, "
               "\"add_nodes\": %zu, \"value_nodes\": %zu, \"policy_nodes\": %zu, "
               "\"peak_nodes\": %zu, \"cache_hit_rate\": %.3f, \"states\": %.0f, "
-              "\"horizon\": %d}\n",
+              "\"horizon\": %d",
               method.c_str(), value_init, iterations, converged ? "true" : "false", bellman,
               seconds, cpuSeconds(), peakRssMb(), m.mgr->size(std::vector<dd::NodeId>{value, policy}), vn, pn,
               peak_nodes,
               m.mgr->cacheLookups() ? double(m.mgr->cacheHits()) / m.mgr->cacheLookups() : 0.0,
               m.numStates(), effectiveHorizon(m, o));
+  if (o.start_iteration > 0)  // resumed: where from, and the CPU time of the earlier runs
+    std::printf(", \"resumed_from\": %d, \"cpu_seconds_total\": %.3f", o.start_iteration,
+                cpu_before + cpuSeconds());
+  std::printf("}\n");
   return 0;
 }
 
