@@ -3,10 +3,15 @@
 (models/spudd/): one JSON line per (file, method) with the `mdp solve` numbers (value at the
 file's init, iterations, wall and process CPU seconds, peak RSS, ADD node counts), plus one
 line per file with the speed-up (flat CPU / SPUDD CPU) where both ran. Flat VI runs only when
-the model has <= 2^16 states. --time-limit applies per solve (checked after each iteration).
+the model has <= 2^16 states. --time-limit applies per solve (checked after each iteration;
+0 = none). --checkpoint-dir DIR (long SPUDD runs): `mdp solve --progress 1 --checkpoint
+DIR/<file>.ck` logs one JSON line per backup to DIR/<file>.progress.jsonl and checkpoints V_n
+every 25 backups; a later call with the same DIR resumes from the checkpoint (same iterates).
 
     source .ws/devel/setup.bash
     nice -n 10 bench/factored_bench.py [--time-limit 600] [--approx T] [FILE ...]
+    nice -n 10 bench/factored_bench.py --time-limit 0 --checkpoint-dir out \
+        models/spudd/traffic_dual3.spudd          # the 2^20-state file to convergence
 """
 import argparse
 import json
@@ -26,10 +31,21 @@ def solve(path, method, args):
         cmd += ['--time-limit', str(args.time_limit)]
     if args.approx and method == 'spudd':
         cmd += ['--approx', str(args.approx)]
-    out = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                         universal_newlines=True)
-    if out.returncode != 0:
-        return {'error': out.stderr.strip().splitlines()[-1:]}
+    if args.checkpoint_dir and method == 'spudd':
+        base = os.path.join(args.checkpoint_dir, os.path.basename(path))
+        cmd += ['--checkpoint', base + '.ck', '--progress', '1']
+        if os.path.exists(base + '.ck.json'):
+            cmd += ['--resume', base + '.ck']
+        with open(base + '.progress.jsonl', 'a') as log:
+            out = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=log,
+                                 universal_newlines=True)
+        if out.returncode != 0:
+            return {'error': 'mdp solve failed, see ' + base + '.progress.jsonl'}
+    else:
+        out = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                             universal_newlines=True)
+        if out.returncode != 0:
+            return {'error': out.stderr.strip().splitlines()[-1:]}
     return json.loads(out.stdout.strip().splitlines()[-1])
 
 
@@ -38,6 +54,7 @@ def main():
     ap.add_argument('files', nargs='*')
     ap.add_argument('--time-limit', type=float, default=600)
     ap.add_argument('--approx', type=float, default=0)
+    ap.add_argument('--checkpoint-dir', default='')
     args = ap.parse_args()
     files = args.files or sorted(os.path.join(SPUDD, f) for f in os.listdir(SPUDD)
                                  if not f.endswith('.md'))
