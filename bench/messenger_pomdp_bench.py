@@ -89,6 +89,7 @@ def main():
             ev = run_json(['evaluate', flat, pol, '--runs', args.runs, '--horizon',
                            args.horizon, '--seed', seed], timeout=3600)
             r.update(problem='messenger', seed=seed, reached=r['value_b0'] >= args.target,
+                     score=args.score, runs=args.runs, target=args.target,
                      reward=ev['mean_discounted_reward'], reward_stderr=ev['stderr'])
             print(json.dumps(r), flush=True)
             if args.jsonl:
