@@ -78,10 +78,10 @@ def summarise(lines, configs, seeds):
 
 
 def table(rows):
-    out = ['| heuristic, score | seeds | backups (mean ± sd) | backups − SU, paired (mean ± sd, %)'
+    out = ['| heuristic, score | seeds | reached V(b0) target | backups (mean ± sd) | backups − SU, paired (mean ± sd, %)'
            ' | seeds with fewer backups than SU | paired t | simulated reward (mean ± sd) |'
            ' reward − SU (mean ± sd) |',
-           '|---|---|---|---|---|---|---|---|']
+           '|---|---|---|---|---|---|---|---|---|']
     for r in rows:
         name = r['selection'].upper() + ('' if r['selection'] == 'su' else ', ' + r['score'])
         if 'diff_mean' in r:
@@ -91,8 +91,8 @@ def table(rows):
             rd = '%+.3f ± %.3f' % (r['reward_diff_mean'], r['reward_diff_sd'])
         else:
             diff = fewer = t = rd = '—'
-        out.append('| %s | %d | %.0f ± %.0f | %s | %s | %s | %.3f ± %.3f | %s |'
-                   % (name, r['seeds'], r['backups_mean'], r['backups_sd'], diff, fewer, t,
+        out.append('| %s | %d | %d / %d | %.0f ± %.0f | %s | %s | %s | %.3f ± %.3f | %s |'
+                   % (name, r['seeds'], r['reached'], r['seeds'], r['backups_mean'], r['backups_sd'], diff, fewer, t,
                       r['reward_mean'], r['reward_sd'], rd))
     return '\n'.join(out) + '\n'
 
