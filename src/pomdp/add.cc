@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 #include <unordered_map>
@@ -56,7 +57,7 @@ Manager::Manager()
 void Manager::resizeCache(size_t entries) {
   entries = std::min(std::max(entries, kMinCache), kMaxCache);
   if (entries == cache_.size()) return;
-  std::vector<CacheEntry> old(entries);
+  HugeVector<CacheEntry> old(entries);
   old.swap(cache_);
   // Keep what fits (the slot depends on the size); entries are lossy anyway.
   for (const CacheEntry& e : old)
@@ -79,16 +80,29 @@ uint64_t Manager::hashNode(int var, const NodeId* kids, double v) const {
 }
 
 void Manager::growTable() {
-  std::vector<std::pair<NodeId, uint32_t>> t(table_.size() * 2, {kEmpty, 0});
-  const size_t mask = t.size() - 1;
+  HugeVector<std::pair<NodeId, uint32_t>> t(table_.size() * 2, {kEmpty, 0});
+  table_.swap(t);
+  rehash();
+}
+
+void Manager::rehash() {
+  const size_t mask = table_.size() - 1;
+  std::vector<NodeId> kids;
   for (NodeId id = 0; id < nodes_.size(); ++id) {
     const Node& n = nodes_[id];
-    const uint64_t full = hashNode(n.var, n.var < 0 ? nullptr : &children_[n.first], n.value);
+    uint64_t full;
+    if (n.var < 0) {
+      full = hashNode(-1, nullptr, n.leafValue());
+    } else {
+      kids.assign(n.k, n.k + 2);
+      kids.insert(kids.end(), children_.begin() + n.first,
+                  children_.begin() + n.first + arity_[n.var] - 2);
+      full = hashNode(n.var, kids.data(), 0.0);
+    }
     size_t h = full & mask;
-    while (t[h].first != kEmpty) h = (h + 1) & mask;
-    t[h] = {id, static_cast<uint32_t>(full >> 32)};
+    while (table_[h].first != kEmpty) h = (h + 1) & mask;
+    table_[h] = {id, static_cast<uint32_t>(full >> 32)};
   }
-  table_.swap(t);
 }
 
 NodeId Manager::findOrAdd(int var, const NodeId* kids, double v) {
@@ -102,15 +116,22 @@ NodeId Manager::findOrAdd(int var, const NodeId* kids, double v) {
     const Node& n = nodes_[table_[h].first];
     if (n.var != var) continue;
     if (var < 0) {
-      if (bitsOf(n.value) == bitsOf(v)) return table_[h].first;
-    } else if (std::equal(kids, kids + ar, &children_[n.first])) {
+      if (bitsOf(n.leafValue()) == bitsOf(v)) return table_[h].first;
+    } else if (n.k[0] == kids[0] && n.k[1] == kids[1] &&
+               std::equal(kids + 2, kids + ar, &children_[n.first])) {
       return table_[h].first;
     }
   }
   if (nodes_.size() >= kEmpty - 1) throw std::length_error("dd::Manager: too many nodes");
   NodeId id = static_cast<NodeId>(nodes_.size());
-  Node n{var, static_cast<uint32_t>(children_.size()), var < 0 ? v : 0.0};
-  children_.insert(children_.end(), kids, kids + ar);
+  Node n{var, static_cast<uint32_t>(children_.size()), {0, 0}};
+  if (var < 0) {
+    std::memcpy(n.k, &v, sizeof v);
+  } else {
+    n.k[0] = kids[0];
+    n.k[1] = kids[1];
+    children_.insert(children_.end(), kids + 2, kids + ar);
+  }
   nodes_.push_back(n);
   table_[h] = {id, tag};
   peak_nodes_ = std::max(peak_nodes_, nodes_.size());
@@ -170,6 +191,12 @@ double Manager::applyLeaf(Op op, double a, double b) {
   return 0.0;
 }
 
+void Manager::prefetch(uint32_t tag, NodeId f, NodeId g) const {
+  __builtin_prefetch(&nodes_[f]);
+  __builtin_prefetch(&nodes_[g]);
+  __builtin_prefetch(&cache_[fmix(mix(mix(tag, f), g)) & (cache_.size() - 1)]);
+}
+
 bool Manager::cacheLookup(uint32_t tag, NodeId f, NodeId g, NodeId* out) {
   ++cache_lookups_;
   const CacheEntry& e = cache_[fmix(mix(mix(tag, f), g)) & (cache_.size() - 1)];
@@ -226,9 +253,15 @@ NodeId Manager::apply(Op op, NodeId f, NodeId g) {
   const int vf = lf ? INT_MAX : var(f), vg = lg ? INT_MAX : var(g);
   const int top = std::min(vf, vg);
   const int ar = arity_[top];
-  Kids kids(ar);
-  for (int i = 0; i < ar; ++i)
-    kids.p[i] = apply(op, vf == top ? child(f, i) : f, vg == top ? child(g, i) : g);
+  Kids kids(ar), kg(ar);
+  const bool comm = op == Op::Add || op == Op::Mul || op == Op::Max || op == Op::Min;
+  for (int i = 0; i < ar; ++i) {  // the cofactors first, so their memory loads overlap
+    kids.p[i] = vf == top ? child(f, i) : f;
+    kg.p[i] = vg == top ? child(g, i) : g;
+    prefetch(tag, comm ? std::min(kids.p[i], kg.p[i]) : kids.p[i],
+             comm ? std::max(kids.p[i], kg.p[i]) : kg.p[i]);
+  }
+  for (int i = 0; i < ar; ++i) kids.p[i] = apply(op, kids.p[i], kg.p[i]);
   r = makeNode(top, kids.p);
   cacheStore(tag, f, g, r);
   return r;
@@ -252,9 +285,13 @@ NodeId Manager::sumProduct(NodeId f, NodeId g, int v) {
     r = mul(tf ? child(f, 0) : f, tg ? child(g, 0) : g);
     for (int i = 1; i < ar; ++i) r = add(r, mul(tf ? child(f, i) : f, tg ? child(g, i) : g));
   } else {
-    Kids kids(ar);
-    for (int i = 0; i < ar; ++i)
-      kids.p[i] = sumProduct(tf ? child(f, i) : f, tg ? child(g, i) : g, v);
+    Kids kids(ar), kg(ar);
+    for (int i = 0; i < ar; ++i) {
+      kids.p[i] = tf ? child(f, i) : f;
+      kg.p[i] = tg ? child(g, i) : g;
+      prefetch(tag, std::min(kids.p[i], kg.p[i]), std::max(kids.p[i], kg.p[i]));
+    }
+    for (int i = 0; i < ar; ++i) kids.p[i] = sumProduct(kids.p[i], kg.p[i], v);
     r = makeNode(top, kids.p);
   }
   cacheStore(tag, f, g, r);
@@ -423,6 +460,26 @@ void forEachNode(const std::vector<NodeId>& roots, size_t n, Visit visit,
                   for (int i = 0; i < arity_[var(x)]; ++i) st->push_back(child(x, i)); \
               })
 
+double Manager::maxAbsDiff(NodeId f, NodeId g) const {
+  std::unordered_map<uint64_t, double> memo;
+  std::function<double(NodeId, NodeId)> rec = [&](NodeId a, NodeId b) -> double {
+    if (a == b) return 0.0;
+    const bool la = isLeaf(a), lb = isLeaf(b);
+    if (la && lb) return std::fabs(value(a) - value(b));
+    const uint64_t key = (static_cast<uint64_t>(a) << 32) | b;
+    auto it = memo.find(key);
+    if (it != memo.end()) return it->second;
+    const int va = la ? INT_MAX : var(a), vb = lb ? INT_MAX : var(b);
+    const int top = std::min(va, vb);
+    double m = 0;
+    for (int i = 0; i < arity_[top]; ++i)
+      m = std::max(m, rec(va == top ? child(a, i) : a, vb == top ? child(b, i) : b));
+    memo.emplace(key, m);
+    return m;
+  };
+  return rec(f, g);
+}
+
 double Manager::maxLeaf(NodeId f) const {
   double m = -HUGE_VAL;
   SIGMA_DD_WALK(std::vector<NodeId>{f}, if (isLeaf(x)) m = std::max(m, value(x)));
@@ -472,33 +529,41 @@ size_t Manager::collect(const std::vector<NodeId*>& roots) {
     if (!isLeaf(x))
       for (int i = 0; i < arity_[var(x)]; ++i) stack.push_back(child(x, i));
   }
-  // Children always have smaller ids than their parents, so one pass in id order renumbers.
+  // Children always have smaller ids than their parents, so one pass in id order renumbers,
+  // in place (a kept node's new id is never above its old one).
   std::vector<NodeId> remap(nodes_.size(), kEmpty);
-  std::vector<Node> nodes;
-  std::vector<NodeId> kids;
+  size_t kept = 0, kids = 0;
   for (NodeId id = 0; id < nodes_.size(); ++id) {
     if (!live[id]) continue;
     Node n = nodes_[id];
     if (n.var >= 0) {
-      uint32_t first = static_cast<uint32_t>(kids.size());
-      for (int i = 0; i < arity_[n.var]; ++i) kids.push_back(remap[children_[n.first + i]]);
+      const uint32_t first = static_cast<uint32_t>(kids);
+      n.k[0] = remap[n.k[0]];
+      n.k[1] = remap[n.k[1]];
+      for (int i = 2; i < arity_[n.var]; ++i) children_[kids++] = remap[children_[n.first + i - 2]];
       n.first = first;
     }
-    remap[id] = static_cast<NodeId>(nodes.size());
-    nodes.push_back(n);
+    remap[id] = static_cast<NodeId>(kept);
+    nodes_[kept++] = n;
   }
-  nodes_.swap(nodes);
-  children_.swap(kids);
+  nodes_.resize(kept);
+  children_.resize(kids);
   // The table keeps its size (the next collection comes when as many nodes exist again), so
   // no growth steps are repeated between collections; it only grows past that.
   size_t cap = table_.size();
   while (cap < nodes_.size() * 2 + 2) cap *= 2;
-  table_.assign(cap / 2, {kEmpty, 0});  // growTable() doubles it
+  if (cap == table_.size())
+    std::fill(table_.begin(), table_.end(), std::make_pair(kEmpty, uint32_t(0)));
+  else
+    table_.assign(cap, {kEmpty, 0});
   table_used_ = nodes_.size();
-  growTable();
+  rehash();
   // Results in the cache name dead or renumbered nodes: start it afresh, sized to what lives.
-  std::vector<CacheEntry>(std::min(std::max(table_.size() / 2, kMinCache), kMaxCache))
-      .swap(cache_);
+  const size_t entries = std::min(std::max(table_.size() / 2, kMinCache), kMaxCache);
+  if (entries == cache_.size())
+    std::fill(cache_.begin(), cache_.end(), CacheEntry());
+  else
+    HugeVector<CacheEntry>(entries).swap(cache_);
   for (NodeId* r : roots) *r = remap[*r];
   return nodes_.size();
 }

@@ -11,14 +11,18 @@
 #pragma once
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <functional>
 #include <string>
 #include <vector>
+
+#include "pomdp/huge_alloc.h"
 
 namespace sigma {
 namespace dd {
 
 using NodeId = uint32_t;
+
 
 enum class Op : uint8_t { Add, Sub, Mul, Div, Max, Min, GreaterEq };
 
@@ -48,9 +52,14 @@ class Manager {
   NodeId indicator(int var, int value);
 
   bool isLeaf(NodeId f) const { return nodes_[f].var < 0; }
-  double value(NodeId f) const { return nodes_[f].value; }
+  double value(NodeId f) const { return nodes_[f].leafValue(); }
   int var(NodeId f) const { return nodes_[f].var; }
-  NodeId child(NodeId f, int i) const { return children_[nodes_[f].first + i]; }
+  // The first two children are stored in the node itself (one memory access for a binary
+  // node), the others in children_.
+  NodeId child(NodeId f, int i) const {
+    const Node& n = nodes_[f];
+    return i < 2 ? n.k[i] : children_[n.first + i - 2];
+  }
 
   NodeId apply(Op op, NodeId f, NodeId g);
   NodeId add(NodeId f, NodeId g) { return apply(Op::Add, f, g); }
@@ -78,6 +87,8 @@ class Manager {
 
   // f at a full assignment (indexed by variable; only the variables f tests are read).
   double evaluate(NodeId f, const std::vector<int>& assignment) const;
+  // max_x |f(x) - g(x)| without building f - g (a memoised walk over the node pairs).
+  double maxAbsDiff(NodeId f, NodeId g) const;
   // Largest and smallest leaf of f.
   double maxLeaf(NodeId f) const;
   double minLeaf(NodeId f) const;
@@ -101,8 +112,13 @@ class Manager {
  private:
   struct Node {
     int32_t var;     // -1 for a leaf
-    uint32_t first;  // index of the first child in children_
-    double value;    // leaf value
+    uint32_t first;  // index in children_ of child 2 (arity > 2)
+    NodeId k[2];     // children 0 and 1; a leaf's value (the bits of a double)
+    double leafValue() const {
+      double v;
+      std::memcpy(&v, k, sizeof v);
+      return v;
+    }
   };
   struct CacheEntry {
     NodeId f = 0, g = 0, result = 0;
@@ -111,7 +127,10 @@ class Manager {
   uint64_t hashNode(int var, const NodeId* kids, double v) const;
   NodeId findOrAdd(int var, const NodeId* kids, double v);
   void growTable();
+  void rehash();  // inserts every node into the (empty) table_
   bool cacheLookup(uint32_t tag, NodeId f, NodeId g, NodeId* out);
+  // Hints the CPU to load the nodes and the cache slot a coming apply(f, g) reads.
+  void prefetch(uint32_t tag, NodeId f, NodeId g) const;
   void resizeCache(size_t entries);
   // node() without the argument checks (internal callers build valid children).
   NodeId makeNode(int var, const NodeId* kids);
@@ -121,13 +140,13 @@ class Manager {
 
   std::vector<int> arity_;
   std::vector<std::string> var_names_;
-  std::vector<Node> nodes_;
-  std::vector<NodeId> children_;
+  HugeVector<Node> nodes_;
+  HugeVector<NodeId> children_;
   // Open addressing; each slot holds a node id and the high 32 bits of its hash (so most
   // mismatching probes never touch nodes_); id kEmpty = free.
-  std::vector<std::pair<NodeId, uint32_t>> table_;
+  HugeVector<std::pair<NodeId, uint32_t>> table_;
   size_t table_used_ = 0;
-  std::vector<CacheEntry> cache_;  // power-of-two size, grows with the node count
+  HugeVector<CacheEntry> cache_;  // power-of-two size, grows with the node count
   size_t peak_nodes_ = 0;
   size_t cache_lookups_ = 0, cache_hits_ = 0;
   double snap_ = 0;
