@@ -6,14 +6,17 @@ nodelets' own front-end classes) with and without the wheel-odometry bridge, sam
   VO (vo_offline): aligned ATE as % of the distance (target <= 1 % with the bridge)
   sigma-SLAM (slam_offline, 100 particles): aligned ATE (target <= 0.15 m); in office_sparse
     also the standard proposal (the mixture / standard / VO table, item 6)
-  sigma-MCL (mcl_offline, global start, truth map of the world's curated loop): frame within
-    0.2 m / 6 deg (target <= 35) and the longest run beyond that afterwards (target <= 30)
+  sigma-MCL (mcl_offline, global start, truth map of a mapping tour: a panorama per room and
+    the curated loop both ways, robustness.MAP_TOUR): frame within 0.2 m / 6 deg (target <= 35)
+    and the longest run beyond that afterwards (target <= 30). Rows measured with another map
+    (the curated loop alone, before) stay in the file but are ignored (re-measured).
 Results: one JSON object per run appended to out/robustness.jsonl (re-running skips the runs
 already there; --fresh starts over), then out/robustness.md (the tables), also written
 between the markers of docs/robustness.md.
 
   bench/eval_robustness.py [--seeds 1,2,3,4,5] [--worlds office,office_sparse] [--length 50]
-      [--fresh] [--render-only] [--particles 100]
+      [--fresh] [--render-only] [--particles 100] [--runs vo,slam,slam_standard,mcl]
+      [--map-cache DIR (default out/robustness_maps: the truth maps are built once)]
 """
 import argparse
 import json
@@ -39,6 +42,8 @@ def load():
         for line in open(JSONL):
             if line.strip():
                 r = json.loads(line)
+                if r['run'].startswith('mcl_') and r.get('map_tour') != rb.MAP_TOUR:
+                    continue  # measured in another map: re-measured
                 rows[(r['world'], r['seed'], r['run'])] = r
     return rows
 
@@ -64,7 +69,8 @@ def evaluate(args, rows):
             map_dir = None
             for seed in args.seeds:
                 todo = [(k, w) for k, w in runs(world)
-                        if (world, seed, '%s_%s' % (k, 'wheel' if w else 'vo_only')) not in rows]
+                        if k in args.runs and
+                        (world, seed, '%s_%s' % (k, 'wheel' if w else 'vo_only')) not in rows]
                 if not todo:
                     continue
                 path = os.path.join(tmp, '%s_%d.csv' % (world, seed))
@@ -82,7 +88,8 @@ def evaluate(args, rows):
                                       proposal='standard')
                     else:
                         if map_dir is None:
-                            map_dir = rb.build_map(world, tmp)
+                            os.makedirs(args.map_cache, exist_ok=True)
+                            map_dir = rb.build_map(world, args.map_cache)
                         res = rb.mcl(bag, map_dir, tmp, tag, wheel=wheel)
                     res.pop('log', None)
                     row = {'world': world, 'seed': seed, 'run': tag, 'path_m': p['length_m'],
@@ -150,9 +157,13 @@ def main():
     ap.add_argument('--particles', type=int, default=100)
     ap.add_argument('--fresh', action='store_true')
     ap.add_argument('--render-only', action='store_true')
+    ap.add_argument('--runs', default='vo,slam,slam_standard,mcl',
+                    help='which tools to run (e.g. mcl: only the sigma-MCL rows)')
+    ap.add_argument('--map-cache', default=os.path.join(OUT, 'robustness_maps'))
     args = ap.parse_args()
     args.seeds = [int(s) for s in args.seeds.split(',')]
     args.worlds = args.worlds.split(',')
+    args.runs = args.runs.split(',')
     if args.fresh and os.path.exists(JSONL):
         os.remove(JSONL)
     rows = load()

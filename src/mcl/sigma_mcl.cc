@@ -130,7 +130,7 @@ MclUpdateReport SigmaMcl::update(const StereoFrame& frame, const MotionInput& u)
     rep.log_pi = dual.logPi();
   }
   if (!initialized_) {
-    if (dual.empty()) return rep;
+    if (dual.empty() || dual.best().inliers < params_.init_min_inliers) return rep;
     seedFromDual(dual);
     rep.initialized_now = true;
     rep.particles = static_cast<int>(particles_.size());
@@ -203,7 +203,9 @@ MclUpdateReport SigmaMcl::update(const StereoFrame& frame, const MotionInput& u)
 
   // Weight collapse -> lost track -> re-seed from the dual proposal.
   rep.lost = !dual.empty() && dual.best().inliers >= params_.lost_min_inliers &&
-             rep.best_particle_inliers < params_.lost_inlier_ratio * dual.best().inliers;
+             rep.best_particle_inliers < params_.lost_inlier_ratio * dual.best().inliers &&
+             (params_.lost_track_max_inliers < 0 ||
+              rep.best_particle_inliers <= params_.lost_track_max_inliers);
   lost_count_ = rep.lost ? lost_count_ + 1 : 0;
   if (lost_count_ >= params_.lost_frames && in_grace) {
     rep.reseed_suppressed = true;

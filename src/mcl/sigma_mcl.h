@@ -62,9 +62,18 @@ struct MclParams {
   // matrices computed once at that rotation (observation_model.h) [rad]; 0 = always exact.
   double shared_information_angle = 0.05;
   int kde_max_centers = 64;    // kernel centres of p(s|u,Bel) (subsampled by weight)
+  // Global start (and requestGlobalLocalization): the filter is seeded from the first frame
+  // whose best dual candidate explains at least this many correspondences; a frame with fewer
+  // (a view the map does not hold: every candidate is a fit of wrong correspondences) leaves
+  // the filter uninitialized instead of seeding it at a confidently wrong pose.
+  int init_min_inliers = 10;
   int lost_min_inliers = 10;         // the best candidate must explain at least this many
   double lost_inlier_ratio = 0.5;    // ... and the best particle fewer than this share of it
   int lost_frames = 2;               // consecutive frames before re-seeding
+  // ... and the best particle at most this many (negative = no limit): a track that still
+  // explains some correspondences is not lost, it is in an ambiguous place (periodic floor or
+  // ceiling texture: the best candidate can be an alias a few tiles away).
+  int lost_track_max_inliers = 1;
   double cluster_radius = 0.5;       // [m] particles within this and cluster_angle of the
   double cluster_angle = 0.35;       // [rad] densest particle make up the mean pose
   // Particle weights over this many threads (0 = all cores); correspondences.threads and

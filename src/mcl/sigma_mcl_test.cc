@@ -298,3 +298,92 @@ TEST(SigmaMcl, OneAndTwoThreadsGiveBitIdenticalParticles) {
   EXPECT_EQ(filters[0]->weights(), filters[1]->weights());
   EXPECT_LT((filters[0]->meanPose().translation() - traj.back().pose.translation()).norm(), 0.2);
 }
+
+// A random path can start where the map has nothing (a view the mapping tour never saw): the
+// frame's map correspondences are all wrong, yet numerous. Measured on the office_sparse
+// random path of seed 2 with the curated loop's map (docs/robustness.md): the global start
+// seeded the filter on frame 0 from a candidate explaining 1 correspondence, 16.9 m off, and
+// the filter held that pose for 95 frames. Now it waits for a frame whose best candidate
+// explains init_min_inliers, and then starts right.
+TEST(SigmaMcl, GlobalStartWaitsForAViewTheMapHolds) {
+  std::mt19937_64 rng(11);
+  SyntheticRoom room;
+  const auto lms = makeRoomLandmarks(room, rng);
+  auto map = LandmarkMap::fromLandmarks(lms, "synthetic room");
+  // The unmapped place: the same keys at shuffled positions (every correspondence is wrong).
+  std::vector<Landmark> alien = lms;
+  std::vector<Eigen::Vector3d> pos;
+  for (const auto& l : lms) pos.push_back(l.P);
+  std::shuffle(pos.begin(), pos.end(), rng);
+  for (size_t i = 0; i < alien.size(); ++i) alien[i].P = pos[i];
+  const auto traj = planarLoop(room, 30);
+  MclParams p;
+  p.particles = 300;
+  p.seed = 11;
+  SigmaMcl mcl(map, p);
+  SyntheticView view;
+  const int kAlienFrames = 8;
+  int alien_correspondences = 0;
+  for (int k = 0; k < kAlienFrames; ++k) {
+    const StereoFrame f = renderSyntheticView(alien, traj[k].pose, view, traj[k].t, rng);
+    const auto rep = mcl.update(f, motionFromVo(noisyVo(traj[k].pose, traj[k].pose, voCov(), rng)));
+    alien_correspondences += rep.correspondences;
+    EXPECT_LT(rep.best_candidate_inliers, 10) << "frame " << k;
+    EXPECT_FALSE(mcl.initialized()) << "frame " << k << ": seeded from wrong correspondences";
+  }
+  // The frames had enough correspondences for candidates (>= 6): the old rule seeded on them.
+  EXPECT_GE(alien_correspondences, kAlienFrames * p.dual.min_correspondences);
+  for (int k = kAlienFrames; k < 30; ++k) {
+    const StereoFrame f = renderSyntheticView(lms, traj[k].pose, view, traj[k].t, rng);
+    const auto rep = mcl.update(f, motionFromVo(noisyVo(traj[k - 1].pose, traj[k].pose, voCov(), rng)));
+    ASSERT_TRUE(mcl.initialized()) << "frame " << k;
+    if (k == kAlienFrames) EXPECT_TRUE(rep.initialized_now);
+    EXPECT_LT((mcl.meanPose().translation() - traj[k].pose.translation()).norm(), 0.10) << "frame " << k;
+    EXPECT_LT(rotationAngle(mcl.meanPose(), traj[k].pose) * 180 / M_PI, 2.0) << "frame " << k;
+  }
+}
+
+// Periodic floor and ceiling texture (office_sparse: floor tiles every 4 m, ceiling every
+// 2.4 m, plain walls) make places a few tiles apart look alike: for a few frames most
+// correspondences fit a pose metres away and the true pose explains only a handful. Measured
+// on the office_sparse random path of seed 2 (coverage map, docs/robustness.md): the old
+// lost-track rule re-seeded onto such aliases 4.0 m and 5.7 m away while the track still
+// explained 4-5 correspondences. A track that explains some correspondences is kept
+// (lost_track_max_inliers = 1); one that explains none is still re-seeded (kidnap test above).
+TEST(SigmaMcl, KeepsATrackThroughAFewFramesOfAliasedViews) {
+  std::mt19937_64 rng(21);
+  SyntheticRoom room;
+  const auto lms = makeRoomLandmarks(room, rng);
+  auto map = LandmarkMap::fromLandmarks(lms, "synthetic room");
+  const auto traj = planarLoop(room, 40);
+  MclParams p;
+  p.particles = 300;
+  p.seed = 21;
+  SigmaMcl mcl(map, p);
+  SyntheticView view, few = view, alias_view = view;
+  few.max_features = 6, few.wrong_fraction = 0, few.clutter = 0;
+  alias_view.max_features = 40, alias_view.wrong_fraction = 0, alias_view.clutter = 0;
+  Eigen::Isometry3d shift = Eigen::Isometry3d::Identity();
+  shift.translation() << 0, 1.5, 0;  // the look-alike place
+  int lost = 0;
+  for (int k = 0; k < 40; ++k) {
+    const Eigen::Isometry3d T = traj[k].pose;
+    StereoFrame f;
+    if (k >= 15 && k < 21) {  // 6 frames: 6 true features and 40 of the place 1.5 m away
+      f = renderSyntheticView(lms, T, few, traj[k].t, rng);
+      const StereoFrame a = renderSyntheticView(lms, shift * T, alias_view, traj[k].t, rng);
+      f.features.insert(f.features.end(), a.features.begin(), a.features.end());
+    } else {
+      f = renderSyntheticView(lms, T, view, traj[k].t, rng);
+    }
+    const auto rep = mcl.update(f, motionFromVo(noisyVo(traj[k ? k - 1 : 0].pose, T, voCov(), rng)));
+    if (k >= 15 && k < 21) {
+      lost += rep.best_particle_inliers < p.lost_inlier_ratio * rep.best_candidate_inliers;
+      EXPECT_FALSE(rep.reseeded) << "frame " << k;
+    }
+    if (k >= 3) {
+      EXPECT_LT((mcl.meanPose().translation() - T.translation()).norm(), 0.2) << "frame " << k;
+    }
+  }
+  EXPECT_GE(lost, 2);  // the old rule (any weight collapse) would have re-seeded onto the alias
+}

@@ -64,13 +64,26 @@ def slam(bag, tmp, tag, wheel=True, particles=100, proposal='mixture', seed=1, e
             'ms_per_frame': s['ms_per_frame_mean'], 'log': log}
 
 
-def build_map(world, tmp, seed=100):
-    """A truth landmark map of `world` from its curated loop (mcl_build_truth_map)."""
-    bag = os.path.join(tmp, 'map_%s.bag' % world)
-    sim_record(bag, os.path.join(REPO, 'worlds', 'paths', 'office_loop50.csv'), seed=seed,
-               world=world, rate=5, speed=0.4, turn_rate=30)
-    out = os.path.join(tmp, 'map_%s' % world)
+# The mapping tour of sigma-MCL's maps: a panorama in each room and the curated loop driven
+# both ways (worlds/paths/office_coverage.csv). The curated loop alone (office_loop50.csv,
+# one direction) never looks north from the world's start at (8, 5), where every random path
+# begins: there the view had 0-2 map correspondences the true pose explains, and the global
+# start could only converge ~260 frames later, once the path reached walls the loop had seen.
+MAP_TOUR = 'office_coverage.csv'
+
+
+def build_map(world, tmp, seed=100, tour=MAP_TOUR):
+    """A truth landmark map of `world` from a mapping tour (mcl_build_truth_map); reused when
+    `tmp`/map_<world>_<tour>/landmarks.bin exists (the tour and its seed are fixed)."""
+    name = 'map_%s_%s' % (world, os.path.splitext(tour)[0])
+    out = os.path.join(tmp, name)
+    if os.path.exists(os.path.join(out, 'landmarks.bin')):
+        return out
+    bag = os.path.join(tmp, name + '.bag')
+    sim_record(bag, os.path.join(REPO, 'worlds', 'paths', tour), seed=seed, world=world, rate=5,
+               speed=0.4, turn_rate=30)
     run([exe('mcl_build_truth_map'), '--bag', bag, '--out', out, '--every', '2'])
+    os.remove(bag)
     return out
 
 
@@ -104,7 +117,7 @@ def mcl(bag, map_dir, tmp, tag, wheel=True, seed=1, particles=500):
             'converged_frame': None if conv is None else init + conv,
             'lost_max': None if conv is None else lost_runs(err, start=conv),
             'median_err_m': float(np.median(err['position'])) if len(err['position']) else None,
-            'reseeds': s['reseeds'], 'sources': s.get('sources', {})}
+            'reseeds': s['reseeds'], 'sources': s.get('sources', {}), 'map_tour': MAP_TOUR}
 
 
 def dump(obj, path):

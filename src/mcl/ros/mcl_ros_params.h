@@ -26,6 +26,8 @@ inline mcl::MclParams mclParamsFromRos(const ros::NodeHandle& pnh) {
   pnh.param("odom_alpha4", p.motion.alpha4, p.motion.alpha4);
   pnh.param("lost_inlier_ratio", p.lost_inlier_ratio, p.lost_inlier_ratio);
   pnh.param("lost_frames", p.lost_frames, p.lost_frames);
+  pnh.param("lost_track_max_inliers", p.lost_track_max_inliers, p.lost_track_max_inliers);
+  pnh.param("init_min_inliers", p.init_min_inliers, p.init_min_inliers);
   pnh.param("threads", p.threads, p.threads);  // 0 = all cores
   pnh.param("min_particles", p.min_particles, p.min_particles);  // 0 = particles
   pnh.param("max_particles", p.max_particles, p.max_particles);

@@ -23,6 +23,7 @@
 // the sigma_mcl nodelet does with vo/odom, odom and stereo/features: pairing, fallback,
 // --update-min-d / --update-min-a gating).
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <string>
@@ -45,13 +46,15 @@ const char* kUsage =
     "       [--init global|x,y,yaw] [--kidnap-at FRAME] [--kidnap-skip N] [--seed N]\n"
     "       [--mixing-ratio 0.8] [--every N] [--max-frames N] [--gt-out gt.tum]\n"
     "       [--kd-checks 16] [--threads 0 (all cores)] [--no-wheel] [--no-fuse]\n"
-    "       [--update-min-d M] [--update-min-a RAD]\n";
+    "       [--update-min-d M] [--update-min-a RAD] [--log updates.csv]\n"
+    "       [--lost-frames 2] [--lost-min-inliers 10] [--lost-inlier-ratio 0.5]\n"
+    "       [--lost-track-max-inliers -1] [--init-min-inliers 10]\n";
 constexpr int kDefaultMapChecks = 16;
 }
 
 int main(int argc, char** argv) {
   using namespace sigma;
-  std::string bag, map_dir, out, gt_out, init = "global";
+  std::string bag, map_dir, out, gt_out, log_path, init = "global";
   int kidnap_at = -1, kidnap_skip = 60, every = 1, max_frames = 0;
   DescriptorIndexParams index;
   index.checks = kDefaultMapChecks;
@@ -81,6 +84,12 @@ int main(int argc, char** argv) {
       else if (a == "--update-min-d") ffp.update_min_d = std::stod(value());
       else if (a == "--update-min-a") ffp.update_min_a = std::stod(value());
       else if (a == "--max-frames") max_frames = std::stoi(value());
+      else if (a == "--log") log_path = value();
+      else if (a == "--lost-frames") params.lost_frames = std::stoi(value());
+      else if (a == "--lost-min-inliers") params.lost_min_inliers = std::stoi(value());
+      else if (a == "--lost-inlier-ratio") params.lost_inlier_ratio = std::stod(value());
+      else if (a == "--lost-track-max-inliers") params.lost_track_max_inliers = std::stoi(value());
+      else if (a == "--init-min-inliers") params.init_min_inliers = std::stoi(value());
       else if (a == "-h" || a == "--help") { std::fputs(kUsage, stdout); return 0; }
       else throw std::invalid_argument("unknown argument " + a);
     }
@@ -126,6 +135,15 @@ int main(int argc, char** argv) {
     if (max_frames > 0) n = std::min(n, static_cast<size_t>(max_frames) * every);
     if (n == 0) throw std::runtime_error(bag + ": no synchronized stereo pairs");
     std::vector<StampedPose> traj, gt_traj;
+    std::FILE* log = nullptr;
+    if (!log_path.empty()) {
+      log = std::fopen(log_path.c_str(), "w");
+      if (!log) throw std::runtime_error("cannot write --log " + log_path);
+      std::fprintf(log, "frame,stamp,correspondences,candidates,best_candidate_inliers,"
+                        "best_particle_inliers,truth_inliers,lost,reseeded,particles,err_m,"
+                        "err_heading_deg\n");
+    }
+    const mcl::ObservationModel log_obs(params.observation);
     std::vector<double> update_ms;
     double features_ms = 0, vo_ms = 0, corr_ms = 0, dual_ms = 0, filter_ms = 0;
     int frames = 0, initialized_frame = -1, reseeds = 0, vo_failures = 0, kidnap_frame = -1;
@@ -184,6 +202,24 @@ int main(int argc, char** argv) {
           traj.push_back({stamp, filter.meanPose()});
           if (const StampedPose* g = poseAt(gt, stamp)) gt_traj.push_back(*g);
         }
+        if (log) {  // one row per update; truth_inliers: correspondences the true pose explains
+          const StampedPose* g = poseAt(gt, stamp);
+          int truth_inliers = -1;
+          double err = NAN, err_deg = NAN;
+          if (g) {
+            truth_inliers = log_obs.score(g->pose, mcl::findCorrespondences(
+                                                       *map, st.frame, params.correspondences)).inliers;
+            if (filter.initialized()) {
+              err = (filter.meanPose().translation() - g->pose.translation()).norm();
+              const Eigen::Vector3d a = filter.meanPose().linear().col(2), b = g->pose.linear().col(2);
+              err_deg = std::abs(std::atan2(a.y() * b.x() - a.x() * b.y(), a.x() * b.x() + a.y() * b.y())) * 180 / M_PI;
+            }
+          }
+          std::fprintf(log, "%d,%.6f,%d,%d,%d,%d,%d,%d,%d,%d,%.4f,%.3f\n", frames - 1, stamp,
+                       rep.correspondences, rep.candidates, rep.best_candidate_inliers,
+                       rep.best_particle_inliers, truth_inliers, rep.lost ? 1 : 0,
+                       rep.reseeded || rep.initialized_now ? 1 : 0, rep.particles, err, err_deg);
+        }
         last_extra = std::to_string(rep.correspondences) + " matches";
         if (const StampedPose* g = poseAt(gt, stamp); g && filter.initialized()) {
           char buf[64];
@@ -194,6 +230,7 @@ int main(int argc, char** argv) {
       progressBar("mcl_offline", std::min(i + every, n), n, last_extra + "     ");
     }
     std::fprintf(stderr, "\n");
+    if (log) std::fclose(log);
     writeTum(out, traj);
     if (!gt_out.empty() && !gt_traj.empty()) writeTum(gt_out, gt_traj);
     std::string sources;
