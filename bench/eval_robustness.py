@@ -17,6 +17,7 @@ between the markers of docs/robustness.md.
   bench/eval_robustness.py [--seeds 1,2,3,4,5] [--worlds office,office_sparse] [--length 50]
       [--fresh] [--render-only] [--particles 100] [--runs vo,slam,slam_standard,mcl]
       [--map-cache DIR (default out/robustness_maps: the truth maps are built once)]
+      [--bags DIR (reuse <world>_<seed>.bag recorded earlier)]
 """
 import argparse
 import json
@@ -76,7 +77,16 @@ def evaluate(args, rows):
                 path = os.path.join(tmp, '%s_%d.csv' % (world, seed))
                 p = rb.make_path(world, seed, args.length, path)
                 bag = os.path.join(tmp, '%s_%d.bag' % (world, seed))
-                rb.record(world, path, bag, seed)
+                kept = args.bags and os.path.exists(os.path.join(args.bags, os.path.basename(bag)))
+                if kept:  # a bag recorded earlier from the same path and seed (not deleted)
+                    bag = os.path.join(args.bags, os.path.basename(bag))
+                else:
+                    try:
+                        rb.record(world, path, bag, seed)
+                    except AssertionError as e:  # e.g. the robot got stuck: say so, go on
+                        print('%s seed %d: recording failed, skipped: %s' % (world, seed, e),
+                              file=sys.stderr, flush=True)
+                        continue
                 for kind, wheel in todo:
                     tag = '%s_%s' % (kind, 'wheel' if wheel else 'vo_only')
                     if kind == 'vo':
@@ -99,7 +109,8 @@ def evaluate(args, rows):
                     append(row)
                     rows[(world, seed, tag)] = row
                     print(json.dumps(row, sort_keys=True), flush=True)
-                os.remove(bag)
+                if not kept:
+                    os.remove(bag)
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
 
@@ -160,6 +171,8 @@ def main():
     ap.add_argument('--runs', default='vo,slam,slam_standard,mcl',
                     help='which tools to run (e.g. mcl: only the sigma-MCL rows)')
     ap.add_argument('--map-cache', default=os.path.join(OUT, 'robustness_maps'))
+    ap.add_argument('--bags', help='folder of bags recorded earlier (<world>_<seed>.bag, same '
+                    'path and seed): used instead of recording, and kept')
     args = ap.parse_args()
     args.seeds = [int(s) for s in args.seeds.split(',')]
     args.worlds = args.worlds.split(',')
