@@ -337,7 +337,9 @@ TEST(SigmaMcl, GlobalStartWaitsForAViewTheMapHolds) {
     const StereoFrame f = renderSyntheticView(lms, traj[k].pose, view, traj[k].t, rng);
     const auto rep = mcl.update(f, motionFromVo(noisyVo(traj[k - 1].pose, traj[k].pose, voCov(), rng)));
     ASSERT_TRUE(mcl.initialized()) << "frame " << k;
-    if (k == kAlienFrames) EXPECT_TRUE(rep.initialized_now);
+    if (k == kAlienFrames) {
+      EXPECT_TRUE(rep.initialized_now);
+    }
     EXPECT_LT((mcl.meanPose().translation() - traj[k].pose.translation()).norm(), 0.10) << "frame " << k;
     EXPECT_LT(rotationAngle(mcl.meanPose(), traj[k].pose) * 180 / M_PI, 2.0) << "frame " << k;
   }
