@@ -128,6 +128,21 @@ class SimRecord(unittest.TestCase):
         _, err = self.rejected("wall", "4,5\n4,15\n")
         self.assertIn("would hit an obstacle", err)
 
+    def test_walker_head_on_does_not_block_the_recording(self):
+        # office's walker walks x = 17.85 north at 0.6 m/s; the robot drives beside its line
+        # south and meets it. The scripted drive does not avoid people: a walker that waited
+        # for the robot (--walkers-yield) would stand in front of it for good.
+        path = [(17.4, 12.0), (17.4, 4.0)]  # 0.45 m beside its line: the discs overlap
+        out = os.path.join(self.tmp, "head_on.bag")
+        r = sim_record(out, path, rate=5, extra=["--resolution", "160x120", "--max-time", "90"],
+                       check=False)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        r = sim_record(os.path.join(self.tmp, "head_on_yield.bag"), path, rate=5,
+                       extra=["--resolution", "160x120", "--max-time", "90", "--walkers-yield"],
+                       check=False)
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("did not reach waypoint 2", r.stderr)
+
 
 if __name__ == "__main__":
     unittest.main()

@@ -49,6 +49,8 @@ const char* kUsage =
     "  --compress lz4|bz2  bag compression [none]\n"
     "  --start-time S      stamp of the first message [1.0]\n"
     "  --max-time S        give up after this much simulated time [3600]\n"
+    "  --walkers-yield     walkers stop for the robot (off: the scripted drive does not avoid\n"
+    "                      people, a walker waiting for it in a corridor would block it)\n"
     "NAME resolves to <sigma_robot>/worlds/NAME.yaml. The robot starts at the first waypoint\n"
     "facing the second. Writes RUN.bag and RUN.gt.tum (both atomically: temp file + rename).\n";
 
@@ -87,6 +89,10 @@ int main(int argc, char** argv) {
   bool depth = false, color = false;
   WaypointDriverParams drive;
   SimRobotParams rp;
+  // The scripted drive does not avoid people and the robot's disc cannot pass a person's: a
+  // walker that waited for the robot (the simulator node's ~walkers_yield) would wait forever
+  // in front of it. Off here unless asked for (the people then walk past the robot).
+  rp.walkers_yield = false;
   RenderOptions ro;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -131,6 +137,7 @@ int main(int argc, char** argv) {
                       &rp.base.odom_noise_drift) != 3)
         usage("--odom-noise expects L,A,D, got '" + s + "'");
     } else if (a == "--depth") depth = true;
+    else if (a == "--walkers-yield") rp.walkers_yield = true;
     else if (a == "--color") color = true;
     else if (a == "--compress") compress = val();
     else if (a == "--start-time") start_time = toNum(a, val());
