@@ -25,7 +25,7 @@ export CCACHE_NOHASHDIR := 1
 endif
 CATKIN_MAKE = catkin_make -C $(WS) -j$(JOBS) $(CMAKE_ARGS)
 
-.PHONY: deps venv build test test-fast demo demo-mapping bench clean rviz-shot eval-waiter eval-nav eval-messenger eval-messenger-real eval-robustness
+.PHONY: deps venv build test test-fast demo demo-mapping bench clean rviz-shot maps eval-waiter eval-nav eval-messenger eval-messenger-real eval-robustness
 
 deps:
 	@bash scripts/install_deps.sh
@@ -62,6 +62,11 @@ demo-mapping: build venv
 
 bench: build venv
 	@source $(WS)/devel/setup.bash && bash bench/run_all.sh
+
+# The shipped sigma-SLAM maps maps/office, maps/reception: a seeded tour of each world recorded by
+# sim_record, slam_offline anchored at the known start pose (docs/navigation.md); bags in out/maps.
+maps: build
+	@source $(WS)/devel/setup.bash && nice -n 10 /usr/bin/python3 -m sigma_robot.make_maps --worlds office,reception --seed 1
 
 # José the waiter over 20 seeded runs in the reception (docs/supervisor.md); not in `make test`.
 eval-waiter: build

@@ -1,12 +1,24 @@
 <!-- Navigation: map loader (/map, /map_metadata, static_map) + localization + the navigator
      (move_base interface; docs/navigation.md). Include it beside a robot or the simulator:
-       roslaunch sigma_robot sim.launch world:=office nav:=true
-       roslaunch sigma_robot navigation.launch map:=maps/office/grid.yaml localization:=mcl map_dir:=maps/office -->
+       roslaunch sigma_robot sim.launch world:=office nav:=true        (sigma-MCL in maps/office)
+       roslaunch sigma_robot sim.launch world:=office nav:=true nav_localization:=ground_truth
+       roslaunch sigma_robot navigation.launch map_dir:=/path/to/map localization:=mcl
+     localization:=mcl runs the vision pipeline (features, VO) with sigma_mcl in map_dir (the
+     shipped sigma-SLAM map of the world, `make maps`); the static layer is then that map's grid.
+     sigma_mcl's own copy of the grid goes to mcl_map, so /map has one publisher (map_loader). -->
 <launch>
   <arg name="world" default="office" doc="simulator world whose true grid is the default map"/>
-  <arg name="map" default="$(find sigma_robot)/worlds/$(arg world)_grid.yaml" doc="map_server YAML of the static layer"/>
-  <arg name="localization" default="ground_truth" doc="mcl (sigma-MCL in map_dir) | ground_truth (simulator only) | none (another node publishes map -> odom)"/>
-  <arg name="map_dir" default="" doc="sigma-MCL map directory (landmarks.bin ...), for localization:=mcl"/>
+  <arg name="localization" default="mcl" doc="mcl (sigma-MCL in map_dir) | ground_truth (simulator only) | none (another node publishes map -> odom)"/>
+  <arg name="map_name" default="$(eval 'office' if world in ('office_walker', 'office_people') else world)"
+       doc="shipped map folder maps/NAME of the world (office_walker / office_people: the office's)"/>
+  <arg name="map_dir" default="" doc="sigma-MCL map directory (landmarks.bin, grid.yaml), for localization:=mcl; empty: the shipped sigma-SLAM map maps/MAP_NAME"/>
+  <arg name="_map_dir" value="$(eval map_dir if map_dir else find('sigma_robot') + '/maps/' + map_name)"/>
+  <arg name="map" doc="map_server YAML of the static layer (default: map_dir's sigma-SLAM grid with localization:=mcl, the world's true grid otherwise)"
+       default="$(eval (_map_dir + '/grid.yaml') if localization == 'mcl' else (find('sigma_robot') + '/worlds/' + world + '_grid.yaml'))"/>
+  <arg name="particles" default="300" doc="sigma-MCL particles"/>
+  <arg name="initial_pose_x" default="nan" doc="sigma-MCL initial base x in the map [m] (nan: global localization)"/>
+  <arg name="initial_pose_y" default="nan" doc="sigma-MCL initial base y [m]"/>
+  <arg name="initial_pose_a" default="0.0" doc="sigma-MCL initial base yaw [rad]"/>
   <arg name="follower" default="pomdp" doc="pomdp (thesis B.2.2) | pure_pursuit (baseline)"/>
   <arg name="planner" default="astar" doc="bfs | astar | ompl"/>
   <arg name="obstacle_memory" default="true" doc="false reproduces the thesis (obstacles forgotten out of view)"/>
@@ -18,10 +30,21 @@
 
   <node if="$(eval localization == 'ground_truth')" pkg="sigma_robot" type="ground_truth_localizer.py"
         name="ground_truth_localizer"/>
-  <node if="$(eval localization == 'mcl')" pkg="sigma_robot" type="sigma_mcl_node" name="sigma_mcl">
-    <param name="map_dir" value="$(arg map_dir)"/>
-    <remap from="sigma_mcl/pose" to="amcl_pose"/>
-  </node>
+  <group if="$(eval localization == 'mcl')">
+    <remap from="map" to="mcl_map"/>
+    <remap from="map_metadata" to="mcl_map_metadata"/>
+    <include file="$(find sigma_robot)/launch/pipeline.launch">
+      <arg name="manager" value="nav_vision_manager"/>
+      <arg name="mcl" value="true"/>
+      <arg name="map_dir" value="$(arg _map_dir)"/>
+      <arg name="particles" value="$(arg particles)"/>
+    </include>
+    <group ns="sigma_mcl">
+      <param name="initial_pose_x" value="$(arg initial_pose_x)"/>
+      <param name="initial_pose_y" value="$(arg initial_pose_y)"/>
+      <param name="initial_pose_a" value="$(arg initial_pose_a)"/>
+    </group>
+  </group>
 
   <node pkg="sigma_robot" type="navigator_node" name="navigator" output="screen" required="true">
     <param name="follower" value="$(arg follower)"/>

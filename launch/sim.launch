@@ -33,7 +33,8 @@
   <arg name="_with_pipeline" value="$(eval arg('pipeline') or arg('slam') or arg('mcl'))"/>
   <arg name="_world_tf" value="$(eval ('map_start' if arg('map_anchor') == 'start' else 'map') if (arg('slam') or arg('mcl')) else 'odom')"/>
   <arg name="nav" default="false" doc="true: include launch/navigation.launch (map loader, localization, navigator)"/>
-  <arg name="nav_localization" default="ground_truth" doc="navigation.launch localization: mcl | ground_truth | none"/>
+  <arg name="nav_localization" default="mcl" doc="navigation.launch localization: mcl (sigma-MCL in the shipped sigma-SLAM map maps/WORLD) | ground_truth | none"/>
+  <arg name="nav_map_dir" default="" doc="sigma-MCL map directory for nav:=true (empty: maps/WORLD, the shipped map)"/>
 
   <group if="$(eval publish_clock)">
     <param name="/use_sim_time" value="true"/>
@@ -77,6 +78,11 @@
   <include if="$(arg nav)" file="$(find sigma_robot)/launch/navigation.launch">
     <arg name="world" value="$(arg world)"/>
     <arg name="localization" value="$(arg nav_localization)"/>
+    <arg name="map_dir" value="$(arg nav_map_dir)"/>
+    <!-- sigma-MCL's initial pose: the start pose when given, else global localization -->
+    <arg name="initial_pose_x" value="$(eval float(start.strip('[] ').split(',')[0]) if start else 'nan')"/>
+    <arg name="initial_pose_y" value="$(eval float(start.strip('[] ').split(',')[1]) if start else 'nan')"/>
+    <arg name="initial_pose_a" value="$(eval float(start.strip('[] ').split(',')[2]) * 3.141592653589793 / 180 if start else 0.0)"/>
   </include>
   <include unless="$(arg headless)" file="$(find sigma_robot)/launch/rviz.launch">
     <arg name="fixed_frame" value="$(eval 'map' if (arg('slam') or arg('mcl')) else 'odom')"/>

@@ -41,8 +41,7 @@ def launch_xml(a, sc, world_yaml, roles, out, policy_file):
          '    <arg name="publish_clock" value="true"/>',
          '    <arg name="publish_depth" value="true"/>',
          '    <arg name="realtime_factor" value="%g"/>' % a.realtime_factor,
-         # sigma-MCL needs the features + visual odometry pipeline (untested for the messenger)
-         '    <arg name="pipeline" value="%s"/>' % str(a.localization == 'mcl').lower(),
+         # localization mcl: navigation.launch runs the features + VO pipeline with sigma_mcl
          '  </include>',
          '  <param name="/sim/publish_color" value="true"/>',
          '  <include file="$(find sigma_robot)/launch/navigation.launch">',

@@ -88,6 +88,13 @@ def client(args):
     while state['gt'] is None and not rospy.is_shutdown():
         rospy.sleep(0.1)
     rospy.sleep(2.0)  # the navigator's map, the localization's first transform
+    import tf2_ros
+    tf_buf = tf2_ros.Buffer()
+    tf2_ros.TransformListener(tf_buf)
+    t_end = time.time() + 120
+    while not rospy.is_shutdown() and time.time() < t_end:  # sigma-MCL: its first update
+        if tf_buf.can_transform('map', 'base_link', rospy.Time(0), rospy.Duration(1.0)):
+            break
 
     def pose(x, y, yaw):
         p = PoseStamped()
@@ -190,6 +197,8 @@ def run_one(world, follower, n_goals, seed, localization, rate, goals_json=None,
         env['ROSCONSOLE_CONFIG_FILE'] = conf
     share = subprocess.run(['rospack', 'find', 'sigma_robot'], stdout=subprocess.PIPE,
                            universal_newlines=True, check=True).stdout.strip()
+    if start is None and localization == 'mcl':
+        start = world_start(world)[1]  # the known start: sigma-MCL's initial pose (sim.launch)
     launch = subprocess.Popen(
         ['roslaunch', '-p', str(port), 'sigma_robot', 'sim.launch', 'world:=' + world, 'nav:=true',
          'nav_localization:=' + localization, 'rate:=%g' % rate, 'seed:=%d' % seed] +
@@ -267,7 +276,8 @@ def main(argv=None):
     ap.add_argument('--goals', type=int, default=20)
     ap.add_argument('--seed', type=int, default=1)
     ap.add_argument('--followers', default='pomdp,pure_pursuit')
-    ap.add_argument('--localization', default='ground_truth', help='ground_truth | mcl | none')
+    ap.add_argument('--localization', default='ground_truth',
+                    help='ground_truth | mcl (sigma-MCL in the shipped map maps/<world>, started at the known start pose) | none')
     ap.add_argument('--rate', type=float, default=10.0, help='simulator frame rate [Hz]')
     ap.add_argument('--walker', action='store_true', help='also the office_walker scenario')
     ap.add_argument('--dock', type=int, default=0, help='also N docking approaches in reception')

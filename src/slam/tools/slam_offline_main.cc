@@ -4,6 +4,7 @@
 //       [--particles 500] [--proposal mixture|standard]
 //       [--seed N] --out-traj slam.tum [--out-map DIR] [--gt-out gt.tum] [--max-frames N]
 //       [--every N] [--old-age S] [--planar|--no-planar] [--no-anchor] [--max-keypoints N]
+//       [--start-pose x,y,yaw_deg]
 //
 // --folder, --rate and --params as vo_offline (features/ros/stereo_input.h; sections
 // sift_stereo, visual_odometry and sigma_slam of params/*.yaml).
@@ -12,7 +13,9 @@
 // TUM, one row per frame) and, with --out-map, the map directory (docs/map_format.md). With
 // ground truth in the bag (simulator) the map frame is anchored at the ground-truth pose of
 // the first frame (so the grid is in the world frame); otherwise, and with --no-anchor, the
-// map frame is the odom frame at the first frame. Progress on stderr; one JSON line on stdout:
+// map frame is the odom frame at the first frame. --start-pose x,y,yaw_deg gives the base's known
+// pose in the map at the first frame instead (a robot started on a marked spot; it overrides the
+// ground-truth anchor). Progress on stderr; one JSON line on stdout:
 //   {"frames","ms_per_frame_mean","ms_per_frame_p95","landmarks","peak_rss_mb",...,
 //    "sources":{"fused":..,"wheel":..,...}}
 // The bag's messages go through the nodelets' own front-end classes: VoFrontEnd (what the
@@ -50,7 +53,7 @@ namespace {
 const char* kUsage =
     "usage: slam_offline (--bag BAG | --folder DIR) [--params YAML]... [--rate HZ] [--particles 500] [--proposal mixture|standard] [--seed N]\n"
     "       --out-traj slam.tum [--out-map DIR] [--gt-out gt.tum] [--max-frames N] [--every N]\n"
-    "       [--old-age S] [--planar|--no-planar] [--no-anchor] [--max-keypoints N] [--log report.csv]\n       [--obs-cov-scale F] [--motion-cov-scale F]\n";
+    "       [--old-age S] [--planar|--no-planar] [--no-anchor] [--start-pose x,y,yaw_deg] [--max-keypoints N] [--log report.csv]\n       [--obs-cov-scale F] [--motion-cov-scale F]\n";
 
 }  // namespace
 
@@ -59,6 +62,7 @@ int main(int argc, char** argv) {
   double rate = 0;
   int every = 1, max_frames = 0;
   bool anchor = true;
+  std::vector<double> start_pose;  // x, y, yaw [deg] of base_link in the map at the first frame
   sigma::slam::SlamParams sp;
   sp.planar = true;  // as the nodelet (cfg/SigmaSlam.cfg): a wheeled robot; --no-planar or a
                      // params file with `planar: false` (params/kitti.yaml) for 6-DoF motion
@@ -97,6 +101,16 @@ int main(int argc, char** argv) {
       else if (a == "--obs-cov-scale") sp.observation_cov_scale = std::stod(value());
       else if (a == "--motion-cov-scale") sp.motion_cov_scale = std::stod(value());
       else if (a == "--no-anchor") anchor = false;
+      else if (a == "--start-pose") {
+        const std::string v = value();
+        start_pose.clear();
+        for (size_t b = 0, e; b <= v.size(); b = e + 1) {
+          e = std::min(v.find(',', b), v.size());
+          start_pose.push_back(std::stod(v.substr(b, e - b)));
+        }
+        if (start_pose.size() != 3)
+          throw std::invalid_argument("--start-pose must be x,y,yaw_deg, not " + v);
+      }
       else if (a == "--no-wheel") msp.use_wheel = false;
       else if (a == "--mixture-gate") sp.mixture_needs_better_fit = true;
       else if (a == "--no-fuse") msp.fuse = false;
@@ -141,8 +155,14 @@ int main(int argc, char** argv) {
     const sigma::BagStereoPair first = reader.pair(0);
     Eigen::Isometry3d T0 = (first.has_odom ? first.odom_base : Eigen::Isometry3d::Identity()) *
                            sp.base_to_cam;
-    if (anchor)
+    if (!start_pose.empty()) {
+      Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+      base.translation() << start_pose[0], start_pose[1], 0.0;
+      base.linear() = Eigen::AngleAxisd(start_pose[2] * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      T0 = base * sp.base_to_cam;
+    } else if (anchor) {
       if (const sigma::StampedPose* g = sigma::poseAt(gt, first.stamp)) T0 = g->pose;
+    }
     sigma::slam::SigmaSlam slam(sp, T0);
     sigma::StageTimes stages;  // per-stage wall time, printed as "stages_ms" (per frame)
     slam.setStageTimes(&stages);
