@@ -25,8 +25,12 @@ from sigma_robot.make_maps import read_landmarks, read_tum  # noqa: E402
 from sigma_robot.nav_eval import read_grid  # noqa: E402
 
 # Thresholds (measured values in docs/navigation.md, "Maps / localization used here").
-MIN = {'office': {'share': 0.95, 'recall': 0.80, 'precision': 0.85, 'wall_landmarks': 0.85},
-       'reception': {'share': 0.93, 'recall': 0.70, 'precision': 0.70, 'wall_landmarks': 0.75}}
+# Measured on the shipped maps (seed 1): office share 0.971, recall 0.944, precision 0.895, wall
+# landmarks on obstacles 0.918; reception 0.972, 0.962, 0.787 (its standing people are obstacles
+# in the map, not in the true grid), 0.802. Shifted 0.5 m: recall 0.36 / 0.37, precision 0.23 /
+# 0.07; landmarks moved 0.3 m / 3 deg: 0.35 / 0.44.
+MIN = {'office': {'share': 0.95, 'recall': 0.88, 'precision': 0.85, 'wall_landmarks': 0.88},
+       'reception': {'share': 0.95, 'recall': 0.90, 'precision': 0.72, 'wall_landmarks': 0.75}}
 MAX_SHIFTED = {'recall': 0.6, 'precision': 0.6}
 NEAR = 0.3  # m
 

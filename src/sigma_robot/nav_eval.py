@@ -66,7 +66,7 @@ def client(args):
     occ, unknown, res, origin = read_grid(args.grid)
     dist = ndimage.distance_transform_edt(~occ) * res  # centre of a cell to the nearest obstacle
     rospy.init_node('nav_eval_client')
-    state = {'gt': None, 'contacts': 0, 'min_clear': 1e9, 'yaw': 0.0}
+    state = {'gt': None, 'contacts': 0, 'min_clear': 1e9, 'yaw': 0.0, 'loc_err': []}
 
     def on_gt(m):
         p = m.pose.pose
@@ -78,6 +78,13 @@ def client(args):
             state['min_clear'] = min(state['min_clear'], dist[cy, cx] - 0.5 * res - args.robot_radius)
 
     rospy.Subscriber('/ground_truth/odom', Odometry, on_gt, queue_size=5)
+    def on_pose(m):  # the localization's estimate (amcl_pose) against the ground truth
+        if state['gt'] is not None:
+            p = m.pose.pose.position
+            state['loc_err'].append(math.hypot(p.x - state['gt'][0], p.y - state['gt'][1]))
+
+    from geometry_msgs.msg import PoseWithCovarianceStamped
+    rospy.Subscriber('/amcl_pose', PoseWithCovarianceStamped, on_pose, queue_size=5)
     rospy.Subscriber('/sim/contacts', UInt32, lambda m: state.__setitem__('contacts', m.data), queue_size=5)
     ac = actionlib.SimpleActionClient('move_base', MoveBaseAction)
     if not ac.wait_for_server(rospy.Duration(120)):
@@ -110,7 +117,7 @@ def client(args):
         plan = make_plan(start=PoseStamped(), goal=pose(gx, gy, gyaw), tolerance=0.0).plan.poses
         length = sum(math.hypot(b.pose.position.x - a.pose.position.x, b.pose.position.y - a.pose.position.y)
                      for a, b in zip(plan, plan[1:]))
-        c0, state['min_clear'] = state['contacts'], 1e9
+        c0, state['min_clear'], state['loc_err'] = state['contacts'], 1e9, []
         t0 = time.time()
         g = MoveBaseGoal()
         g.target_pose = pose(gx, gy, gyaw)
@@ -130,6 +137,9 @@ def client(args):
                'error_m': round(err, 3), 'success': bool(s == GoalStatus.SUCCEEDED and err < 0.3),
                'contacts': state['contacts'] - c0, 'min_clearance_m': round(state['min_clear'], 3),
                'seconds': round(secs, 1), 's_per_m': round(secs / max(length, 1e-6), 2)}
+        if state['loc_err']:  # amcl_pose vs ground truth during the goal [m]
+            row['loc_err_median_m'] = round(float(np.median(state['loc_err'])), 3)
+            row['loc_err_max_m'] = round(float(np.max(state['loc_err'])), 3)
         print(json.dumps(row), flush=True)
     return 0
 
