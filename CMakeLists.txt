@@ -83,8 +83,9 @@ install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION
 # Python node executables (supervisor, speech, face, ...): devel relays run /usr/bin/python3.
 file(GLOB SIGMA_PY_NODES ${CMAKE_CURRENT_SOURCE_DIR}/nodes/*)
 catkin_install_python(PROGRAMS ${SIGMA_PY_NODES} DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-# maps/ is not in the source tree (maps go to $ROS_HOME/maps); params/ holds the parameter files.
-foreach(dir launch rviz worlds models cfg params)
+# maps/ holds the shipped sigma-SLAM maps of the simulator worlds (`make maps`; maps you make go to
+# $ROS_HOME/maps); params/ holds the parameter files.
+foreach(dir launch rviz worlds models cfg params maps)
   install(DIRECTORY ${dir}/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/${dir})
 endforeach()
 
