@@ -1,7 +1,11 @@
 #!/usr/bin/python3
 """Closed-loop navigation on the simulator, the CI slice of `make eval-nav` (issue #11):
-the POMDP follower, ground-truth localization, the office's true grid as the map;
-  - one seeded random goal (seed 1: room A) reached within 0.3 m without contact;
+the POMDP follower;
+  - one seeded random goal (seed 1: room A) reached within 0.3 m (ground truth) without contact,
+    localized by sigma-MCL in the shipped sigma-SLAM map maps/office (its grid as the static
+    layer; the robot's known start as sigma-MCL's initial pose), the default of sim.launch nav:=true;
+    the localization error (amcl_pose vs ground truth) stays below 0.3 m at the median;
+ground-truth localization and the true grid for the other two:
   - the walker scenario (worlds/office_walker.yaml: a person steps onto the route (8, 5) ->
     (13, 5) from t = 4 s and stays): the goal is still reached, without contact;
   - docking in reception: away from the home base (1.5, 6, 0) to (3.3, 7), then back onto it
@@ -26,7 +30,9 @@ class TestNavEval(unittest.TestCase):
             self.assertGreater(r['min_clearance_m'], 0.0, r)
 
     def test_random_goal(self):
-        self.check(nav_eval.run_one('office', 'pomdp', 1, 1, 'ground_truth', 10.0), 1)
+        rows = nav_eval.run_one('office', 'pomdp', 1, 1, 'mcl', 10.0)
+        self.check(rows, 1)
+        self.assertLess(rows[0]['loc_err_median_m'], 0.3, rows[0])
 
     def test_walker(self):
         self.check(nav_eval.run_one('office_walker', 'pomdp', 1, 1, 'ground_truth', 10.0,

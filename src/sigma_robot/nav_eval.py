@@ -1,13 +1,15 @@
 """Closed-loop navigation evaluation on the simulator (`make eval-nav`, docs/navigation.md).
 
-`run_eval` starts, per follower, its own roslaunch (sim.launch nav:=true: simulator, map loader
-with the world's true grid, localization, navigator) on a free master port, and a client
+`run_eval` starts, per follower, its own roslaunch (sim.launch nav:=true: simulator, map loader,
+localization, navigator; --localization ground_truth: the world's true grid as the map,
+mcl: sigma-MCL in the shipped map maps/<world> and its grid) on a free master port, and a client
 process (`python3 -m sigma_robot.nav_eval --client ...`) that sends seeded random goals through
 the move_base action and measures, against the simulator's ground truth:
   success   action SUCCEEDED and the true position within 0.3 m of the goal
   contacts  increase of /sim/contacts during the goal
   clearance minimum distance between the robot's disc (0.25 m) and the true grid's obstacles
   s/m       time per metre of the initial A* plan
+  loc_err   amcl_pose against the ground truth during the goal (median, max) [m]
 Goals: free cells of the true grid with >= 0.6 m clearance, alternating between the office's
 room A, room B and the corridor (so every route passes a door), A*-reachable (make_plan),
 drawn by random.Random(seed): both followers get the same goals."""
