@@ -27,7 +27,7 @@ import sys
 import numpy as np
 
 TILT_DEG = math.degrees(0.5)  # the navigator's ~head_tilt
-RECORD = ['--max-time', '600', '--rate', '5', '--speed', '0.5', '--turn-rate', '30', '--tilt', '%.4f' % TILT_DEG]
+RECORD = ['--max-time', '1200', '--rate', '5', '--speed', '0.5', '--turn-rate', '30', '--tilt', '%.4f' % TILT_DEG]
 PARTICLES = 100
 
 LANDMARK_DTYPE = np.dtype([('p', '<f8', 3), ('c', '<f8', 9), ('scale', '<f4'), ('orientation', '<f4'),
