@@ -25,11 +25,11 @@ from sigma_robot.make_maps import read_landmarks, read_tum  # noqa: E402
 from sigma_robot.nav_eval import read_grid  # noqa: E402
 
 # Thresholds (measured values in docs/navigation.md, "Maps / localization used here").
-# Measured on the shipped maps (seed 1): office share 0.971, recall 0.944, precision 0.895, wall
-# landmarks on obstacles 0.918; reception 0.972, 0.962, 0.787 (its standing people are obstacles
-# in the map, not in the true grid), 0.802. Shifted 0.5 m: recall 0.36 / 0.37, precision 0.23 /
-# 0.07; landmarks moved 0.3 m / 3 deg: 0.35 / 0.44.
-MIN = {'office': {'share': 0.95, 'recall': 0.88, 'precision': 0.85, 'wall_landmarks': 0.88},
+# Measured on the shipped maps (seed 1): office share 0.987, recall 0.949, precision 0.985, wall
+# landmarks on obstacles 0.976; reception 0.972, 0.962, 0.787 (its standing people are obstacles
+# in the map, not in the true grid), 0.802. Shifted 0.5 m: recall 0.50 / 0.37, precision 0.29 /
+# 0.07; landmarks moved 0.3 m / 3 deg: 0.30 / 0.44.
+MIN = {'office': {'share': 0.97, 'recall': 0.90, 'precision': 0.92, 'wall_landmarks': 0.93},
        'reception': {'share': 0.95, 'recall': 0.90, 'precision': 0.72, 'wall_landmarks': 0.75}}
 MAX_SHIFTED = {'recall': 0.6, 'precision': 0.6}
 NEAR = 0.3  # m
