@@ -1,13 +1,15 @@
 """Closed-loop navigation evaluation on the simulator (`make eval-nav`, docs/navigation.md).
 
-`run_eval` starts, per follower, its own roslaunch (sim.launch nav:=true: simulator, map loader
-with the world's true grid, localization, navigator) on a free master port, and a client
+`run_eval` starts, per follower, its own roslaunch (sim.launch nav:=true: simulator, map loader,
+localization, navigator; --localization ground_truth: the world's true grid as the map,
+mcl: sigma-MCL in the shipped map maps/<world> and its grid) on a free master port, and a client
 process (`python3 -m sigma_robot.nav_eval --client ...`) that sends seeded random goals through
 the move_base action and measures, against the simulator's ground truth:
   success   action SUCCEEDED and the true position within 0.3 m of the goal
   contacts  increase of /sim/contacts during the goal
   clearance minimum distance between the robot's disc (0.25 m) and the true grid's obstacles
   s/m       time per metre of the initial A* plan
+  loc_err   amcl_pose against the ground truth during the goal (median, max) [m]
 Goals: free cells of the true grid with >= 0.6 m clearance, alternating between the office's
 room A, room B and the corridor (so every route passes a door), A*-reachable (make_plan),
 drawn by random.Random(seed): both followers get the same goals."""
@@ -66,7 +68,7 @@ def client(args):
     occ, unknown, res, origin = read_grid(args.grid)
     dist = ndimage.distance_transform_edt(~occ) * res  # centre of a cell to the nearest obstacle
     rospy.init_node('nav_eval_client')
-    state = {'gt': None, 'contacts': 0, 'min_clear': 1e9, 'yaw': 0.0}
+    state = {'gt': None, 'contacts': 0, 'min_clear': 1e9, 'yaw': 0.0, 'loc_err': []}
 
     def on_gt(m):
         p = m.pose.pose
@@ -78,6 +80,13 @@ def client(args):
             state['min_clear'] = min(state['min_clear'], dist[cy, cx] - 0.5 * res - args.robot_radius)
 
     rospy.Subscriber('/ground_truth/odom', Odometry, on_gt, queue_size=5)
+    def on_pose(m):  # the localization's estimate (amcl_pose) against the ground truth
+        if state['gt'] is not None:
+            p = m.pose.pose.position
+            state['loc_err'].append(math.hypot(p.x - state['gt'][0], p.y - state['gt'][1]))
+
+    from geometry_msgs.msg import PoseWithCovarianceStamped
+    rospy.Subscriber('/amcl_pose', PoseWithCovarianceStamped, on_pose, queue_size=5)
     rospy.Subscriber('/sim/contacts', UInt32, lambda m: state.__setitem__('contacts', m.data), queue_size=5)
     ac = actionlib.SimpleActionClient('move_base', MoveBaseAction)
     if not ac.wait_for_server(rospy.Duration(120)):
@@ -88,6 +97,13 @@ def client(args):
     while state['gt'] is None and not rospy.is_shutdown():
         rospy.sleep(0.1)
     rospy.sleep(2.0)  # the navigator's map, the localization's first transform
+    import tf2_ros
+    tf_buf = tf2_ros.Buffer()
+    tf2_ros.TransformListener(tf_buf)
+    t_end = time.time() + 120
+    while not rospy.is_shutdown() and time.time() < t_end:  # sigma-MCL: its first update
+        if tf_buf.can_transform('map', 'base_link', rospy.Time(0), rospy.Duration(1.0)):
+            break
 
     def pose(x, y, yaw):
         p = PoseStamped()
@@ -103,7 +119,7 @@ def client(args):
         plan = make_plan(start=PoseStamped(), goal=pose(gx, gy, gyaw), tolerance=0.0).plan.poses
         length = sum(math.hypot(b.pose.position.x - a.pose.position.x, b.pose.position.y - a.pose.position.y)
                      for a, b in zip(plan, plan[1:]))
-        c0, state['min_clear'] = state['contacts'], 1e9
+        c0, state['min_clear'], state['loc_err'] = state['contacts'], 1e9, []
         t0 = time.time()
         g = MoveBaseGoal()
         g.target_pose = pose(gx, gy, gyaw)
@@ -123,6 +139,9 @@ def client(args):
                'error_m': round(err, 3), 'success': bool(s == GoalStatus.SUCCEEDED and err < 0.3),
                'contacts': state['contacts'] - c0, 'min_clearance_m': round(state['min_clear'], 3),
                'seconds': round(secs, 1), 's_per_m': round(secs / max(length, 1e-6), 2)}
+        if state['loc_err']:  # amcl_pose vs ground truth during the goal [m]
+            row['loc_err_median_m'] = round(float(np.median(state['loc_err'])), 3)
+            row['loc_err_max_m'] = round(float(np.max(state['loc_err'])), 3)
         print(json.dumps(row), flush=True)
     return 0
 
@@ -190,6 +209,8 @@ def run_one(world, follower, n_goals, seed, localization, rate, goals_json=None,
         env['ROSCONSOLE_CONFIG_FILE'] = conf
     share = subprocess.run(['rospack', 'find', 'sigma_robot'], stdout=subprocess.PIPE,
                            universal_newlines=True, check=True).stdout.strip()
+    if start is None and localization == 'mcl':
+        start = world_start(world)[1]  # the known start: sigma-MCL's initial pose (sim.launch)
     launch = subprocess.Popen(
         ['roslaunch', '-p', str(port), 'sigma_robot', 'sim.launch', 'world:=' + world, 'nav:=true',
          'nav_localization:=' + localization, 'rate:=%g' % rate, 'seed:=%d' % seed] +
@@ -267,7 +288,8 @@ def main(argv=None):
     ap.add_argument('--goals', type=int, default=20)
     ap.add_argument('--seed', type=int, default=1)
     ap.add_argument('--followers', default='pomdp,pure_pursuit')
-    ap.add_argument('--localization', default='ground_truth', help='ground_truth | mcl | none')
+    ap.add_argument('--localization', default='ground_truth',
+                    help='ground_truth | mcl (sigma-MCL in the shipped map maps/<world>, started at the known start pose) | none')
     ap.add_argument('--rate', type=float, default=10.0, help='simulator frame rate [Hz]')
     ap.add_argument('--walker', action='store_true', help='also the office_walker scenario')
     ap.add_argument('--dock', type=int, default=0, help='also N docking approaches in reception')
