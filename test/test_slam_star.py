@@ -93,6 +93,24 @@ class TestSlamStar(unittest.TestCase):
         self.assertLess(self.ate['rmse'], MAX_ATE)
         self.assertLess(self.ate['rmse'], self.vo_ate['rmse'] / 3.0)
 
+    def test_gmapping_update_gates(self):
+        # ~linearUpdate / ~angularUpdate (the nodelet) = --linear-update / --angular-update:
+        # the filter updates only after 0.3 m or 0.3 rad; the motion of the frames between is
+        # carried into the update, so the trajectory stays within the acceptance.
+        traj, gt = os.path.join(self.tmp, 'gated.tum'), os.path.join(self.tmp, 'gated_gt.tum')
+        r = run([exe('slam_offline'), '--bag', self.bag, '--particles', '50', '--seed', '1',
+                 '--linear-update', '0.3', '--angular-update', '0.3', '--out-traj', traj,
+                 '--gt-out', gt])
+        s = last_json(r.stdout)
+        ate = evaluation.evo_ape(gt, traj, align=True)['rmse']
+        print('gated: %d of %d frames updated, ATE %.3f m' % (s['updates'], s['frames'], ate))
+        self.assertEqual(self.summary['updates'], self.summary['frames'])
+        self.assertEqual(s['frames'], self.summary['frames'])
+        self.assertLess(s['updates'], 0.5 * s['frames'])
+        self.assertGreater(s["updates"], self.distance / 0.6)  # <= 0.3 m + a frame between
+        self.assertEqual(s['updates'], len(open(traj).read().splitlines()))
+        self.assertLess(ate, MAX_ATE)
+
     def test_saved_map_reloads_and_grid_matches_the_world(self):
         truth = os.path.join(ROOT, 'worlds', 'office_grid.yaml')
         r = run([exe('slam_grid_check'), '--map', self.map, '--truth', truth])

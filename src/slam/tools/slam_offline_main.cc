@@ -4,7 +4,12 @@
 //       [--particles 500] [--proposal mixture|standard]
 //       [--seed N] --out-traj slam.tum [--out-map DIR] [--gt-out gt.tum] [--max-frames N]
 //       [--every N] [--old-age S] [--planar|--no-planar] [--no-anchor] [--max-keypoints N]
-//       [--start-pose x,y,yaw_deg]
+//       [--start-pose x,y,yaw_deg] [--linear-update M] [--angular-update RAD] [--temporal-update S]
+//
+// --linear-update / --angular-update / --temporal-update: the sigma_slam nodelet's gmapping-style
+// gates (~linearUpdate, ~angularUpdate, ~temporalUpdate; FilterFrontEnd): the filter updates once
+// the camera moved / turned that much or that much time passed; 0 / 0 (default): every frame. The
+// trajectory then has a row per update; "updates" in the JSON counts them.
 //
 // --folder, --rate and --params as vo_offline (features/ros/stereo_input.h; sections
 // sift_stereo, visual_odometry and sigma_slam of params/*.yaml).
@@ -53,7 +58,8 @@ namespace {
 const char* kUsage =
     "usage: slam_offline (--bag BAG | --folder DIR) [--params YAML]... [--rate HZ] [--particles 500] [--proposal mixture|standard] [--seed N]\n"
     "       --out-traj slam.tum [--out-map DIR] [--gt-out gt.tum] [--max-frames N] [--every N]\n"
-    "       [--old-age S] [--planar|--no-planar] [--no-anchor] [--start-pose x,y,yaw_deg] [--max-keypoints N] [--log report.csv]\n       [--obs-cov-scale F] [--motion-cov-scale F]\n";
+    "       [--old-age S] [--planar|--no-planar] [--no-anchor] [--start-pose x,y,yaw_deg] [--max-keypoints N] [--log report.csv]\n       [--obs-cov-scale F] [--motion-cov-scale F]\n"
+    "       [--linear-update M] [--angular-update RAD] [--temporal-update S]  (gmapping's update gates; default: every frame)\n";
 
 }  // namespace
 
@@ -69,6 +75,7 @@ int main(int argc, char** argv) {
   sigma::SiftStereoParams fp;
   sigma::VisualOdometryParams vp;
   sigma::MotionSourceParams msp;
+  double linear_update = 0, angular_update = 0, temporal_update = -1;  // gmapping's gates
   try {
     for (sigma::ArgCursor args(argc, argv); args.next();) {
       const std::string a = args.flag();
@@ -111,6 +118,9 @@ int main(int argc, char** argv) {
         if (start_pose.size() != 3)
           throw std::invalid_argument("--start-pose must be x,y,yaw_deg, not " + v);
       }
+      else if (a == "--linear-update") linear_update = std::stod(value());
+      else if (a == "--angular-update") angular_update = std::stod(value());
+      else if (a == "--temporal-update") temporal_update = std::stod(value());
       else if (a == "--no-wheel") msp.use_wheel = false;
       else if (a == "--mixture-gate") sp.mixture_needs_better_fit = true;
       else if (a == "--no-fuse") msp.fuse = false;
@@ -150,6 +160,9 @@ int main(int argc, char** argv) {
     vo.visualOdometry().setRectification(geo.R1);  // motion in the raw left optical frame
     sigma::FilterFrontEndParams ffp;
     ffp.source.use_wheel = msp.use_wheel;
+    ffp.update_min_d = linear_update;   // as the nodelet's ~linearUpdate / ~angularUpdate /
+    ffp.update_min_a = angular_update;  // ~temporalUpdate (0 / 0: every frame updates)
+    ffp.update_period = std::max(0.0, temporal_update);
     sigma::FilterFrontEnd front(ffp);
 
     const sigma::BagStereoPair first = reader.pair(0);
@@ -185,11 +198,18 @@ int main(int argc, char** argv) {
     std::map<double, sigma::BagStereoPair> pending;  // images of the frames in `front`
     std::map<double, double> pending_ms;
     double front_ms = 0, slam_ms = 0;
-    int mixture = 0, vo_failed = 0, empty_frames = 0;
+    int mixture = 0, vo_failed = 0, empty_frames = 0, gated = 0;
     auto runSteps = [&](std::vector<sigma::FilterStep> steps) {
       for (sigma::FilterStep& st : steps) {
         const double stamp = st.frame.stamp;
         const sigma::BagStereoPair& p = pending.at(stamp);
+        if (!st.update) {  // gated: the front end carries the motion into the next update
+          ++gated;
+          ms.push_back(pending_ms[stamp]);
+          pending.erase(stamp);
+          pending_ms.erase(stamp);
+          continue;
+        }
         const auto t1 = std::chrono::steady_clock::now();
         const sigma::slam::StepReport r = slam.process(st.frame, st.motion, false, st.odom_base);
         if (dense) {
@@ -277,11 +297,12 @@ int main(int argc, char** argv) {
     std::printf("{\"frames\":%zu,\"ms_per_frame_mean\":%.2f,\"ms_per_frame_p95\":%.2f,"
                 "\"landmarks\":%zu,\"peak_rss_mb\":%.1f,\"particles\":%d,\"proposal\":\"%s\","
                 "\"front_end_ms_mean\":%.2f,\"slam_ms_mean\":%.2f,\"mixture_frames\":%d,"
-                "\"vo_failed\":%d,\"empty_frames\":%d,\"sources\":{%s},\"dropped\":%d%s,"
+                "\"vo_failed\":%d,\"empty_frames\":%d,\"updates\":%d,\"sources\":{%s},\"dropped\":%d%s,"
                 "\"stages_ms\":{%s}}\n",
                 ms.size(), mean, p95, lms.size(), ru.ru_maxrss / 1024.0, sp.particles,
                 sp.mixture ? "mixture" : "standard", front_ms / ms.size(), slam_ms / ms.size(),
-                mixture, vo_failed, empty_frames, sources.c_str(), front.droppedFrames(),
+                mixture, vo_failed, empty_frames, static_cast<int>(ms.size()) - gated,
+                sources.c_str(), front.droppedFrames(),
                 extra.c_str(), stages.json("", static_cast<double>(ms.size())).c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "\nslam_offline: %s\n", e.what());
