@@ -22,6 +22,7 @@ from sigma_robot.factored import FactoredPolicy  # noqa: E402
 from sigma_robot.messenger_msmdp import Domain, write_all  # noqa: E402
 from sigma_robot.msmdp import MessengerMsmdp, simulate  # noqa: E402
 from sigma_robot.pomdp_testutil import find_executable  # noqa: E402
+from sigma_robot.evaluation import emit_table  # noqa: E402
 
 
 def solve(spudd, method='spudd'):
@@ -111,10 +112,7 @@ def main():
     lines.append('')
     lines.append('Joint MDP value at idle (SPUDD VI): %.3f.' % v_joint)
     text = '\n'.join(lines) + '\n'
-    sys.stdout.write(text)
-    if args.table:
-        with open(args.table, 'w') as f:
-            f.write(text)
+    emit_table(text, args.table)
 
 
 if __name__ == '__main__':

@@ -20,6 +20,7 @@ import tempfile
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'src'))
 from sigma_robot.pomdp_testutil import REPO, find_executable, run_json  # noqa: E402
+from sigma_robot.evaluation import emit_table  # noqa: E402
 
 MODEL = os.path.join(REPO, 'models', 'messenger', 'messenger.pomdp.spudd')
 THESIS = {'su': (1610, 1.8), 'sm': (1272, 1.8), 'hm': (1565, 1.7)}
@@ -107,10 +108,7 @@ def main():
         print(json.dumps(summ), flush=True)
         rows.append(summ)
     text = table(rows, args)
-    sys.stdout.write(text)
-    if args.table:
-        with open(args.table, 'w') as f:
-            f.write(text)
+    emit_table(text, args.table)
 
 
 if __name__ == '__main__':

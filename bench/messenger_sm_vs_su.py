@@ -22,6 +22,9 @@ import os
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'src'))
+from sigma_robot.evaluation import emit_table  # noqa: E402
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 
@@ -132,10 +135,7 @@ def main():
     for r in rows:
         print(json.dumps(r, sort_keys=True))
     text = table(rows)
-    sys.stdout.write(text)
-    if args.table:
-        with open(args.table, 'w') as f:
-            f.write(text)
+    emit_table(text, args.table)
 
 
 if __name__ == '__main__':

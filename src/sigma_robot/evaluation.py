@@ -98,3 +98,12 @@ def settled_at(err, pos, deg, start=0, angle='heading_deg'):
         elif not ok[k]:
             first = None
     return first
+
+
+def emit_table(text, path=None):
+    """Prints a bench's Markdown table and, with `path`, writes it there too."""
+    import sys
+    sys.stdout.write(text)
+    if path:
+        with open(path, 'w') as f:
+            f.write(text)
