@@ -31,6 +31,19 @@ struct Fixture {
     }
     return a;
   }
+  // Two random tables and their diagrams.
+  struct Pair {
+    std::vector<double> ta, tb;
+    NodeId a, b;
+  };
+  Pair randomPair(std::mt19937& rng) {
+    Pair p;
+    p.ta = randomTable(rng);
+    p.tb = randomTable(rng);
+    p.a = build(p.ta);
+    p.b = build(p.tb);
+    return p;
+  }
   // A random function with few distinct values (so the diagram shares nodes).
   std::vector<double> randomTable(std::mt19937& rng) const {
     std::uniform_int_distribution<int> d(-3, 3);
@@ -109,8 +122,7 @@ TEST(Add, MaxAbsDiffEqualsLargestLeafOfTheDifference) {
   std::mt19937 rng(5);
   for (int trial = 0; trial < 30; ++trial) {
     Fixture fx;
-    auto ta = fx.randomTable(rng), tb = fx.randomTable(rng);
-    NodeId a = fx.build(ta), b = fx.build(tb);
+    const auto [ta, tb, a, b] = fx.randomPair(rng);
     double want = 0;
     for (size_t i = 0; i < ta.size(); ++i) want = std::max(want, std::fabs(ta[i] - tb[i]));
     const size_t nodes = fx.mg.numNodes();
