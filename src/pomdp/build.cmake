@@ -3,7 +3,7 @@
 # sparse-reward test models (corridor, seeded mazes), alpha-vector policies; the `pomdp` and `tag_gen` tools; the Python module
 # sigma_robot._pomdp (re-exported by sigma_robot.pomdp); a libFuzzer target for the reader.
 set(SIGMA_POMDP_SOURCES
-  src/pomdp/model.cc src/pomdp/pomdp_reader.cc src/pomdp/text_tokens.cc src/pomdp/value_function.cc
+  src/pomdp/model.cc src/pomdp/pomdp_reader.cc src/pomdp/pomdp_rows.cc src/pomdp/text_tokens.cc src/pomdp/value_function.cc
   src/pomdp/belief_set.cc src/pomdp/mdp_solvers.cc src/pomdp/perseus.cc src/pomdp/simulator.cc
   src/pomdp/point_backup.cc src/pomdp/upper_bound.cc src/pomdp/hsvi.cc
   src/pomdp/belief_collection.cc src/pomdp/perseus_rounds.cc src/pomdp/sparse_models.cc)
@@ -41,13 +41,13 @@ install(TARGETS sigma_pomdp_tool sigma_tag_gen RUNTIME DESTINATION ${CATKIN_PACK
 find_program(SIGMA_CLANGXX NAMES clang++ clang++-14)
 if(SIGMA_CLANGXX)
   set(_fuzz_out ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}/pomdp_reader_fuzz)
-  set(_fuzz_src src/pomdp/fuzz/pomdp_reader_fuzz.cc src/pomdp/pomdp_reader.cc
+  set(_fuzz_src src/pomdp/fuzz/pomdp_reader_fuzz.cc src/pomdp/pomdp_reader.cc src/pomdp/pomdp_rows.cc
     src/pomdp/text_tokens.cc src/pomdp/model.cc)
   add_custom_command(OUTPUT ${_fuzz_out}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}
     COMMAND ${SIGMA_CLANGXX} -std=c++17 -O1 -g -fsanitize=fuzzer,address
       -I${CMAKE_CURRENT_SOURCE_DIR}/src -I${EIGEN3_INCLUDE_DIR} ${_fuzz_src} -o ${_fuzz_out}
-    DEPENDS ${_fuzz_src} src/pomdp/pomdp_reader.h src/pomdp/model.h
+    DEPENDS ${_fuzz_src} src/pomdp/pomdp_reader.h src/pomdp/pomdp_rows.h src/pomdp/model.h
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
     COMMENT "Building libFuzzer target pomdp_reader_fuzz" VERBATIM)
   add_custom_target(pomdp_reader_fuzz ALL DEPENDS ${_fuzz_out})

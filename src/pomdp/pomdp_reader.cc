@@ -1,5 +1,6 @@
 #include "pomdp/pomdp_reader.h"
 
+#include "pomdp/pomdp_rows.h"
 #include "pomdp/text_tokens.h"
 
 #include <algorithm>
@@ -27,48 +28,6 @@ bool parseNumber(const std::string& t, double* v) {
   *v = std::strtod(t.c_str(), &end);
   return end == t.c_str() + t.size() && std::isfinite(*v);
 }
-
-// Sparse rows with "last definition wins" semantics.
-struct RowStore {
-  int cols = 0;
-  std::vector<std::vector<std::pair<int, double>>> rows;
-  std::vector<int> line;  // last line that touched the row (0 = never)
-  long long* budget = nullptr;
-
-  void init(int nrows, int ncols, long long* b) {
-    cols = ncols;
-    rows.assign(nrows, {});
-    line.assign(nrows, 0);
-    budget = b;
-  }
-  bool set(int r, int c, double v, int ln) {
-    auto& row = rows[r];
-    line[r] = ln;
-    auto it = std::lower_bound(row.begin(), row.end(), std::make_pair(c, -HUGE_VAL));
-    if (it != row.end() && it->first == c) { it->second = v; return true; }
-    if (v == 0.0) return true;
-    if (--*budget < 0) return false;
-    row.insert(it, {c, v});
-    return true;
-  }
-  bool setDense(int r, const std::vector<double>& v, int ln) {
-    auto& row = rows[r];
-    *budget += static_cast<long long>(row.size());
-    row.clear();
-    line[r] = ln;
-    for (int c = 0; c < cols; ++c) {
-      if (v[c] == 0.0) continue;
-      if (--*budget < 0) return false;
-      row.push_back({c, v[c]});
-    }
-    return true;
-  }
-};
-
-struct RewardStmt {
-  int a, s, sp, o;  // -1 = wildcard
-  double value;
-};
 
 class Parser {
  public:
@@ -161,12 +120,7 @@ class Parser {
 
   void preambleCount(std::vector<std::string>* names, int* count, const char* what);
   int entity(const std::vector<std::string>& names, int n, const char* kind);
-  std::vector<int> range(int idx, int n) const {
-    std::vector<int> r;
-    if (idx >= 0) return {idx};
-    for (int i = 0; i < n; ++i) r.push_back(i);
-    return r;
-  }
+  std::vector<int> range(int idx, int n) const { return wildcardRange(idx, n); }
   void requireSizes(size_t at) {
     if (nS_ <= 0 || nA_ <= 0 || nO_ <= 0)
       fail("states, actions and observations must be declared before this", at);
@@ -185,7 +139,6 @@ class Parser {
   void parseTransition();
   void parseObservation();
   void parseReward();
-  void computeRewards(Model* m);
   void checkRows(const RowStore& st, const char* kind) const;
 
   std::vector<Token> toks_;
@@ -443,59 +396,6 @@ void Parser::checkRows(const RowStore& st, const char* kind) const {
   }
 }
 
-void Parser::computeRewards(Model* m) {
-  // For every (a, s): the reachable (s', o) pairs, their weights T*O, and their reward values.
-  m->R = Eigen::MatrixXd::Zero(nS_, nA_);
-  std::vector<std::vector<int>> off(static_cast<size_t>(nA_) * nS_);  // per (a,s): offsets per s'
-  std::vector<std::vector<double>> val(static_cast<size_t>(nA_) * nS_);
-  for (int a = 0; a < nA_; ++a)
-    for (int s = 0; s < nS_; ++s) {
-      size_t r = static_cast<size_t>(a) * nS_ + s;
-      int total = 0;
-      for (auto& e : T_.rows[r]) {
-        off[r].push_back(total);
-        total += static_cast<int>(O_.rows[static_cast<size_t>(a) * nS_ + e.first].size());
-      }
-      off[r].push_back(total);
-      val[r].assign(total, 0.0);
-    }
-  for (const RewardStmt& st : rewards_)
-    for (int a : range(st.a, nA_))
-      for (int s : range(st.s, nS_)) {
-        size_t r = static_cast<size_t>(a) * nS_ + s;
-        const auto& trow = T_.rows[r];
-        size_t lo = 0, hi = trow.size();
-        if (st.sp >= 0) {
-          auto it = std::lower_bound(trow.begin(), trow.end(), std::make_pair(st.sp, -HUGE_VAL));
-          if (it == trow.end() || it->first != st.sp) continue;
-          lo = it - trow.begin();
-          hi = lo + 1;
-        }
-        for (size_t k = lo; k < hi; ++k) {
-          const auto& orow = O_.rows[static_cast<size_t>(a) * nS_ + trow[k].first];
-          double* v = val[r].data() + off[r][k];
-          if (st.o < 0) {
-            for (size_t j = 0; j < orow.size(); ++j) v[j] = st.value;
-          } else {
-            auto it = std::lower_bound(orow.begin(), orow.end(), std::make_pair(st.o, -HUGE_VAL));
-            if (it != orow.end() && it->first == st.o) v[it - orow.begin()] = st.value;
-          }
-        }
-      }
-  for (int a = 0; a < nA_; ++a)
-    for (int s = 0; s < nS_; ++s) {
-      size_t r = static_cast<size_t>(a) * nS_ + s;
-      double sum = 0;
-      const auto& trow = T_.rows[r];
-      for (size_t k = 0; k < trow.size(); ++k) {
-        const auto& orow = O_.rows[static_cast<size_t>(a) * nS_ + trow[k].first];
-        for (size_t j = 0; j < orow.size(); ++j)
-          sum += trow[k].second * orow[j].second * val[r][off[r][k] + j];
-      }
-      m->R(s, a) = cost_ ? -sum : sum;
-    }
-}
-
 Model Parser::run() {
   while (!atEnd()) {
     size_t at = pos_;
@@ -571,7 +471,7 @@ Model Parser::run() {
     m.O[a].resize(nS_, nO_);
     m.O[a].setFromTriplets(ot.begin(), ot.end());
   }
-  computeRewards(&m);
+  m.R = expectedRewards(T_, O_, rewards_, nA_, nS_, cost_);
   m.b0 = Eigen::VectorXd::Constant(nS_, 1.0 / nS_);
   if (have_start_) {
     double sum = 0;
