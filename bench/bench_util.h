@@ -1,10 +1,13 @@
 // Small helpers shared by the C++ benches (header-only, bench/ only).
 #pragma once
+#include <algorithm>
 #include <cstdlib>
 #include <ctime>
 #include <vector>
 
 #include <Eigen/Geometry>
+
+#include "common/stage_timer.h"
 
 namespace sigma {
 namespace bench {
@@ -36,6 +39,23 @@ inline bool identical(const std::vector<Eigen::Isometry3d>& a,
     if (!(a[i].matrix().array() == b[i].matrix().array()).all()) return false;
   return true;
 }
+
+// One filter run of the σSLAM / σMCL benches: wall ms per step (mean, 95th percentile),
+// CPU ms per step, the stage times and the final particles (for the 1-thread identity check).
+struct FilterRun {
+  double mean = 0, p95 = 0, cpu = 0;
+  StageTimes stages;
+  std::vector<Eigen::Isometry3d> particles;
+  // mean and p95 from the per-step wall times.
+  void setTimes(const std::vector<double>& ms) {
+    if (ms.empty()) return;
+    std::vector<double> sorted = ms;
+    std::sort(sorted.begin(), sorted.end());
+    mean = 0;
+    for (double v : ms) mean += v / ms.size();
+    p95 = sorted[std::min(sorted.size() - 1, size_t(0.95 * sorted.size()))];
+  }
+};
 
 }  // namespace bench
 }  // namespace sigma

@@ -35,10 +35,8 @@ using sigma::bench::parseList;
 
 namespace {
 
-struct RunResult {
-  double mean = 0, p95 = 0, cpu = 0, err = 0;
-  StageTimes stages;
-  std::vector<Eigen::Isometry3d> particles;
+struct RunResult : sigma::bench::FilterRun {
+  double err = 0;
 };
 
 RunResult runFilter(const std::shared_ptr<const LandmarkMap>& map, int n, uint64_t seed,
@@ -67,10 +65,7 @@ RunResult runFilter(const std::shared_ptr<const LandmarkMap>& map, int n, uint64
     }
     res.err = (mcl.meanPose().translation() - truth[k].translation()).norm();
   }
-  std::vector<double> sorted = ms;
-  std::sort(sorted.begin(), sorted.end());
-  for (double v : ms) res.mean += v / ms.size();
-  res.p95 = sorted[std::min(sorted.size() - 1, size_t(0.95 * sorted.size()))];
+  res.setTimes(ms);
   res.particles = mcl.particles();
   return res;
 }

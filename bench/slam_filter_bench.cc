@@ -31,11 +31,9 @@ using sigma::bench::parseList;
 
 namespace {
 
-struct RunResult {
-  double mean = 0, p95 = 0, cpu = 0, ate = 0;
+struct RunResult : sigma::bench::FilterRun {
+  double ate = 0;
   size_t landmarks = 0;
-  StageTimes stages;
-  std::vector<Eigen::Isometry3d> particles;
 };
 
 RunResult runFilter(const SyntheticScenario& sc, int n, int threads, uint64_t seed) {
@@ -55,10 +53,7 @@ RunResult runFilter(const SyntheticScenario& sc, int n, int threads, uint64_t se
                      .count());
   }
   res.cpu = (cpuMs() - c0) / ms.size();
-  std::vector<double> sorted = ms;
-  std::sort(sorted.begin(), sorted.end());
-  for (double v : ms) res.mean += v / ms.size();
-  res.p95 = sorted[std::min(sorted.size() - 1, size_t(0.95 * sorted.size()))];
+  res.setTimes(ms);
   res.ate = ateRmse(sc.groundTruth(), slam.bestTrajectory());
   res.landmarks = slam.liveLandmarks();
   res.particles = slam.particlePoses();
