@@ -57,6 +57,23 @@ def stage(rows, key, name):
     return [r[key].get(name, 0.0) for r in rows]
 
 
+def style(ax, xlabel, ylabel, log=True, fontsize=8):
+    """The axes of every plot here: log-log (unless log=False), grid, legend."""
+    if log:
+        ax.set_xscale('log')
+        ax.set_yscale('log')
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.grid(alpha=0.3, which='both' if log else 'major')
+    ax.legend(fontsize=fontsize)
+
+
+def save(fig, out_dir, name):
+    fig.tight_layout()
+    fig.savefig(os.path.join(out_dir, name), dpi=110)
+    plt.close(fig)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument('--full', action='store_true')
@@ -86,14 +103,10 @@ def main():
     for r, x in zip(img, px):
         ax.annotate('%dx%d' % (r['width'], r['height']), (x, r['ms_per_frame']), fontsize=7,
                     textcoords='offset points', xytext=(3, 4))
-    ax.set_xlabel('image size [kpixel] (keypoint budget 600 per 320x240)')
-    ax.set_ylabel('ms per stereo pair (wall)')
     ax.set_title('SIFT stereo front end vs image size (aloe pair, same run)')
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(os.path.join(a.out_dir, 'perf_image_size.png'), dpi=110)
-    plt.close(fig)
+    style(ax, 'image size [kpixel] (keypoint budget 600 per 320x240)',
+          'ms per stereo pair (wall)', log=False)
+    save(fig, a.out_dir, 'perf_image_size.png')
 
     # --- particles ---
     slam = run([exe('slam_filter_bench'), '--frames', '60' if full else '25', '--particles',
@@ -115,15 +128,8 @@ def main():
     ax.plot(n, [r['ms_per_update_1_thread'] for r in mcl], 'k--', label='baseline: total, 1 thread')
     ax.set_title('σMCL update (15k-landmark map, ~280 features)')
     for ax in axs:
-        ax.set_xscale('log')
-        ax.set_yscale('log')
-        ax.set_xlabel('particles')
-        ax.set_ylabel('ms (wall)')
-        ax.grid(alpha=0.3, which='both')
-        ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(os.path.join(a.out_dir, 'perf_particles.png'), dpi=110)
-    plt.close(fig)
+        style(ax, 'particles', 'ms (wall)', fontsize=7)
+    save(fig, a.out_dir, 'perf_particles.png')
 
     # --- landmarks ---
     lm = run([exe('mcl_bench'), '20' if full else '8', '1', '--particles', '500', '--landmarks',
@@ -134,16 +140,9 @@ def main():
     ax.plot(L, [r['opencv_flann_ms'] for r in lm], 'k--o',
             label='baseline: cv::FlannBasedMatcher knn, same map')
     ax.plot(L, [r['ms_per_update_mean'] for r in lm], '-s', label='σMCL whole update, 500 particles')
-    ax.set_xscale('log')
-    ax.set_yscale('log')
-    ax.set_xlabel('map landmarks')
-    ax.set_ylabel('ms per frame (wall)')
     ax.set_title('σMCL vs map size (synthetic room, same run)')
-    ax.grid(alpha=0.3, which='both')
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(os.path.join(a.out_dir, 'perf_landmarks.png'), dpi=110)
-    plt.close(fig)
+    style(ax, 'map landmarks', 'ms per frame (wall)')
+    save(fig, a.out_dir, 'perf_landmarks.png')
     print('scaling_plots: wrote perf_image_size.png, perf_particles.png, perf_landmarks.png '
           'to ' + a.out_dir, file=sys.stderr)
 

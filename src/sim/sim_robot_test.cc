@@ -127,20 +127,27 @@ namespace sigma {
 namespace sim {
 namespace {
 
-// Contacts: one per start of touching (walls, boxes, people), people block the robot, and a
-// scripted walker waits until its start time.
-TEST(SimRobotContacts, CountsWallAndPersonContacts) {
+// A 10 x height m room with one walker going once along x = 6 from y = height - 0.5 down to
+// y = 0.5 at 1 m/s, starting at start_time.
+World roomWithWalker(double height, double start_time) {
   World w;
   w.min_x = 0;
   w.min_y = 0;
   w.max_x = 10;
-  w.max_y = 4;
+  w.max_y = height;
   Person p;
-  p.path = {{6.0, 3.5}, {6.0, 0.5}};
+  p.path = {{6.0, height - 0.5}, {6.0, 0.5}};
   p.speed = 1.0;
-  p.start_time = 5.0;
+  p.start_time = start_time;
   p.once = true;
   w.people.push_back(p);
+  return w;
+}
+
+// Contacts: one per start of touching (walls, boxes, people), people block the robot, and a
+// scripted walker waits until its start time.
+TEST(SimRobotContacts, CountsWallAndPersonContacts) {
+  World w = roomWithWalker(4.0, 5.0);
   Eigen::Vector2d xy;
   double yaw;
   w.people[0].poseAt(4.0, &xy, &yaw);
@@ -177,19 +184,7 @@ TEST(SimRobotContacts, CountsWallAndPersonContacts) {
 // Walkers stop for the robot (~walkers_yield, default on): a walker on a line through a
 // standing robot waits 0.3 m (walker_safety) before its disc would touch the robot's, walks
 // on once the robot has backed away, and never touches it; with the rule off it walks into it.
-World walkerWorld() {
-  World w;
-  w.min_x = 0;
-  w.min_y = 0;
-  w.max_x = 10;
-  w.max_y = 6;
-  Person p;
-  p.path = {{6.0, 5.5}, {6.0, 0.5}};
-  p.speed = 1.0;
-  p.once = true;
-  w.people.push_back(p);
-  return w;
-}
+World walkerWorld() { return roomWithWalker(6.0, 0.0); }
 
 TEST(SimRobotWalkers, YieldRule) {
   const World w = walkerWorld();
