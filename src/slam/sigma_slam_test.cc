@@ -57,11 +57,16 @@ TEST(SigmaSlam, BeatsDeadReckoningOnSyntheticLoops) {
   EXPECT_LT(median, 0.2);
 }
 
-TEST(SigmaSlam, SameSeedSameTrajectory) {
+// One loop of the synthetic room in 60 frames (the determinism tests).
+SyntheticScenario oneShortLoop() {
   SyntheticParams sp;
   sp.frames_per_loop = 60;
   sp.loops = 1;
-  const SyntheticScenario sc = makeSyntheticScenario(sp);
+  return makeSyntheticScenario(sp);
+}
+
+TEST(SigmaSlam, SameSeedSameTrajectory) {
+  const SyntheticScenario sc = oneShortLoop();
   SlamParams p;
   p.particles = 20;
   p.seed = 7;
@@ -75,10 +80,7 @@ TEST(SigmaSlam, SameSeedSameTrajectory) {
 // The particles (poses, weights, maps) do not depend on the thread count: bit-identical with
 // 1 and 2 threads (each thread writes only its own particles; sampling is sequential).
 TEST(SigmaSlam, OneAndTwoThreadsGiveBitIdenticalParticles) {
-  SyntheticParams sp;
-  sp.frames_per_loop = 60;
-  sp.loops = 1;
-  const SyntheticScenario sc = makeSyntheticScenario(sp);
+  const SyntheticScenario sc = oneShortLoop();
   SlamParams p;
   p.particles = 64;  // several particles per thread
   p.seed = 11;
