@@ -29,13 +29,11 @@
 using namespace sigma;
 using namespace sigma::mcl;
 
-using sigma::bench::cpuMs;
-using sigma::bench::identical;
-using sigma::bench::parseList;
+using namespace sigma::bench;  // cpuMs, identical, parseList, FilterRun
 
 namespace {
 
-struct RunResult : sigma::bench::FilterRun {
+struct RunResult : FilterRun {
   double err = 0;
 };
 

@@ -25,13 +25,11 @@
 using namespace sigma;
 using namespace sigma::slam;
 
-using sigma::bench::cpuMs;
-using sigma::bench::identical;
-using sigma::bench::parseList;
+using namespace sigma::bench;  // cpuMs, identical, parseList, FilterRun
 
 namespace {
 
-struct RunResult : sigma::bench::FilterRun {
+struct RunResult : FilterRun {
   double ate = 0;
   size_t landmarks = 0;
 };
