@@ -17,7 +17,7 @@ between the markers of docs/robustness.md.
   bench/eval_robustness.py [--seeds 1,2,3,4,5] [--worlds office,office_sparse] [--length 50]
       [--fresh] [--render-only] [--particles 100] [--runs vo,slam,slam_standard,mcl]
       [--map-cache DIR (default out/robustness_maps: the truth maps are built once)]
-      [--bags DIR (reuse <world>_<seed>.bag recorded earlier)]
+      [--bags DIR (<world>_<seed>.bag: recorded there when missing, reused and kept)]
 """
 import argparse
 import json
@@ -76,11 +76,9 @@ def evaluate(args, rows):
                     continue
                 path = os.path.join(tmp, '%s_%d.csv' % (world, seed))
                 p = rb.make_path(world, seed, args.length, path)
-                bag = os.path.join(tmp, '%s_%d.bag' % (world, seed))
-                kept = args.bags and os.path.exists(os.path.join(args.bags, os.path.basename(bag)))
-                if kept:  # a bag recorded earlier from the same path and seed (not deleted)
-                    bag = os.path.join(args.bags, os.path.basename(bag))
-                else:
+                bag = os.path.join(args.bags or tmp, '%s_%d.bag' % (world, seed))
+                kept = bool(args.bags)  # --bags: recorded there once, reused and kept
+                if not os.path.exists(bag):
                     try:
                         rb.record(world, path, bag, seed)
                     except AssertionError as e:  # e.g. the robot got stuck: say so, go on
@@ -171,8 +169,8 @@ def main():
     ap.add_argument('--runs', default='vo,slam,slam_standard,mcl',
                     help='which tools to run (e.g. mcl: only the sigma-MCL rows)')
     ap.add_argument('--map-cache', default=os.path.join(OUT, 'robustness_maps'))
-    ap.add_argument('--bags', help='folder of bags recorded earlier (<world>_<seed>.bag, same '
-                    'path and seed): used instead of recording, and kept')
+    ap.add_argument('--bags', help='folder of the bags (<world>_<seed>.bag, same path and '
+                    'seed): recorded there when missing, reused and kept')
     args = ap.parse_args()
     args.seeds = [int(s) for s in args.seeds.split(',')]
     args.worlds = args.worlds.split(',')
