@@ -30,11 +30,34 @@ class PeopleTest(unittest.TestCase):
         gen = LocationGenerator(self.db)
         gen.start('bob')
         self.assertEqual(gen.next_goal()[:2], (12.0, 3.0))
+        gen.navigation_ended(True)
         self.assertEqual(gen.next_goal()[:2], (4.0, 17.0))
-        self.assertIsNone(gen.next_goal())          # "no more"
+        gen.navigation_ended(True)
+        self.assertIsNone(gen.next_goal())          # "no more": both reached
         self.assertIsNone(gen.next_goal())
+        self.assertEqual(gen.tried, [0, 1])
         gen.start('bob')                            # a new message: all untried again
         self.assertEqual(gen.next_goal()[:2], (12.0, 3.0))
+
+    def test_unreached_location_retried_after_the_others(self):
+        gen = LocationGenerator(self.db, attempts=2)
+        gen.start('bob')
+        self.assertEqual(gen.next_goal()[:2], (12.0, 3.0))
+        gen.navigation_ended(False)                 # aborted: someone on the stop pose
+        self.assertEqual(gen.next_goal()[:2], (4.0, 17.0))   # untried first
+        gen.navigation_ended(True)
+        self.assertEqual(gen.next_goal()[:2], (12.0, 3.0))   # then the unreached one, once
+        gen.navigation_ended(False)
+        self.assertIsNone(gen.next_goal())          # 2 attempts used: no more
+        self.assertEqual(gen.tried, [0, 1])         # locations, not navigations
+        gen = LocationGenerator(self.db, attempts=1)          # the old rule: each once
+        gen.start('bob')
+        gen.next_goal()
+        gen.navigation_ended(False)
+        gen.next_goal()
+        self.assertIsNone(gen.next_goal())
+        with self.assertRaisesRegex(PeopleError, 'attempts must be >= 1'):
+            LocationGenerator(self.db, attempts=0)
 
     def test_sightings_reorder(self):
         gen = LocationGenerator(self.db)
@@ -45,7 +68,9 @@ class PeopleTest(unittest.TestCase):
         self.assertEqual(gen.places.near('bob', 4.0, 17.0), 3)
         gen.start('bob')
         self.assertEqual(gen.next_goal()[:2], (4.0, 17.0))
+        gen.navigation_ended(True)
         self.assertEqual(gen.next_goal()[:2], (12.0, 3.0))
+        gen.navigation_ended(True)
         self.assertIsNone(gen.next_goal())
         self.assertEqual(gen.places.most_likely('bob'), (4.5, 16.5))
         self.assertIsNone(LikelyPlaces().most_likely('bob'))

@@ -78,6 +78,19 @@ class MessengerTaskTest(unittest.TestCase):
         self.assertTrue(r['right_person'])
         self.assertEqual(r['locations_tried'], 1)
 
+    def test_aborted_route_to_the_last_location_is_retried(self):
+        # alice is at her 2nd location; the navigator aborts the route there at once (someone
+        # on the stop pose, real-stack seeds 3 and 9): both policies try it again, deliver
+        ex, r = self.pomdp(receiver_at=2, abort_routes=(2,))
+        self.assertTrue(r['right_person'], collapse([e['action'] for e in ex.timeline]))
+        self.assertEqual((ex.gen.sent, r['locations_tried']), ({0: 1, 1: 2}, 2))
+        agent = MessengerMsmdp.load(os.path.join(REPO, 'models', 'messenger'))
+        w = MockMessengerWorld(self.db, 'dave', 'alice', seed=1, receiver_at=2, abort_routes=(2,))
+        ex = MsmdpExecutive(agent, w, self.db)
+        r = ex.run(600)
+        self.assertTrue(r['right_person'])
+        self.assertEqual((ex.gen.sent, w.routes, r['locations_tried']), ({0: 1, 1: 2}, 3, 2))
+
     def test_msmdp_both_arbiters(self):
         for arb in ('priority', 'value'):
             agent = MessengerMsmdp.load(os.path.join(REPO, 'models', 'messenger'), arbiter=arb)

@@ -99,6 +99,8 @@ class PomdpExecutive(_Task):
             self.world.set_action(a)
         out = self.world.tick()
         out.goal = goal[0] if goal else None
+        if a == 'N' and out.nav is not None:
+            self.gen.navigation_ended(out.nav.success)
         self.heard(out)
         z = pomdp_observation(a, out)
         K = MAX_DURATIONS[a]
@@ -180,6 +182,8 @@ class MsmdpExecutive(_Task):
         out.goal = goal
         if out.nav is not None and self.route == 'home':
             out.nav = None         # home (the charger) is no target location
+        elif out.nav is not None and self.route == 'goal':
+            self.gen.navigation_ended(out.nav.success)
         self.heard(out)
         self.timeline.append({'t': t, 'action': [nav, dlg, ges],
                               'state': dict((k, v) for k, v in s.items()

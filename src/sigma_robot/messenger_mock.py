@@ -23,7 +23,7 @@ from sigma_robot.supervisor.navigate import NavResult
 class MockMessengerWorld(object):
     def __init__(self, db, sender, receiver, seed=0, receiver_at=1, missing_answer=False,
                  lost_after_s=None, lost_route=2, speed=0.3, detour=1.3, answer_s=3,
-                 localize_s=5, arrival=None, met_after_s=None, battery=None):
+                 localize_s=5, arrival=None, met_after_s=None, battery=None, abort_routes=()):
         rng = random.Random(seed)
         self.db, self.sender, self.receiver = db, sender, receiver
         self.receiver_at = receiver_at
@@ -33,6 +33,7 @@ class MockMessengerWorld(object):
         self.answer_s, self.localize_s = answer_s, localize_s
         self.met_after_s = met_after_s   # the receiver walks up S s into the first route
         self.met = False
+        self.abort_routes = set(abort_routes)   # route numbers the navigator aborts at once
         self.arrival = arrival if arrival is not None else rng.randint(2, 6)
         self.t = 0
         self.pose = db.home
@@ -108,6 +109,10 @@ class MockMessengerWorld(object):
         if self.place == 'home' and not self.sender_here and self.t >= self.arrival \
                 and not (self.delivered or self.wrong_delivery):
             self.sender_here = True
+        if self.nav_left is not None and self.routes in self.abort_routes:
+            self.abort_routes.discard(self.routes)   # a person stands on the stop pose
+            self.nav_left = None
+            out.nav = self.nav_result = NavResult(False, 'aborted', 'goal in an obstacle', 0)
         if self.nav_left is not None:
             self._route_t += 1
             self.place = 'away'

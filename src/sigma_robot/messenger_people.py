@@ -115,16 +115,23 @@ class LikelyPlaces(object):
 
 
 class LocationGenerator(object):
-    """get next goal: the person's untried locations, most-sighted first (ties: table order)."""
+    """get next goal: the person's untried locations, most-sighted first (ties: table order);
+    then each location the robot was sent to but never reached (the navigation aborted or was
+    cancelled: a person standing on the stop pose, a blocked corridor), up to `attempts`
+    navigations per location. "No more" only when every location was reached or was sent
+    `attempts` times."""
 
-    def __init__(self, db, places=None):
+    def __init__(self, db, places=None, attempts=2):
+        if attempts < 1:
+            raise PeopleError('LocationGenerator: attempts must be >= 1 (got %r)' % attempts)
         self.db = db
         self.places = places or LikelyPlaces()
-        self.name, self.tried = None, []
+        self.attempts = attempts
+        self.name, self.tried, self.sent, self.reached, self.last = None, [], {}, set(), None
 
     def start(self, name):
         self.db.person(name)
-        self.name, self.tried = name, []
+        self.name, self.tried, self.sent, self.reached, self.last = name, [], {}, set(), None
 
     def order(self, name):
         locs = self.db.person(name).locations
@@ -132,14 +139,24 @@ class LocationGenerator(object):
                       key=lambda i: -self.places.near(name, locs[i][0], locs[i][1]))
 
     def next_goal(self):
-        """The next untried location (x, y, yaw), or None when there is no more."""
+        """The next location (x, y, yaw), or None when there is no more."""
         if self.name is None:
             raise PeopleError('LocationGenerator.next_goal: no receiver (call start(name))')
-        for i in self.order(self.name):
+        order = self.order(self.name)
+        retry = [i for i in order if i in self.sent and i not in self.reached and
+                 self.sent[i] < self.attempts]
+        for i in [i for i in order if i not in self.sent] + retry:
             if i not in self.tried:
                 self.tried.append(i)
-                return self.db.person(self.name).locations[i]
+            self.sent[i] = self.sent.get(i, 0) + 1
+            self.last = i
+            return self.db.person(self.name).locations[i]
         return None
+
+    def navigation_ended(self, success):
+        """The navigation to the last location given ended: reached (done) or not (retried)."""
+        if success and self.last is not None:
+            self.reached.add(self.last)
 
     def sighting(self, name, x, y):
         self.places.sighting(name, x, y)
