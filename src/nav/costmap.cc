@@ -166,6 +166,22 @@ void Costmap::clearObstacles() {
   inflate();
 }
 
+int Costmap::clearObstaclesNear(const Eigen::Vector2d& p, double radius) {
+  const int need = std::max(1, p_.obstacle_hits);
+  const int r = static_cast<int>(std::ceil(radius / map_.resolution));
+  int cx, cy, n = 0;
+  if (!map_.cellOf(p, &cx, &cy)) return 0;
+  for (int y = cy - r; y <= cy + r; ++y)
+    for (int x = cx - r; x <= cx + r; ++x) {
+      if (!map_.inside(x, y) || (map_.centre(x, y) - p).norm() > radius) continue;
+      uint8_t& h = hits_[size_t(y) * map_.width + x];
+      n += h >= need;
+      h = 0;
+    }
+  if (n) inflate();
+  return n;
+}
+
 int Costmap::obstacleCells() const {
   const int need = std::max(1, p_.obstacle_hits);
   return static_cast<int>(std::count_if(hits_.begin(), hits_.end(),

@@ -104,6 +104,9 @@ class Costmap {
   // Forgets marks older than obstacle_decay at `now`; re-inflates if anything changed.
   void decay(double now);
   void clearObstacles();  // the local layer only (the `~clear_costmaps` service)
+  // The local layer's cells within `radius` [m] of p (a person standing on a goal pose);
+  // returns how many marked cells were cleared.
+  int clearObstaclesNear(const Eigen::Vector2d& p, double radius);
   int obstacleCells() const;  // cells marked in the local layer
   std::vector<Eigen::Vector2d> obstacleCellCentres() const;  // their centres (debug output)
 

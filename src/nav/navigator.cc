@@ -85,6 +85,7 @@ NavCommand Navigator::setGoal(const Eigen::Vector3d& goal, double now, const Eig
   replans_ = recoveries_ = 0;
   in_approach_ = behind_turning_ = false;
   recovery_until_ = wait_since_ = short_by_ = -1;
+  goal_cleared_ = 0;
   best_dist_ = 1e9;
   progress_time_ = last_pose_time_ = now;
   if (pomdp_) pomdp_->reset();
@@ -96,6 +97,13 @@ NavCommand Navigator::setGoal(const Eigen::Vector3d& goal, double now, const Eig
   if (p_.dock_clearance > 0) {
     int gx, gy;
     const double need = cm_->params().robot_radius + p_.footprint_margin;
+    if (cm_->cellOf(goal.head<2>(), &gx, &gy) &&
+        cm_->staticObstacleDistance(gx, gy) - 0.5 * cm_->resolution() >= need &&
+        clearanceAt(goal.head<2>()) < need)
+      // Only the local layer blocks the goal (a person standing on the stop pose, a phantom):
+      // forget it there, as move_base's clear-costmap recovery would; it is marked again
+      // if it is still there when the robot sees the goal, and the approach waits for it.
+      goal_cleared_ = cm_->clearObstaclesNear(goal.head<2>(), need + cm_->params().robot_radius);
     if (cm_->cellOf(goal.head<2>(), &gx, &gy) && cm_->cost(gx, gy) < Costmap::kLethal &&
         clearanceAt(goal.head<2>()) < need)
       return abort("goal in an obstacle (the robot's disc would come closer than " + fmt1(100 * need) +
@@ -106,6 +114,8 @@ NavCommand Navigator::setGoal(const Eigen::Vector3d& goal, double now, const Eig
   NavCommand c;
   c.status = status_;
   c.text = dock_ ? "planned (docking through the pre-dock point)" : "planned";
+  if (goal_cleared_)
+    c.text += ", " + std::to_string(goal_cleared_) + " cells of obstacles not on the map at the goal forgotten";
   return c;
 }
 

@@ -126,6 +126,7 @@ class Navigator {
   std::unique_ptr<Planner> planner_;
   std::shared_ptr<PathFollowPomdp> pomdp_;
   std::shared_ptr<Costmap> cm_;
+  int goal_cleared_ = 0;  // local-layer cells at the goal forgotten by the last setGoal
 
   NavStatus status_ = NavStatus::kIdle;
   Eigen::Vector3d goal_ = Eigen::Vector3d::Zero();

@@ -133,6 +133,39 @@ TEST_P(NavigatorFollowers, DocksBesideTheCounterThroughThePredockPoint) {
   }
 }
 
+TEST(Navigator, PersonStandingOnTheGoalIsNotTheMapsObstacle) {
+  // A goal only the local layer blocks (someone on the stop pose, seen by the stereo 20 m
+  // away) is accepted, those cells forgotten; a goal the static map blocks is still refused.
+  NavigatorParams p;
+  p.follower = "pure_pursuit";
+  Navigator nav(p, PlannerParams(), nullptr);
+  auto cm = counterMap();
+  CostmapParams cp = cm->params();
+  cp.obstacle_hits = 1;
+  cp.obstacle_static_margin = 0;
+  cm->setParams(cp);
+  nav.setCostmap(cm);
+  std::vector<Eigen::Vector2d> person, far_away;
+  for (double a = 0; a < 2 * M_PI; a += 0.2) {
+    person.push_back(Eigen::Vector2d(3.1, 2.0) + 0.15 * Eigen::Vector2d(std::cos(a), std::sin(a)));
+    far_away.push_back(Eigen::Vector2d(4.4, 1.2) + 0.1 * Eigen::Vector2d(std::cos(a), std::sin(a)));
+  }
+  person.insert(person.end(), far_away.begin(), far_away.end());
+  cm->updateObstacles(person, {}, 0.0);
+  const int marked = cm->obstacleCells();
+  ASSERT_GT(marked, 4);
+  Eigen::Vector3d q(4.0, 2.5, M_PI);
+  const NavCommand c = nav.setGoal({3.0, 2.0, 0}, 0.1, &q);
+  ASSERT_EQ(c.status, NavStatus::kActive) << c.text;
+  EXPECT_NE(c.text.find("not on the map at the goal forgotten"), std::string::npos) << c.text;
+  EXPECT_GT(cm->obstacleCells(), 0);                 // the obstacle far from the goal stays
+  EXPECT_LT(cm->obstacleCells(), marked);
+  EXPECT_GT(cm->obstacleDistance(int(3.0 / 0.05), int(2.0 / 0.05)), 0.5);
+  const NavCommand touch = nav.setGoal({0.8, 2.0, 0}, 0.2, &q);    // beside the counter
+  EXPECT_EQ(touch.status, NavStatus::kAborted);
+  EXPECT_NE(touch.text.find("goal in an obstacle"), std::string::npos) << touch.text;
+}
+
 TEST(Navigator, DockingGoalsAndTheFootprintCheck) {
   NavigatorParams p;
   p.follower = "pure_pursuit";
