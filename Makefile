@@ -88,7 +88,7 @@ eval-messenger: build
 # ... and seeded deliveries on the real simulator stack, one at a time (resumable run log).
 eval-messenger-real: build
 	@source $(WS)/devel/setup.bash && nice -n 10 /usr/bin/python3 bench/messenger_eval_real.py \
-	  --seeds 1-10 --policies pomdp,msmdp --table out/messenger_eval_real.md
+	  --seeds 1-20 --policies pomdp,msmdp --table out/messenger_eval_real.md
 
 rviz-shot: build
 	@source $(WS)/devel/setup.bash && bash scripts/rviz_screenshot.sh
