@@ -25,6 +25,7 @@
 
   <rosparam command="load" file="$(find sigma_robot)/params/sift_stereo.yaml"/>
   <rosparam command="load" file="$(find sigma_robot)/params/visual_odometry.yaml"/>
+  <rosparam command="load" file="$(find sigma_robot)/params/wheel_odometry.yaml"/>
   <rosparam if="$(eval params != '')" command="load" file="$(arg params)"/>
 
   <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)"

@@ -34,7 +34,9 @@ class TestRobustnessRandomPath(unittest.TestCase):
         rb.record(WORLD, path, bag, SEED)
         cls.bridge = rb.vo(bag, cls.tmp, 'wheel', wheel=True)
         cls.alone = rb.vo(bag, cls.tmp, 'alone', wheel=False)
-        print('path: %s\nVO + wheel bridge: %s\nVO alone: %s' % (cls.path, cls.bridge, cls.alone))
+        cls.slam = rb.slam(bag, cls.tmp, 'wheel', wheel=True)      # 100 particles, mixture
+        print('path: %s\nVO + wheel bridge: %s\nVO alone: %s\nsigma-SLAM + bridge: %s' % (
+            cls.path, cls.bridge, cls.alone, cls.slam))
 
     @classmethod
     def tearDownClass(cls):
@@ -53,6 +55,11 @@ class TestRobustnessRandomPath(unittest.TestCase):
     def test_bridge_drift_within_1_percent(self):
         self.assertLessEqual(self.bridge['drift_pct'], 1.0)
         self.assertLessEqual(self.bridge['ate'], self.alone['ate'] + 0.01)
+
+    def test_slam_within_0_15_m(self):
+        # the target; with amcl's odometry alphas instead of the platform file's the
+        # proposal's random walk through the bridged frames gave 0.36-0.96 m on seed 1
+        self.assertLessEqual(self.slam['ate'], 0.15, self.slam)
 
     def test_without_wheels_failures_leave_gaps(self):
         src = self.alone['sources']

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "odometry/vo_param_table.h"
+
 namespace sigma {
 namespace {
 
@@ -129,4 +131,22 @@ TEST(MotionSource, FusionWeighsByInformation) {
 }
 
 }  // namespace
+// The platform file the robot's launch and the offline tools load sets the wheel model the
+// nodelet reads from ~odom_alpha1..4; a 6-degree step is then trusted to ~0.6 degrees, not
+// amcl's 2.7 (the σSLAM random walk through VO gaps, docs/robustness.md).
+TEST(MotionSource, PlatformFileSetsTheWheelModel) {
+  VisualOdometryParams vp;
+  MotionSourceParams msp;
+  const ParamTable t = visualOdometryParamTable(&vp, &msp);
+  EXPECT_EQ(applyParamFile(std::string(SIGMA_SOURCE_DIR) + "/params/wheel_odometry.yaml", {&t}), 4);
+  EXPECT_DOUBLE_EQ(msp.wheel.alpha1, 0.01);
+  EXPECT_DOUBLE_EQ(msp.wheel.alpha4, 0.001);
+  const Eigen::Isometry3d turn = poseFromXYYaw(0.0, 0, 6 * M_PI / 180);
+  const double tight = std::sqrt(wheelMotion(turn, Eigen::Isometry3d::Identity(), msp.wheel).covariance(2, 2));
+  const double amcl = std::sqrt(wheelMotion(turn, Eigen::Isometry3d::Identity(), WheelOdometryModel()).covariance(2, 2));
+  EXPECT_NEAR(tight * 180 / M_PI, 0.63, 0.05);
+  EXPECT_NEAR(amcl * 180 / M_PI, 2.7, 0.1);
+  EXPECT_FALSE(visualOdometryParamTable(&vp).has("odom_alpha1"));  // VO alone: no wheel keys
+}
+
 }  // namespace sigma

@@ -2,7 +2,7 @@
 
 namespace sigma {
 
-ParamTable visualOdometryParamTable(VisualOdometryParams* p) {
+ParamTable visualOdometryParamTable(VisualOdometryParams* p, MotionSourceParams* source) {
   ParamTable t("visual_odometry");
   t.add("match_ratio", &p->match_ratio)
       .add("max_descriptor_distance", &p->max_descriptor_distance)
@@ -27,6 +27,17 @@ ParamTable visualOdometryParamTable(VisualOdometryParams* p) {
       .add("max_angular_speed", &p->max_angular_speed)
       .add("max_translation", &p->max_translation)
       .add("max_rotation", &p->max_rotation);
+  if (source)
+    t.add("use_wheel_odometry", &source->use_wheel)
+        .add("fuse_wheel_odometry", &source->fuse)
+        .add("wheel_gate_chi2", &source->gate_chi2)
+        .add("vo_covariance_scale", &source->vo_covariance_scale)
+        .add("odom_alpha1", &source->wheel.alpha1)
+        .add("odom_alpha2", &source->wheel.alpha2)
+        .add("odom_alpha3", &source->wheel.alpha3)
+        .add("odom_alpha4", &source->wheel.alpha4)
+        .add("odom_min_rot_sigma", &source->wheel.min_rot_sigma)
+        .add("odom_min_trans_sigma", &source->wheel.min_trans_sigma);
   return t;
 }
 

@@ -14,6 +14,8 @@ from sigma_robot import evaluation
 from sigma_robot.testing import exe, last_json, run, sim_record
 
 REPO = evaluation.REPO
+# The robot's platform file (what launch/pipeline.launch loads): its wheel-odometry model
+PLATFORM = ['--params', os.path.join(REPO, 'params', 'wheel_odometry.yaml')]
 
 # Recording settings of the evaluation (5 Hz keeps a 50 m path near 900 frames).
 RECORD = {'rate': 5, 'speed': 0.4, 'turn_rate': 30}
@@ -40,7 +42,7 @@ def _ate(gt, est):
 def vo(bag, tmp, tag, wheel=True):
     """vo_offline: dict(ate, distance, drift_pct, end_m, summary)."""
     out, gt = os.path.join(tmp, 'vo_%s.tum' % tag), os.path.join(tmp, 'vo_%s.gt.tum' % tag)
-    r = run([exe('vo_offline'), '--bag', bag, '--out', out, '--gt-out', gt] +
+    r = run([exe('vo_offline'), '--bag', bag, '--out', out, '--gt-out', gt] + PLATFORM +
             ([] if wheel else ['--no-wheel']))
     s = last_json(r.stdout)
     dist = evaluation.path_length(gt)
@@ -57,7 +59,7 @@ def slam(bag, tmp, tag, wheel=True, particles=100, proposal='mixture', seed=1, e
     log = os.path.join(tmp, 'slam_%s.csv' % tag)
     r = run([exe('slam_offline'), '--bag', bag, '--out-traj', out, '--gt-out', gt,
              '--particles', str(particles), '--proposal', proposal, '--seed', str(seed),
-             '--log', log] + ([] if wheel else ['--no-wheel']) + list(extra))
+             '--log', log] + PLATFORM + ([] if wheel else ['--no-wheel']) + list(extra))
     s = last_json(r.stdout)
     return {'ate': _ate(gt, out), 'mixture_frames': s['mixture_frames'],
             'vo_failed': s['vo_failed'], 'sources': s.get('sources', {}), 'frames': s['frames'],

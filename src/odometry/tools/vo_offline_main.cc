@@ -79,7 +79,7 @@ int main(int argc, char** argv) {
       else if (a == "--rate") rate = std::stod(value());
       else if (a == "--params") {
         const sigma::ParamTable ft = sigma::siftStereoParamTable(&fp);
-        const sigma::ParamTable vt = sigma::visualOdometryParamTable(&vp);
+        const sigma::ParamTable vt = sigma::visualOdometryParamTable(&vp, &msp);
         sigma::applyParamFile(value(), {&ft, &vt});
       }
       else if (a == "--out") out = value();

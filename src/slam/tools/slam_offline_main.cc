@@ -85,7 +85,7 @@ int main(int argc, char** argv) {
       else if (a == "--rate") rate = std::stod(value());
       else if (a == "--params") {
         const sigma::ParamTable ft = sigma::siftStereoParamTable(&fp);
-        const sigma::ParamTable vt = sigma::visualOdometryParamTable(&vp);
+        const sigma::ParamTable vt = sigma::visualOdometryParamTable(&vp, &msp);
         const sigma::ParamTable st = sigma::slam::slamParamTable(&sp);
         sigma::applyParamFile(value(), {&ft, &vt, &st});
       }
@@ -160,6 +160,7 @@ int main(int argc, char** argv) {
     vo.visualOdometry().setRectification(geo.R1);  // motion in the raw left optical frame
     sigma::FilterFrontEndParams ffp;
     ffp.source.use_wheel = msp.use_wheel;
+    ffp.source.wheel = msp.wheel;
     ffp.update_min_d = linear_update;   // as the nodelet's ~linearUpdate / ~angularUpdate /
     ffp.update_min_a = angular_update;  // ~temporalUpdate (0 / 0: every frame updates)
     ffp.update_period = std::max(0.0, temporal_update);
