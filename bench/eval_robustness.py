@@ -70,7 +70,7 @@ def evaluate(args, rows):
             map_dir = None
             for seed in args.seeds:
                 todo = [(k, w) for k, w in runs(world)
-                        if k in args.runs and
+                        if (k in args.runs or '%s_%s' % (k, 'wheel' if w else 'vo_only') in args.runs) and
                         (world, seed, '%s_%s' % (k, 'wheel' if w else 'vo_only')) not in rows]
                 if not todo:
                     continue
@@ -167,7 +167,8 @@ def main():
     ap.add_argument('--fresh', action='store_true')
     ap.add_argument('--render-only', action='store_true')
     ap.add_argument('--runs', default='vo,slam,slam_standard,mcl',
-                    help='which tools to run (e.g. mcl: only the sigma-MCL rows)')
+                    help='which tools to run (e.g. mcl: only the sigma-MCL rows), or single runs '
+                    '(e.g. vo_wheel,slam_wheel: only the columns with the bridge)')
     ap.add_argument('--map-cache', default=os.path.join(OUT, 'robustness_maps'))
     ap.add_argument('--bags', help='folder of the bags (<world>_<seed>.bag, same path and '
                     'seed): recorded there when missing, reused and kept')
