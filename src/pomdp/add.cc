@@ -123,6 +123,9 @@ NodeId Manager::findOrAdd(int var, const NodeId* kids, double v) {
     }
   }
   if (nodes_.size() >= kEmpty - 1) throw std::length_error("dd::Manager: too many nodes");
+  if (node_limit_ && nodes_.size() >= node_limit_)
+    throw NodeLimitExceeded("dd::Manager: node budget of " + std::to_string(node_limit_) +
+                            " nodes exceeded");
   NodeId id = static_cast<NodeId>(nodes_.size());
   Node n{var, static_cast<uint32_t>(children_.size()), {0, 0}};
   if (var < 0) {
@@ -396,33 +399,61 @@ NodeId Manager::mapLeaves(NodeId f, const std::function<double(double)>& fn) {
   return rec(f);
 }
 
-NodeId Manager::approximate(NodeId f, double tolerance) {
-  if (tolerance <= 0) return f;
-  std::vector<double> leaves;
-  std::vector<char> seen(nodes_.size(), 0);
-  std::vector<NodeId> stack{f};
-  while (!stack.empty()) {
-    NodeId x = stack.back();
-    stack.pop_back();
-    if (seen[x]) continue;
-    seen[x] = 1;
-    if (isLeaf(x)) {
-      leaves.push_back(value(x));
-    } else {
-      for (int i = 0; i < arity_[var(x)]; ++i) stack.push_back(child(x, i));
+NodeId Manager::approximate(NodeId f, double tolerance, double* max_error, bool grid) {
+  if (max_error) *max_error = 0;
+  if (tolerance <= 0 || isLeaf(f)) return f;
+  std::vector<NodeId> order, leaf_ids;  // internal nodes and leaves reachable from f
+  {
+    std::vector<char> seen(nodes_.size(), 0);
+    std::vector<NodeId> stack{f};
+    while (!stack.empty()) {
+      NodeId x = stack.back();
+      stack.pop_back();
+      if (seen[x]) continue;
+      seen[x] = 1;
+      if (isLeaf(x)) {
+        leaf_ids.push_back(x);
+      } else {
+        order.push_back(x);
+        for (int i = 0; i < arity_[var(x)]; ++i) stack.push_back(child(x, i));
+      }
     }
   }
+  std::vector<double> leaves;
+  for (NodeId x : leaf_ids) leaves.push_back(value(x));
   std::sort(leaves.begin(), leaves.end());
   std::vector<double> mid(leaves.size());
-  for (size_t i = 0; i < leaves.size();) {
+  double err = 0;
+  for (size_t i = 0; grid && i < leaves.size(); ++i) {
+    mid[i] = std::nearbyint(leaves[i] / tolerance) * tolerance;
+    err = std::max(err, std::fabs(mid[i] - leaves[i]));
+  }
+  for (size_t i = 0; !grid && i < leaves.size();) {
     size_t j = i;
     while (j + 1 < leaves.size() && leaves[j + 1] - leaves[i] <= tolerance) ++j;
-    for (size_t k = i; k <= j; ++k) mid[k] = 0.5 * (leaves[i] + leaves[j]);
+    const double m = 0.5 * (leaves[i] + leaves[j]);
+    for (size_t k = i; k <= j; ++k) mid[k] = m;
+    err = std::max(err, std::max(m - leaves[i], leaves[j] - m));
     i = j + 1;
   }
-  return mapLeaves(f, [&](double v) {
-    return mid[std::lower_bound(leaves.begin(), leaves.end(), v) - leaves.begin()];
-  });
+  // The midpoints are leaves too, so the snapping of constant() may move them by snap / 2.
+  if (max_error) *max_error = err + 0.5 * snap_;
+  // Rebuild bottom-up in id order (a child's id is below its parent's), memo by old id.
+  std::sort(order.begin(), order.end());
+  std::unordered_map<NodeId, NodeId> leaf_map;
+  for (NodeId x : leaf_ids)
+    leaf_map.emplace(x, constant(mid[std::lower_bound(leaves.begin(), leaves.end(), value(x)) -
+                                     leaves.begin()]));
+  std::vector<NodeId> memo(order.empty() ? 0 : order.back() + 1, kEmpty);
+  auto mapped = [&](NodeId x) { return isLeaf(x) ? leaf_map.at(x) : memo[x]; };
+  std::vector<NodeId> kids;
+  for (NodeId x : order) {
+    const int v = var(x);
+    kids.resize(arity_[v]);
+    for (int i = 0; i < arity_[v]; ++i) kids[i] = mapped(child(x, i));
+    memo[x] = makeNode(v, kids.data());
+  }
+  return mapped(f);
 }
 
 double Manager::evaluate(NodeId f, const std::vector<int>& assignment) const {

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <cstring>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,10 @@ namespace dd {
 
 using NodeId = uint32_t;
 
+
+struct NodeLimitExceeded : std::length_error {
+  using std::length_error::length_error;
+};
 
 enum class Op : uint8_t { Add, Sub, Mul, Div, Max, Min, GreaterEq };
 
@@ -82,8 +87,12 @@ class Manager {
   NodeId mapLeaves(NodeId f, const std::function<double(double)>& fn);
   // APRICODD-style approximation: the sorted leaf values of f are split into groups whose range
   // is <= tolerance, and each leaf is replaced by its group's midpoint; the result differs
-  // from f by at most tolerance / 2 everywhere.
-  NodeId approximate(NodeId f, double tolerance);
+  // from f by at most tolerance / 2 everywhere; *max_error (if given) = the largest change
+  // actually made (half the widest merged group's range).
+  // grid = true: each leaf is rounded to the nearest multiple of tolerance instead (also
+  // |change| <= tolerance / 2; sums of grid values stay on the grid, so additive value
+  // functions keep few distinct partial sums).
+  NodeId approximate(NodeId f, double tolerance, double* max_error = nullptr, bool grid = false);
 
   // f at a full assignment (indexed by variable; only the variables f tests are read).
   double evaluate(NodeId f, const std::vector<int>& assignment) const;
@@ -100,6 +109,10 @@ class Manager {
   size_t size(NodeId f) const;                        // nodes + leaves reachable from f
   size_t size(const std::vector<NodeId>& roots) const;  // shared count
   size_t numNodes() const { return nodes_.size(); }
+  // Node budget: creating a node while numNodes() >= limit throws NodeLimitExceeded (the
+  // manager stays consistent; collect() and retry, or give up). 0 = no limit.
+  void setNodeLimit(size_t limit) { node_limit_ = limit; }
+  size_t nodeLimit() const { return node_limit_; }
   size_t peakNodes() const { return peak_nodes_; }
 
   // Keeps only what is reachable from *roots, renumbering them in place; clears the cache
@@ -148,6 +161,7 @@ class Manager {
   size_t table_used_ = 0;
   HugeVector<CacheEntry> cache_;  // power-of-two size, grows with the node count
   size_t peak_nodes_ = 0;
+  size_t node_limit_ = 0;
   size_t cache_lookups_ = 0, cache_hits_ = 0;
   double snap_ = 0;
   int snap_exp_ = 0;

@@ -102,7 +102,11 @@ dd::NodeId addFromTable(const FactoredModel& fm, const std::vector<double>& f) {
     std::vector<dd::NodeId> kids(fm.vars[i].values.size());
     for (size_t k = 0; k < kids.size(); ++k)
       kids[k] = rec(i + 1, prefix * kids.size() + k);
-    return mg.node(fm.vars[i].cur, kids);
+    // Any dd order (VarOrder): sum_k [x_i = k] kids[k].
+    dd::NodeId r = mg.constant(0.0);
+    for (size_t k = 0; k < kids.size(); ++k)
+      r = mg.add(r, mg.mul(mg.indicator(fm.vars[i].cur, static_cast<int>(k)), kids[k]));
+    return r;
   };
   return rec(0, 0);
 }

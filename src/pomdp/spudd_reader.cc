@@ -3,7 +3,9 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <algorithm>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <sstream>
 
@@ -26,8 +28,8 @@ bool isSymbol(const std::string& s) { return s == "(" || s == ")" || s == "[" ||
 
 class Parser {
  public:
-  Parser(const std::string& text, const std::string& source)
-      : toks_(tokenize(text, "()[]", "//")), source_(source) {
+  Parser(const std::string& text, const std::string& source, std::vector<size_t> dd_order = {})
+      : toks_(tokenize(text, "()[]", "//")), source_(source), dd_order_(std::move(dd_order)) {
     m_.source = source;
     m_.mgr = std::make_shared<dd::Manager>();
   }
@@ -178,7 +180,13 @@ class Parser {
   }
   void createDdVars() {
     vars_created_ = true;
-    for (auto& v : m_.vars) {
+    std::vector<size_t> order = dd_order_;
+    if (order.size() != m_.vars.size()) {
+      order.clear();
+      for (size_t i = 0; i < m_.vars.size(); ++i) order.push_back(i);
+    }
+    for (size_t i : order) {
+      FactoredVar& v = m_.vars[i];
       v.cur = m_.mgr->addVar(v.name, v.values.size());
       v.next = m_.mgr->addVar(v.name + "'", v.values.size());
     }
@@ -406,6 +414,7 @@ class Parser {
 
   std::vector<Token> toks_;
   std::string source_;
+  std::vector<size_t> dd_order_;  // state variables (file indices) in dd order; empty = file
   size_t pos_ = 0;
   FactoredModel m_;
   std::map<std::string, dd::NodeId> dds_;
@@ -455,16 +464,68 @@ int FactoredModel::varIndex(const std::string& name) const {
   return -1;
 }
 
-FactoredModel parseSpudd(const std::string& text, const std::string& source) {
-  return Parser(text, source).run();
+FactoredModel parseSpudd(const std::string& text, const std::string& source, VarOrder order) {
+  FactoredModel m = Parser(text, source).run();
+  if (order == VarOrder::File) return m;
+  // Controlled first: the variables whose CPT differs between actions, closed under "its CPT
+  // tests" (the current-state variables those CPTs depend on, transitively), in file order;
+  // then the others in file order.
+  std::vector<int> var_of(m.mgr->numVars(), -1);
+  for (size_t i = 0; i < m.vars.size(); ++i) var_of[m.vars[i].cur] = static_cast<int>(i);
+  std::vector<char> top(m.vars.size(), 0);
+  std::vector<size_t> work;
+  for (size_t i = 0; i < m.vars.size(); ++i)
+    for (const auto& a : m.actions)
+      if (a.cpt[i] != m.actions[0].cpt[i] && !top[i]) {
+        top[i] = 1;
+        work.push_back(i);
+      }
+  while (!work.empty()) {
+    const size_t i = work.back();
+    work.pop_back();
+    for (const auto& a : m.actions)
+      for (int v : m.mgr->support(a.cpt[i]))
+        if (var_of[v] >= 0 && !top[var_of[v]]) {
+          top[var_of[v]] = 1;
+          work.push_back(var_of[v]);
+        }
+  }
+  // The rest by depth-first search over the interaction graph (x -- y when a CPT of x tests
+  // y), from the first unvisited variable in file order, neighbours in file order: a chain
+  // of variables that test each other (a road of traffic cells) stays contiguous.
+  std::vector<std::vector<size_t>> nbr(m.vars.size());
+  for (const auto& a : m.actions)
+    for (size_t i = 0; i < m.vars.size(); ++i)
+      for (int v : m.mgr->support(a.cpt[i]))
+        if (var_of[v] >= 0 && size_t(var_of[v]) != i) {
+          nbr[i].push_back(var_of[v]);
+          nbr[var_of[v]].push_back(i);
+        }
+  for (auto& n : nbr) {
+    std::sort(n.begin(), n.end());
+    n.erase(std::unique(n.begin(), n.end()), n.end());
+  }
+  std::vector<size_t> dd_order;
+  for (size_t i = 0; i < m.vars.size(); ++i)
+    if (top[i]) dd_order.push_back(i);
+  std::vector<char> seen(top.begin(), top.end());
+  std::function<void(size_t)> visit = [&](size_t i) {
+    seen[i] = 1;
+    dd_order.push_back(i);
+    for (size_t j : nbr[i])
+      if (!seen[j]) visit(j);
+  };
+  for (size_t i = 0; i < m.vars.size(); ++i)
+    if (!seen[i]) visit(i);
+  return Parser(text, source, dd_order).run();
 }
 
-FactoredModel readSpuddFile(const std::string& path) {
+FactoredModel readSpuddFile(const std::string& path, VarOrder order) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot open");
   std::stringstream ss;
   ss << in.rdbuf();
-  return parseSpudd(ss.str(), path);
+  return parseSpudd(ss.str(), path, order);
 }
 
 }  // namespace pomdp

@@ -47,7 +47,7 @@ struct FactoredModel {
   std::shared_ptr<dd::Manager> mgr;
   std::string source;
   bool binary_dialect = false;
-  std::vector<FactoredVar> vars;  // dd order: x0 x0' x1 x1' ... then o0' o1' ...
+  std::vector<FactoredVar> vars;  // file order; dd order x0 x0' x1 x1' .. (or VarOrder) o0' ..
   std::vector<FactoredVar> obs;
   std::vector<FactoredAction> actions;
   dd::NodeId reward = 0;   // over current variables
@@ -68,9 +68,18 @@ struct FactoredModel {
   int varIndex(const std::string& name) const;
 };
 
-FactoredModel parseSpudd(const std::string& text, const std::string& source = "<string>");
+// The order of the dd variables (x x' pairs, the root side first): the file's (default), or
+// controlled first: the variables whose CPT differs between actions and those their CPTs test
+// (transitively) on top in file order, then the others by depth-first search over "x's CPT
+// tests y" (a chain of variables testing each other stays contiguous). A static ordering
+// heuristic: traffic_inst's 8 light signals go on top, then its 24 cells road by road (the
+// file interleaves two roads), which keeps the value ADDs far smaller (docs/pomdp_factored.md).
+// FactoredModel::vars stays in file order either way; only the dd indices differ.
+enum class VarOrder { File, ControlledFirst };
+FactoredModel parseSpudd(const std::string& text, const std::string& source = "<string>",
+                         VarOrder order = VarOrder::File);
 // Reads and parses a file; throws ParseError (or std::runtime_error if unreadable).
-FactoredModel readSpuddFile(const std::string& path);
+FactoredModel readSpuddFile(const std::string& path, VarOrder order = VarOrder::File);
 
 }  // namespace pomdp
 }  // namespace sigma

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 
 namespace sigma {
 namespace pomdp {
@@ -42,16 +44,32 @@ namespace {
 struct Schedule {
   std::vector<int> order;                                  // next-state dd vars, bottom-up
   std::vector<std::vector<std::vector<size_t>>> factors;  // [action][step] -> cpt indices
+  // [action][step]: every CPT entered so far has been summed over its own variable, so the
+  // rest of the regression is an expectation of the partial sum (non-expansive): merging its
+  // leaves there moves Q_a by at most the merge's change (times the discount).
+  std::vector<std::vector<char>> closed;
 };
 
-Schedule makeSchedule(FactoredModel* m, bool bottom_up) {
+Schedule makeSchedule(FactoredModel* m, bool bottom_up, bool shared_first = false) {
   dd::Manager& mg = *m->mgr;
   Schedule s;
   for (const auto& v : m->vars) s.order.push_back(v.next);
   std::sort(s.order.begin(), s.order.end());
   if (bottom_up) std::reverse(s.order.begin(), s.order.end());
+  if (shared_first) {
+    std::vector<char> shared(mg.numVars(), 1);
+    for (size_t i = 0; i < m->vars.size(); ++i)
+      for (const auto& act : m->actions)
+        if (act.cpt[i] != m->actions[0].cpt[i]) shared[m->vars[i].next] = 0;
+    std::stable_partition(s.order.begin(), s.order.end(), [&](int v) { return shared[v]; });
+  }
+  auto position = [&](int var) {
+    return size_t(std::find(s.order.begin(), s.order.end(), var) - s.order.begin());
+  };
   for (auto& act : m->actions) {
     std::vector<std::vector<size_t>> steps(s.order.size());
+    std::vector<char> closed(s.order.size(), 0);
+    size_t open_until = 0;  // the last step at which an entered CPT's own variable is summed
     for (size_t i = 0; i < act.cpt.size(); ++i) {
       std::vector<int> sup = mg.support(act.cpt[i]);
       sup.push_back(m->vars[i].next);
@@ -61,7 +79,12 @@ Schedule makeSchedule(FactoredModel* m, bool bottom_up) {
           break;
         }
     }
+    for (size_t k = 0; k < s.order.size(); ++k) {
+      for (size_t i : steps[k]) open_until = std::max(open_until, position(m->vars[i].next));
+      closed[k] = open_until <= k;
+    }
     s.factors.push_back(steps);
+    s.closed.push_back(closed);
   }
   return s;
 }
@@ -72,16 +95,22 @@ struct Backup {
   size_t gc_nodes;
   size_t* live;  // nodes kept by the last collection
   std::vector<dd::NodeId*> extra;
+  const std::function<void(int, int, size_t, size_t)>* trace = nullptr;
+  double step_tolerance = 0;
+  bool grid = false;
 
   // acc[a * steps + k] = the partial sum of action a after step k (kept for sharing: an
-  // action whose step-k input and factors equal an earlier action's reuses its result).
+  // action whose step-k input and factors equal an earlier action's reuses its result), and
+  // err[.] the largest change the merges made to it so far.
   std::vector<dd::NodeId> acc;
+  std::vector<double> err;
   std::vector<dd::NodeId> Q;
+  std::vector<double> q_err;  // bound on |Q_a - exact regression of this V| per action
   dd::NodeId Vp = 0;
 
-  void maybeCollect(dd::NodeId* V, size_t upto) {
+  void collect(dd::NodeId* V, size_t upto, bool force) {
     dd::Manager& mg = *m->mgr;
-    if (mg.numNodes() <= std::max(gc_nodes, 2 * *live)) return;
+    if (!force && mg.numNodes() <= std::max(gc_nodes, 2 * *live)) return;
     std::vector<dd::NodeId*> roots = m->roots();
     roots.insert(roots.end(), extra.begin(), extra.end());
     roots.push_back(V);
@@ -91,16 +120,38 @@ struct Backup {
     *live = mg.collect(roots);
   }
 
+  // Runs op; if it hits the manager's node budget, collects garbage and runs it once more.
+  template <class Op>
+  dd::NodeId budgeted(dd::NodeId* V, size_t upto, const char* what, int a, int k, Op op) {
+    try {
+      return op();
+    } catch (const dd::NodeLimitExceeded&) {
+      collect(V, upto, true);
+    }
+    try {
+      return op();
+    } catch (const dd::NodeLimitExceeded& e) {
+      throw std::runtime_error(
+          m->source + ": " + e.what() + " in " + what + " of action " +
+          m->actions[a].name + (k >= 0 ? " (elimination step " + std::to_string(k) + ")" : "") +
+          " with " + std::to_string(*live) + " nodes live after garbage collection; raise the "
+          "budget or approximate more (--approx, --approx-steps)");
+    }
+  }
+
   bool run(dd::NodeId* V, double deadline) {
     dd::Manager& mg = *m->mgr;
     const size_t steps = sched.order.size(), nA = m->actions.size();
     Vp = mg.rename(*V, m->primeMap());
     acc.assign(nA * steps, 0);
+    err.assign(nA * steps, 0.0);
     Q.assign(nA, 0);
+    q_err.assign(nA, 0.0);
     std::vector<dd::NodeId> ids, other;
     for (size_t a = 0; a < nA; ++a) {
       for (size_t k = 0; k < steps; ++k) {
-        const dd::NodeId before = k == 0 ? Vp : acc[a * steps + k - 1];
+        const size_t at = a * steps + k;
+        const dd::NodeId before = k == 0 ? Vp : acc[at - 1];
         auto factorIds = [&](size_t act, std::vector<dd::NodeId>* out) {
           out->clear();
           for (size_t i : sched.factors[act][k]) out->push_back(m->actions[act].cpt[i]);
@@ -112,20 +163,44 @@ struct Backup {
           if ((k == 0 ? Vp : acc[b * steps + k - 1]) != before) continue;
           factorIds(b, &other);
           if (other != ids) continue;
-          acc[a * steps + k] = acc[b * steps + k];
+          acc[at] = acc[b * steps + k];
+          err[at] = err[b * steps + k];
           reused = true;
         }
         if (!reused) {
-          dd::NodeId prod = mg.constant(1.0);
-          for (dd::NodeId f : ids) prod = mg.mul(prod, f);
-          acc[a * steps + k] = mg.sumProduct(before, prod, sched.order[k]);
+          acc[at] = budgeted(V, at, "an elimination step", int(a), int(k), [&] {
+            const dd::NodeId in = k == 0 ? Vp : acc[at - 1];  // (renumbered by a collection)
+            dd::NodeId prod = mg.constant(1.0);
+            for (size_t i : sched.factors[a][k]) prod = mg.mul(prod, m->actions[a].cpt[i]);
+            return mg.sumProduct(in, prod, sched.order[k]);
+          });
+          err[at] = k == 0 ? 0.0 : err[at - 1];
+          if (step_tolerance > 0 && sched.closed[a][k]) {
+            double e = 0;
+            acc[at] = budgeted(V, at + 1, "the partial-sum merge", int(a), int(k), [&] {
+              return mg.approximate(acc[at], step_tolerance, &e, grid);
+            });
+            err[at] += e;
+          }
+          if (trace && *trace) (*trace)(int(a), int(k), mg.size(acc[at]), mg.numNodes());
           if (deadline > 0 && now() > deadline) return false;
-          maybeCollect(V, a * steps + k + 1);
+          collect(V, at + 1, false);
         }
       }
       const FactoredAction& act = m->actions[a];
-      dd::NodeId q = mg.apply(dd::Op::Sub, m->reward, act.cost);
-      Q[a] = mg.add(q, mg.scale(steps ? acc[a * steps + steps - 1] : Vp, m->discount));
+      const size_t last = (a + 1) * steps;
+      Q[a] = budgeted(V, last, "Q_a", int(a), -1, [&] {
+        dd::NodeId q = mg.apply(dd::Op::Sub, m->reward, act.cost);
+        return mg.add(q, mg.scale(steps ? acc[last - 1] : Vp, m->discount));
+      });
+      q_err[a] = steps ? std::fabs(m->discount) * err[last - 1] : 0.0;
+      if (step_tolerance > 0) {
+        double e = 0;
+        Q[a] = budgeted(V, last, "the Q_a merge", int(a), -1,
+                        [&] { return mg.approximate(Q[a], step_tolerance, &e, grid); });
+        q_err[a] += e;
+      }
+      if (trace && *trace) (*trace)(int(a), -1, mg.size(Q[a]), mg.numNodes());
     }
     return true;
   }
@@ -135,7 +210,7 @@ struct Backup {
 std::vector<dd::NodeId> spuddBackup(FactoredModel* m, dd::NodeId V, double deadline) {
   Schedule sched = makeSchedule(m, false);
   size_t live = 0;
-  Backup b{m, sched, SIZE_MAX, &live, {}, {}, {}, 0};
+  Backup b{m, sched, SIZE_MAX, &live, {}, nullptr, 0, false, {}, {}, {}, {}, 0};
   if (!b.run(&V, deadline)) return {};
   return b.Q;
 }
@@ -156,18 +231,50 @@ SpuddSolution spuddValueIteration(FactoredModel* m, const ValueIterationOptions&
   sol.policy = mg.constant(0.0);
   std::vector<dd::NodeId> Q;
   const double deadline = opts.time_limit > 0 ? t0 + opts.time_limit : 0;
-  const Schedule sched = makeSchedule(m, opts.bottom_up);
+  const Schedule sched = makeSchedule(m, opts.bottom_up, opts.shared_first);
   const double old_snap = mg.leafSnap();
   mg.setLeafSnap(opts.leaf_snap);
+  const size_t old_limit = mg.nodeLimit();
+  mg.setNodeLimit(opts.max_nodes);
   size_t live = mg.numNodes();
+  auto collectAll = [&](std::vector<dd::NodeId*> more) {
+    std::vector<dd::NodeId*> roots = m->roots();
+    roots.push_back(&sol.value);
+    for (auto& q : Q) roots.push_back(&q);  // the final policy is built from the last Q
+    roots.insert(roots.end(), more.begin(), more.end());
+    live = mg.collect(roots);
+  };
+  try {
   for (int it = sol.iterations + 1; it <= max_it; ++it) {
-    Backup b{m, sched, opts.gc_nodes, &live, {}, {}, {}, 0};
+    Backup b{m, sched, opts.gc_nodes, &live, {}, &opts.trace, opts.approx_step_tolerance,
+             opts.approx_grid, {}, {}, {}, {}, 0};
     for (auto& q : Q) b.extra.push_back(&q);  // the last complete backup (for the policy)
     if (!b.run(&sol.value, deadline)) break;  // out of time: keep V_{it-1} and its policy
     Q.swap(b.Q);
+    double e_n = 0;  // the error this backup adds (max over actions, plus V's merge)
+    for (double e : b.q_err) e_n = std::max(e_n, e);
     dd::NodeId V = Q[0];
-    for (size_t a = 1; a < Q.size(); ++a) V = mg.max(V, Q[a]);
-    if (opts.approx_tolerance > 0) V = mg.approximate(V, opts.approx_tolerance);
+    for (size_t a = 1; a < Q.size(); ++a) {
+      try {
+        V = mg.max(V, Q[a]);
+      } catch (const dd::NodeLimitExceeded&) {
+        collectAll({&V});
+        try {
+          V = mg.max(V, Q[a]);
+        } catch (const dd::NodeLimitExceeded& e) {
+          throw std::runtime_error(m->source + ": " + e.what() + " in max_a Q_a of backup " +
+                                   std::to_string(it) + " with " + std::to_string(live) +
+                                   " nodes live; raise the budget or approximate more");
+        }
+      }
+    }
+    if (opts.trace) opts.trace(-1, -2, mg.size(V), mg.numNodes());
+    if (opts.approx_tolerance > 0) {
+      double e = 0;
+      V = mg.approximate(V, opts.approx_tolerance, &e, opts.approx_grid);
+      e_n += e;
+    }
+    sol.approx_error_bound = std::fabs(g) * sol.approx_error_bound + e_n;
     sol.bellman_error = mg.maxAbsDiff(V, sol.value);
     sol.value = V;
     sol.iterations = it;
@@ -180,13 +287,18 @@ SpuddSolution spuddValueIteration(FactoredModel* m, const ValueIterationOptions&
       break;
     }
     if (deadline > 0 && now() > deadline) break;
-    if (mg.numNodes() > std::max(opts.gc_nodes, 2 * live)) {
-      std::vector<dd::NodeId*> roots = m->roots();
-      roots.push_back(&sol.value);
-      for (auto& q : Q) roots.push_back(&q);  // the final policy is built from the last Q
-      live = mg.collect(roots);
-    }
+    if (mg.numNodes() > std::max(opts.gc_nodes, 2 * live)) collectAll({});
   }
+  } catch (const dd::NodeLimitExceeded& e) {
+    mg.setNodeLimit(old_limit);
+    throw std::runtime_error(m->source + ": " + e.what() + " in backup " +
+                             std::to_string(sol.iterations + 1) +
+                             "; raise the budget or approximate more");
+  } catch (...) {
+    mg.setNodeLimit(old_limit);
+    throw;
+  }
+  mg.setNodeLimit(old_limit);
   // The greedy policy of the last backup: the first action whose Q attains max_a Q_a.
   if (!Q.empty()) {
     dd::NodeId Vmax = Q[0];

@@ -10,7 +10,8 @@
 // stop when the largest change d < epsilon (1 - g) / g (epsilon = the file's tolerance), then
 // |V - V*| < epsilon. The policy ADD (leaves = action index, ties to the first action) is the
 // greedy policy of the last backup. Optional APRICODD approximation merges the leaves of each
-// V_n within `approx_tolerance`.
+// V_n within `approx_tolerance`, and those of the partial sums and Q_a within
+// `approx_step_tolerance`; the error this makes is bounded and reported.
 #pragma once
 #include <Eigen/Dense>
 #include <functional>
@@ -29,11 +30,25 @@ struct ValueIterationOptions {
   int max_iterations = 100000;
   double time_limit = 0;          // seconds; 0 = none (an unfinished backup is dropped)
   double approx_tolerance = 0;    // APRICODD leaf merging of V_n (0 = exact)
+  // APRICODD leaf merging of the partial sums of the regression (after each elimination step
+  // whose CPTs have all been summed over their own variables, so the rest of the regression is
+  // an expectation and does not enlarge the error) and of each Q_a (0 = exact).
+  double approx_step_tolerance = 0;
+  // Both approximations round leaves to the nearest multiple of the tolerance instead of
+  // merging sorted groups (dd::Manager::approximate's grid mode).
+  bool approx_grid = false;
+  // Node budget of the manager (0 = none): when a step needs more nodes even right after a
+  // garbage collection, value iteration throws std::runtime_error naming the backup and step.
+  size_t max_nodes = 0;
   // Garbage collection (also inside a backup): when the manager holds more than
   // max(gc_nodes, 2 x the nodes kept by the last collection).
   size_t gc_nodes = size_t(1) << 18;
   // Elimination order of the next-state variables: top-down (default) or bottom-up.
   bool bottom_up = false;
+  // Shared first: the next-state variables whose CPT is the same in every action are
+  // eliminated first (in the order above), then the others, so all actions share those steps
+  // (traffic_inst: the 24 cells before the 8 light signals).
+  bool shared_first = false;
   // Leaf values are rounded to multiples of this during the iteration (dd::Manager::
   // setLeafSnap), so values equal up to round-off share a leaf (traffic_dual3: 14 % fewer
   // V nodes, 40 % less time); the error it adds is <= leaf_snap / 2 per ADD operation.
@@ -45,6 +60,9 @@ struct ValueIterationOptions {
   dd::NodeId start_value = 0;
   // Called after every backup with the solution so far and the elapsed seconds (may be empty).
   std::function<void(const struct SpuddSolution&, double)> progress;
+  // Diagnostics: called inside every backup after each elimination step (action, step index,
+  // step = -1 for Q_a, -2 for max_a Q_a) with the node count of the result and of the manager.
+  std::function<void(int action, int step, size_t result_nodes, size_t manager_nodes)> trace;
 };
 
 struct SpuddSolution {
@@ -56,6 +74,11 @@ struct SpuddSolution {
   double seconds = 0;
   size_t value_nodes = 0, policy_nodes = 0, peak_nodes = 0;
   double value_init = 0;  // sum_s init(s) V(s)
+  // Approximation: max_x |V(x) - V_n(x)| <= approx_error_bound, V_n the exact n-th iterate
+  // (B_n = g B_{n-1} + e_n, e_n = the largest change the merges of backup n made, propagated
+  // through the regression); 0 when exact. Leaf snapping (<= leaf_snap / 2 an operation) is
+  // not included.
+  double approx_error_bound = 0;
 };
 
 // Resolved horizon (0 = infinite) and epsilon for a model and options.

@@ -1,15 +1,23 @@
 // mdp: factored (SPUDD-format) MDP / POMDP tool.
 //   mdp solve FILE [--method spudd|flat] [--horizon H] [--time-limit S] [--epsilon E]
-//       [--approx T] [--order top-down|bottom-up] [--gc-nodes N] [--snap S]
-//       [--out FILE.policy] [--progress 1]
+//       [--approx T] [--approx-steps T] [--approx-mode merge|grid]
+//       [--max-nodes N | --max-memory-mb M]
+//       [--order top-down|bottom-up|shared-first] [--var-order file|controlled-first]
+//       [--gc-nodes N] [--snap S]
+//       [--out FILE.policy] [--progress 1|2]
 //     Value iteration (SPUDD over ADDs, or flat on the enumerated model); prints one JSON line
 //     {"method","value_init","iterations","converged","bellman_error","seconds","cpu_seconds",
 //      "peak_rss_mb",
 //      "add_nodes","value_nodes","policy_nodes","peak_nodes","cache_hit_rate","states",
-//      "horizon"}.
+//      "horizon", "approx", "approx_steps", "approx_error_bound"}; approx_error_bound bounds
+//     max_x |V(x) - V_H(x)| (V_H the exact iterate) when --approx / --approx-steps merge
+//     leaves (of V_n / of the regression's partial sums and Q_a), 0 when exact.
+//     --max-nodes N / --max-memory-mb M: node budget; when a step needs more even after a
+//     garbage collection, exits 1 with "node budget ... exceeded in ..." (no swap storm).
 //     A POMDP file is solved as its fully observable MDP. --progress 1: one JSON line per
 //     SPUDD backup on stderr (iteration, bellman_error, seconds, cpu_seconds, value_nodes,
-//     manager_nodes).
+//     manager_nodes, approx_error_bound); --progress 2 adds one line per elimination step
+//     (action, step, nodes, manager_nodes, cpu_seconds, rss_mb; step -1 = Q_a, -2 = max).
 //     --checkpoint FILE [--checkpoint-every N=25]: writes V_n (policy-file format, policy
 //     constant) and FILE.json {"iteration","bellman_error","cpu_seconds"} every N backups;
 //     --resume FILE continues value iteration from that V_n (the same iterates as one run).
@@ -18,6 +26,7 @@
 //   mdp info FILE      prints variables, actions, states, observations, dialect.
 // Defaults: spudd, the file's horizon / tolerance, no time limit, exact leaves.
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -47,7 +56,10 @@ Args parseArgs(int argc, char** argv, int first) {
 
 int usage() {
   std::cerr << "usage: mdp solve FILE [--method spudd|flat] [--horizon H] [--time-limit S]\n"
-               "           [--epsilon E] [--approx T] [--order top-down|bottom-up] [--gc-nodes N]\n"
+               "           [--epsilon E] [--approx T] [--approx-steps T] [--approx-mode merge|grid]\n"
+               "           [--max-nodes N]\n"
+               "           [--max-memory-mb M] [--order top-down|bottom-up|shared-first]\n"
+               "           [--var-order file|controlled-first] [--gc-nodes N]\n"
                "           [--snap S] [--checkpoint FILE [--checkpoint-every N]] [--resume FILE]\n"
                "           [--out FILE.policy] [--progress 1]\n"
                "       mdp flatten FILE --out FILE.pomdp [--discount G]\n"
@@ -67,24 +79,57 @@ double peakRssMb() {
   return ru.ru_maxrss / 1024.0;
 }
 
-FactoredModel load(const std::string& path) {
-  FactoredModel m = readSpuddFile(path);
+double currentRssMb() {
+  long pages = 0, resident = 0;
+  if (FILE* f = std::fopen("/proc/self/statm", "r")) {
+    if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = 0;
+    std::fclose(f);
+  }
+  return resident * (sysconf(_SC_PAGESIZE) / 1024.0) / 1024.0;
+}
+
+FactoredModel load(const std::string& path, VarOrder order = VarOrder::File) {
+  FactoredModel m = readSpuddFile(path, order);
   for (const auto& w : m.warnings) std::cerr << "warning: " << w << "\n";
   return m;
 }
 
+VarOrder varOrder(const Args& args) {
+  const std::string v = args.get("var-order", "file");
+  if (v == "file") return VarOrder::File;
+  if (v == "controlled-first") return VarOrder::ControlledFirst;
+  throw std::invalid_argument("--var-order: file or controlled-first, not " + v);
+}
+
 int solve(const Args& args) {
   if (args.positional.size() != 1) return usage();
-  FactoredModel m = load(args.positional[0]);
+  FactoredModel m = load(args.positional[0], varOrder(args));
   ValueIterationOptions o;
   o.horizon = static_cast<int>(args.num("horizon", -1));
   o.epsilon = args.num("epsilon", -1);
   o.time_limit = args.num("time-limit", 0);
   o.approx_tolerance = args.num("approx", 0);
+  o.approx_step_tolerance = args.num("approx-steps", 0);
+  const std::string amode = args.get("approx-mode", "merge");
+  if (amode != "merge" && amode != "grid")
+    throw std::invalid_argument("--approx-mode: merge or grid, not " + amode);
+  o.approx_grid = amode == "grid";
+  if (o.approx_tolerance < 0 || o.approx_step_tolerance < 0)
+    throw std::invalid_argument("--approx / --approx-steps: a tolerance >= 0");
+  // Node budget: --max-nodes N, or --max-memory-mb M at kBytesPerNode (the node array, the
+  // unique table at load <= 1/2 and the operation cache: ~95 B a node measured on
+  // traffic_inst, plus headroom for the array doublings).
+  constexpr double kBytesPerNode = 110;
+  if (args.flags.count("max-nodes")) o.max_nodes = static_cast<size_t>(args.num("max-nodes", 0));
+  if (args.flags.count("max-memory-mb"))
+    o.max_nodes = static_cast<size_t>(args.num("max-memory-mb", 0) * 1048576.0 / kBytesPerNode);
+  if ((args.flags.count("max-nodes") || args.flags.count("max-memory-mb")) && o.max_nodes < 1)
+    throw std::invalid_argument("--max-nodes / --max-memory-mb: a positive budget");
   const std::string order = args.get("order", "top-down");
-  if (order != "top-down" && order != "bottom-up")
-    throw std::invalid_argument("--order: top-down or bottom-up, not " + order);
+  if (order != "top-down" && order != "bottom-up" && order != "shared-first")
+    throw std::invalid_argument("--order: top-down, bottom-up or shared-first, not " + order);
   o.bottom_up = order == "bottom-up";
+  o.shared_first = order == "shared-first";
   o.leaf_snap = args.num("snap", o.leaf_snap);
   if (args.flags.count("gc-nodes")) o.gc_nodes = static_cast<size_t>(args.num("gc-nodes", 0));
   // Checkpoint / resume (long runs): V_n is written every N backups with its iteration.
@@ -112,9 +157,9 @@ int solve(const Args& args) {
         std::fprintf(stderr,
                      "{\"iteration\": %d, \"bellman_error\": %.6g, \"seconds\": %.3f, "
                      "\"cpu_seconds\": %.3f, \"value_nodes\": %zu, \"manager_nodes\": %zu, "
-                     "\"peak_rss_mb\": %.1f}\n",
+                     "\"peak_rss_mb\": %.1f, \"approx_error_bound\": %.6g}\n",
                      s.iterations, s.bellman_error, t, cpu_before + cpuSeconds(), s.value_nodes,
-                     m.mgr->numNodes(), peakRssMb());
+                     m.mgr->numNodes(), peakRssMb(), s.approx_error_bound);
       if (!checkpoint.empty() && every > 0 && s.iterations % every == 0) {
         writeFactoredPolicy(checkpoint, m, s.value, m.mgr->constant(0.0),
                             expectOverInit(&m, s.value));
@@ -131,6 +176,11 @@ int solve(const Args& args) {
           throw std::runtime_error(checkpoint + ".json: cannot rename " + tmp);
       }
     };
+  if (args.get("progress", "0") == "2")
+    o.trace = [](int a, int k, size_t n, size_t mgr) {
+      std::fprintf(stderr, "{\"action\": %d, \"step\": %d, \"nodes\": %zu, \"manager_nodes\": %zu, \"cpu_seconds\": %.3f, \"rss_mb\": %.1f}\n",
+                   a, k, n, mgr, cpuSeconds(), currentRssMb());
+    };
   const std::string method = args.get("method", "spudd");
   const std::string out = args.get("out", "");
   dd::NodeId value, policy;
@@ -138,6 +188,7 @@ int solve(const Args& args) {
   bool converged;
   double bellman, seconds, value_init;
   size_t peak_nodes = 0;
+  double error_bound = 0;
   if (method == "spudd") {
     SpuddSolution s = spuddValueIteration(&m, o);
     value = s.value;
@@ -148,6 +199,7 @@ int solve(const Args& args) {
     seconds = s.seconds;
     value_init = s.value_init;
     peak_nodes = s.peak_nodes;
+    error_bound = s.approx_error_bound;
   } else if (method == "flat") {
     Model flat = flatten(m);
     FlatSolution s = flatValueIteration(flat, effectiveHorizon(m, o), effectiveEpsilon(m, o),
@@ -177,6 +229,11 @@ int solve(const Args& args) {
               peak_nodes,
               m.mgr->cacheLookups() ? double(m.mgr->cacheHits()) / m.mgr->cacheLookups() : 0.0,
               m.numStates(), effectiveHorizon(m, o));
+  if (method == "spudd")
+    std::printf(", \"approx\": %g, \"approx_steps\": %g, \"approx_mode\": \"%s\", "
+                "\"approx_error_bound\": %.6g",
+                o.approx_tolerance, o.approx_step_tolerance, amode.c_str(), error_bound);
+  if (o.max_nodes) std::printf(", \"max_nodes\": %zu", o.max_nodes);
   if (o.start_iteration > 0)  // resumed: where from, and the CPU time of the earlier runs
     std::printf(", \"resumed_from\": %d, \"cpu_seconds_total\": %.3f", o.start_iteration,
                 cpu_before + cpuSeconds());
