@@ -424,6 +424,9 @@ NodeId Manager::approximate(NodeId f, double tolerance, double* max_error, bool 
   std::sort(leaves.begin(), leaves.end());
   std::vector<double> mid(leaves.size());
   double err = 0;
+  // Grid steps are powers of two (the largest <= tolerance): integer-valued costs stay exact
+  // and sums of grid values stay on the grid.
+  if (grid) tolerance = std::ldexp(1.0, std::ilogb(tolerance));
   for (size_t i = 0; grid && i < leaves.size(); ++i) {
     mid[i] = std::nearbyint(leaves[i] / tolerance) * tolerance;
     err = std::max(err, std::fabs(mid[i] - leaves[i]));

@@ -89,9 +89,10 @@ class Manager {
   // is <= tolerance, and each leaf is replaced by its group's midpoint; the result differs
   // from f by at most tolerance / 2 everywhere; *max_error (if given) = the largest change
   // actually made (half the widest merged group's range).
-  // grid = true: each leaf is rounded to the nearest multiple of tolerance instead (also
-  // |change| <= tolerance / 2; sums of grid values stay on the grid, so additive value
-  // functions keep few distinct partial sums).
+  // grid = true: each leaf is rounded to the nearest multiple of 2^k, the largest power of two
+  // <= tolerance, instead (also |change| <= tolerance / 2; integers stay exact when 2^k <= 1,
+  // and sums of grid values stay on the grid, so additive value functions keep few distinct
+  // partial sums).
   NodeId approximate(NodeId f, double tolerance, double* max_error = nullptr, bool grid = false);
 
   // f at a full assignment (indexed by variable; only the variables f tests are read).

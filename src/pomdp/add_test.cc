@@ -228,6 +228,47 @@ TEST(Add, ApproximateMergesLeavesWithinTolerance) {
   EXPECT_EQ(fx.mg.approximate(a, 0.0), a);
 }
 
+TEST(Add, ApproximateReportsItsChangeAndGridRounds) {
+  Fixture fx;
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> u(-10, 10);
+  std::vector<double> t(fx.total());
+  for (auto& v : t) v = u(rng);
+  NodeId a = fx.build(t);
+  double err = -1, actual = 0;
+  NodeId b = fx.mg.approximate(a, 1.0, &err);
+  for (int i = 0; i < fx.total(); ++i)
+    actual = std::max(actual, std::fabs(fx.mg.evaluate(b, fx.assignment(i)) - t[i]));
+  EXPECT_NEAR(err, actual, 1e-12);  // the reported change is the largest actual one
+  EXPECT_GT(err, 0.1);
+  EXPECT_LE(err, 0.5 + 1e-12);
+  // Grid: tolerance 0.7 -> step 0.5; every leaf a multiple of 0.5, moved by <= 0.25.
+  NodeId g = fx.mg.approximate(a, 0.7, &err, true);
+  EXPECT_LE(err, 0.25 + 1e-12);
+  for (int i = 0; i < fx.total(); ++i) {
+    const double v = fx.mg.evaluate(g, fx.assignment(i));
+    EXPECT_DOUBLE_EQ(v * 2, std::nearbyint(v * 2));
+    EXPECT_NEAR(v, t[i], 0.25 + 1e-12);
+  }
+  // Integers stay exact on a grid of step <= 1.
+  std::vector<double> ints(fx.total());
+  for (int i = 0; i < fx.total(); ++i) ints[i] = i % 7 - 3;
+  NodeId n = fx.build(ints);
+  EXPECT_EQ(fx.mg.approximate(n, 1.5, &err, true), n);
+  EXPECT_EQ(err, 0.0);
+}
+
+TEST(Add, NodeLimitThrowsAndCollectLetsItContinue) {
+  Fixture fx;
+  std::mt19937 rng(6);
+  auto ta = fx.randomTable(rng);
+  fx.mg.setNodeLimit(fx.mg.numNodes() + 3);
+  EXPECT_THROW(fx.build(ta), NodeLimitExceeded);
+  fx.mg.setNodeLimit(0);
+  NodeId a = fx.build(ta);
+  EXPECT_DOUBLE_EQ(fx.mg.evaluate(a, fx.assignment(5)), ta[5]);
+}
+
 TEST(Add, CollectKeepsRootsAndDropsGarbage) {
   Fixture fx;
   std::mt19937 rng(5);

@@ -97,7 +97,10 @@ struct Backup {
   std::vector<dd::NodeId*> extra;
   const std::function<void(int, int, size_t, size_t)>* trace = nullptr;
   double step_tolerance = 0;
-  bool grid = false;
+  bool grid = false, relative = false;
+  double tol(dd::NodeId f) const {
+    return relative ? step_tolerance * (m->mgr->maxLeaf(f) - m->mgr->minLeaf(f)) : step_tolerance;
+  }
 
   // acc[a * steps + k] = the partial sum of action a after step k (kept for sharing: an
   // action whose step-k input and factors equal an earlier action's reuses its result), and
@@ -178,7 +181,7 @@ struct Backup {
           if (step_tolerance > 0 && sched.closed[a][k]) {
             double e = 0;
             acc[at] = budgeted(V, at + 1, "the partial-sum merge", int(a), int(k), [&] {
-              return mg.approximate(acc[at], step_tolerance, &e, grid);
+              return mg.approximate(acc[at], tol(acc[at]), &e, grid);
             });
             err[at] += e;
           }
@@ -197,7 +200,7 @@ struct Backup {
       if (step_tolerance > 0) {
         double e = 0;
         Q[a] = budgeted(V, last, "the Q_a merge", int(a), -1,
-                        [&] { return mg.approximate(Q[a], step_tolerance, &e, grid); });
+                        [&] { return mg.approximate(Q[a], tol(Q[a]), &e, grid); });
         q_err[a] += e;
       }
       if (trace && *trace) (*trace)(int(a), -1, mg.size(Q[a]), mg.numNodes());
@@ -210,7 +213,7 @@ struct Backup {
 std::vector<dd::NodeId> spuddBackup(FactoredModel* m, dd::NodeId V, double deadline) {
   Schedule sched = makeSchedule(m, false);
   size_t live = 0;
-  Backup b{m, sched, SIZE_MAX, &live, {}, nullptr, 0, false, {}, {}, {}, {}, 0};
+  Backup b{m, sched, SIZE_MAX, &live, {}, nullptr, 0, false, false, {}, {}, {}, {}, 0};
   if (!b.run(&V, deadline)) return {};
   return b.Q;
 }
@@ -247,7 +250,7 @@ SpuddSolution spuddValueIteration(FactoredModel* m, const ValueIterationOptions&
   try {
   for (int it = sol.iterations + 1; it <= max_it; ++it) {
     Backup b{m, sched, opts.gc_nodes, &live, {}, &opts.trace, opts.approx_step_tolerance,
-             opts.approx_grid, {}, {}, {}, {}, 0};
+             opts.approx_grid, opts.approx_relative, {}, {}, {}, {}, 0};
     for (auto& q : Q) b.extra.push_back(&q);  // the last complete backup (for the policy)
     if (!b.run(&sol.value, deadline)) break;  // out of time: keep V_{it-1} and its policy
     Q.swap(b.Q);
@@ -271,7 +274,10 @@ SpuddSolution spuddValueIteration(FactoredModel* m, const ValueIterationOptions&
     if (opts.trace) opts.trace(-1, -2, mg.size(V), mg.numNodes());
     if (opts.approx_tolerance > 0) {
       double e = 0;
-      V = mg.approximate(V, opts.approx_tolerance, &e, opts.approx_grid);
+      const double t = opts.approx_relative
+                           ? opts.approx_tolerance * (mg.maxLeaf(V) - mg.minLeaf(V))
+                           : opts.approx_tolerance;
+      V = mg.approximate(V, t, &e, opts.approx_grid);
       e_n += e;
     }
     sol.approx_error_bound = std::fabs(g) * sol.approx_error_bound + e_n;

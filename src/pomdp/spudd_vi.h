@@ -37,6 +37,9 @@ struct ValueIterationOptions {
   // Both approximations round leaves to the nearest multiple of the tolerance instead of
   // merging sorted groups (dd::Manager::approximate's grid mode).
   bool approx_grid = false;
+  // Both tolerances are fractions of the range (largest - smallest leaf) of the ADD being
+  // approximated, so the number of distinct values stays bounded as V grows with the horizon.
+  bool approx_relative = false;
   // Node budget of the manager (0 = none): when a step needs more nodes even right after a
   // garbage collection, value iteration throws std::runtime_error naming the backup and step.
   size_t max_nodes = 0;

@@ -130,6 +130,92 @@ TEST(SpuddVi, ApproximationStaysWithinItsBound) {
   }
 }
 
+// Merging the leaves of V, of the regression's partial sums and of Q_a (both modes, absolute
+// and relative): V stays within the reported bound of the exact (flat) iterate at every state.
+TEST(SpuddVi, StepApproximationStaysWithinReportedBound) {
+  for (const char* f : {"game_of_life_inst_mdp__1.spudd", "coffee.90.SPUDD"}) {
+    FactoredModel ref = readSpuddFile(kDir + f);
+    Model flat = flatten(ref);
+    const int H = std::string(f) == "coffee.90.SPUDD" ? 30 : 40;  // coffee: 30 backups
+    FlatSolution oracle = flatValueIteration(flat, H, 1e-3);
+    for (int variant = 0; variant < 3; ++variant) {
+      SCOPED_TRACE(std::string(f) + " variant " + std::to_string(variant));
+      FactoredModel m = readSpuddFile(kDir + f);
+      ValueIterationOptions o;
+      o.horizon = H;
+      o.approx_tolerance = variant == 2 ? 0.01 : 0.2;
+      o.approx_step_tolerance = variant == 2 ? 0.005 : 0.1;
+      o.approx_grid = variant == 1;
+      o.approx_relative = variant == 2;
+      SpuddSolution s = spuddValueIteration(&m, o);
+      EXPECT_EQ(s.iterations, H);
+      EXPECT_GT(s.approx_error_bound, 0.0);
+      EXPECT_LT(s.approx_error_bound, 150.0);  // loose: it sums every merge's change
+      double worst = 0;
+      for (int st = 0; st < flat.num_states; ++st)
+        worst = std::max(worst, std::fabs(m.mgr->evaluate(s.value, stateAssignment(m, st)) -
+                                          oracle.U(st)));
+      EXPECT_LE(worst, s.approx_error_bound + 1e-6);
+      EXPECT_GT(worst, 1e-6);  // the merges did change V
+      EXPECT_LE(std::fabs(s.value_init - flat.b0.dot(oracle.U)), s.approx_error_bound + 1e-6);
+    }
+  }
+}
+
+// The controlled-first variable order and the shared-first elimination are exact (coffee has a
+// synchronic arc).
+TEST(SpuddVi, VariableOrderAndSharedFirstAreExact) {
+  for (const char* f : {"coffee.90.SPUDD", "game_of_life_inst_mdp__1.spudd", "bi_ring_6.net"}) {
+    SCOPED_TRACE(f);
+    FactoredModel ref = readSpuddFile(kDir + f);
+    Model flat = flatten(ref);
+    ValueIterationOptions o;
+    FlatSolution oracle =
+        flatValueIteration(flat, effectiveHorizon(ref, o), effectiveEpsilon(ref, o));
+    FactoredModel m = readSpuddFile(kDir + f, VarOrder::ControlledFirst);
+    o.shared_first = true;
+    SpuddSolution s = spuddValueIteration(&m, o);
+    EXPECT_EQ(s.iterations, oracle.iterations);
+    EXPECT_EQ(s.approx_error_bound, 0.0);
+    for (int st = 0; st < flat.num_states; ++st)
+      ASSERT_NEAR(m.mgr->evaluate(s.value, stateAssignment(m, st)), oracle.U(st), 1e-6) << st;
+  }
+  // The order really changes: traffic_inst's light signals go on top, roads contiguous.
+  FactoredModel t = readSpuddFile(kDir + "traffic_inst_mdp__1.spudd", VarOrder::ControlledFirst);
+  EXPECT_EQ(t.vars[t.varIndex("light_signal1__ia3a3")].cur, 0);
+  EXPECT_EQ(t.vars[t.varIndex("light_signal2__ia6a6")].cur, 14);
+  EXPECT_EQ(t.vars[t.varIndex("occupied__ca3a1")].cur, 16);
+  EXPECT_EQ(t.vars[t.varIndex("occupied__ca3a2")].cur, 18);
+  FactoredModel file = readSpuddFile(kDir + "traffic_inst_mdp__1.spudd");
+  EXPECT_EQ(file.vars[file.varIndex("occupied__ca3a1")].cur, 0);
+}
+
+TEST(SpuddVi, NodeBudgetFailsWithAClearMessage) {
+  FactoredModel m = readSpuddFile(kDir + "sysadmin_inst_mdp__1.spudd");
+  ValueIterationOptions o;
+  o.max_nodes = 3000;
+  try {
+    spuddValueIteration(&m, o);
+    FAIL() << "no error on a 3000-node budget";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("node budget of 3000 nodes exceeded"), std::string::npos) << what;
+    EXPECT_NE(what.find("sysadmin_inst_mdp__1.spudd"), std::string::npos) << what;
+  }
+  EXPECT_EQ(m.mgr->nodeLimit(), 0u);  // restored
+  // A budget that fits (GC inside backups keeps the manager under it): the same values.
+  FactoredModel a = readSpuddFile(kDir + "coffee.90.SPUDD");
+  FactoredModel b = readSpuddFile(kDir + "coffee.90.SPUDD");
+  ValueIterationOptions ob;
+  SpuddSolution free_run = spuddValueIteration(&a, ob);
+  ob.max_nodes = 20000;
+  ob.gc_nodes = 2000;
+  SpuddSolution budget = spuddValueIteration(&b, ob);
+  EXPECT_EQ(budget.iterations, free_run.iterations);
+  EXPECT_LE(budget.peak_nodes, 20000u);
+  EXPECT_NEAR(budget.value_init, free_run.value_init, 1e-9);
+}
+
 TEST(SpuddVi, TimeLimitStopsInsideABackup) {
   FactoredModel m = readSpuddFile(kDir + "traffic_dual3.spudd");  // 2^20 states
   ValueIterationOptions o;

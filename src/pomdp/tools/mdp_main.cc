@@ -1,7 +1,7 @@
 // mdp: factored (SPUDD-format) MDP / POMDP tool.
 //   mdp solve FILE [--method spudd|flat] [--horizon H] [--time-limit S] [--epsilon E]
 //       [--approx T] [--approx-steps T] [--approx-mode merge|grid]
-//       [--max-nodes N | --max-memory-mb M]
+//       [--approx-relative 1] [--max-nodes N | --max-memory-mb M]
 //       [--order top-down|bottom-up|shared-first] [--var-order file|controlled-first]
 //       [--gc-nodes N] [--snap S]
 //       [--out FILE.policy] [--progress 1|2]
@@ -57,7 +57,7 @@ Args parseArgs(int argc, char** argv, int first) {
 int usage() {
   std::cerr << "usage: mdp solve FILE [--method spudd|flat] [--horizon H] [--time-limit S]\n"
                "           [--epsilon E] [--approx T] [--approx-steps T] [--approx-mode merge|grid]\n"
-               "           [--max-nodes N]\n"
+               "           [--approx-relative 1] [--max-nodes N]\n"
                "           [--max-memory-mb M] [--order top-down|bottom-up|shared-first]\n"
                "           [--var-order file|controlled-first] [--gc-nodes N]\n"
                "           [--snap S] [--checkpoint FILE [--checkpoint-every N]] [--resume FILE]\n"
@@ -114,6 +114,7 @@ int solve(const Args& args) {
   if (amode != "merge" && amode != "grid")
     throw std::invalid_argument("--approx-mode: merge or grid, not " + amode);
   o.approx_grid = amode == "grid";
+  o.approx_relative = args.get("approx-relative", "0") != "0";
   if (o.approx_tolerance < 0 || o.approx_step_tolerance < 0)
     throw std::invalid_argument("--approx / --approx-steps: a tolerance >= 0");
   // Node budget: --max-nodes N, or --max-memory-mb M at kBytesPerNode (the node array, the
@@ -231,8 +232,9 @@ int solve(const Args& args) {
               m.numStates(), effectiveHorizon(m, o));
   if (method == "spudd")
     std::printf(", \"approx\": %g, \"approx_steps\": %g, \"approx_mode\": \"%s\", "
-                "\"approx_error_bound\": %.6g",
-                o.approx_tolerance, o.approx_step_tolerance, amode.c_str(), error_bound);
+                "\"approx_relative\": %s, \"approx_error_bound\": %.6g",
+                o.approx_tolerance, o.approx_step_tolerance, amode.c_str(),
+                o.approx_relative ? "true" : "false", error_bound);
   if (o.max_nodes) std::printf(", \"max_nodes\": %zu", o.max_nodes);
   if (o.start_iteration > 0)  // resumed: where from, and the CPU time of the earlier runs
     std::printf(", \"resumed_from\": %d, \"cpu_seconds_total\": %.3f", o.start_iteration,
