@@ -9,7 +9,7 @@ DIR/<file>.ck` logs one JSON line per backup to DIR/<file>.progress.jsonl and ch
 every 25 backups; a later call with the same DIR resumes from the checkpoint (same iterates).
 
     source .ws/devel/setup.bash
-    nice -n 10 bench/factored_bench.py [--time-limit 600] [--approx T] [FILE ...]
+    nice -n 10 bench/factored_bench.py [--time-limit 600] [--approx T] [--spudd-args "..."] [FILE ...]
     nice -n 10 bench/factored_bench.py --time-limit 0 --checkpoint-dir out \
         models/spudd/traffic_dual3.spudd          # the 2^20-state file to convergence
 """
@@ -31,6 +31,8 @@ def solve(path, method, args):
         cmd += ['--time-limit', str(args.time_limit)]
     if args.approx and method == 'spudd':
         cmd += ['--approx', str(args.approx)]
+    if args.spudd_args and method == 'spudd':
+        cmd += args.spudd_args.split()
     if args.checkpoint_dir and method == 'spudd':
         base = os.path.join(args.checkpoint_dir, os.path.basename(path))
         cmd += ['--checkpoint', base + '.ck', '--progress', '1']
@@ -55,6 +57,9 @@ def main():
     ap.add_argument('--time-limit', type=float, default=600)
     ap.add_argument('--approx', type=float, default=0)
     ap.add_argument('--checkpoint-dir', default='')
+    ap.add_argument('--spudd-args', default='',
+                    help='more `mdp solve` options for the SPUDD runs, e.g. '
+                         '"--var-order controlled-first --max-memory-mb 7000"')
     args = ap.parse_args()
     files = args.files or sorted(os.path.join(SPUDD, f) for f in os.listdir(SPUDD)
                                  if not f.endswith('.md'))
@@ -69,6 +74,8 @@ def main():
             r = solve(path, method, args)
             r.update({'file': os.path.basename(path), 'method': method,
                       'time_limit': args.time_limit, 'approx': args.approx})
+            if args.spudd_args and method == 'spudd':
+                r['spudd_args'] = args.spudd_args
             res[method] = r
             print(json.dumps(r, sort_keys=True))
             sys.stdout.flush()
