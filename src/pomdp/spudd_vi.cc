@@ -102,14 +102,24 @@ struct Backup {
     return relative ? step_tolerance * (m->mgr->maxLeaf(f) - m->mgr->minLeaf(f)) : step_tolerance;
   }
 
-  // acc[a * steps + k] = the partial sum of action a after step k (kept for sharing: an
-  // action whose step-k input and factors equal an earlier action's reuses its result), and
-  // err[.] the largest change the merges made to it so far.
+  // acc[a * steps + k] = the partial sum of action a after step k and err[.] the largest
+  // change the merges made to it so far. An action whose factors at steps 0..K equal an
+  // earlier action's starts from that action's step-K result (the longest such prefix), so
+  // only those prefix ends, and the partial sum in hand, are kept alive (stale ids are never
+  // read again).
   std::vector<dd::NodeId> acc;
   std::vector<double> err;
+  std::vector<char> needed;           // acc[i] is a prefix end a later action starts from
+  std::vector<long> start;            // [action] index into acc to start from, -1 = V'
+  // keep_q: every Q_a is kept (spuddBackup); otherwise only the running max and argmax.
+  bool keep_q = false;
   std::vector<dd::NodeId> Q;
-  std::vector<double> q_err;  // bound on |Q_a - exact regression of this V| per action
+  dd::NodeId Vmax = 0, policy = 0;    // max_a Q_a and the first action attaining it so far
+  double max_err = 0;                 // bound on |Q_a - exact regression of this V|, max over a
   dd::NodeId Vp = 0;
+  size_t cur = 0;                     // the action being computed
+  dd::NodeId q = 0;                   // its Q_a once computed (a root while have_q)
+  bool have_q = false;
 
   void collect(dd::NodeId* V, size_t upto, bool force) {
     dd::Manager& mg = *m->mgr;
@@ -118,8 +128,14 @@ struct Backup {
     roots.insert(roots.end(), extra.begin(), extra.end());
     roots.push_back(V);
     roots.push_back(&Vp);
+    if (cur > 0) {
+      roots.push_back(&Vmax);
+      roots.push_back(&policy);
+    }
+    if (have_q) roots.push_back(&q);
     for (auto& q : Q) roots.push_back(&q);
-    for (size_t i = 0; i < upto; ++i) roots.push_back(&acc[i]);
+    for (size_t i = 0; i < upto; ++i)
+      if (needed[i] || i + 1 == upto) roots.push_back(&acc[i]);
     *live = mg.collect(roots);
   }
 
@@ -142,68 +158,106 @@ struct Backup {
     }
   }
 
+  void plan() {
+    const size_t steps = sched.order.size(), nA = m->actions.size();
+    needed.assign(nA * steps, 0);
+    start.assign(nA, -1);
+    auto ids = [&](size_t act, size_t k) {
+      std::vector<dd::NodeId> out;
+      for (size_t i : sched.factors[act][k]) out.push_back(m->actions[act].cpt[i]);
+      std::sort(out.begin(), out.end());
+      return out;
+    };
+    for (size_t a = 1; a < nA; ++a) {
+      long best = -1;
+      size_t best_b = 0;
+      for (size_t b = 0; b < a; ++b) {
+        long K = -1;
+        while (K + 1 < long(steps) && ids(a, K + 1) == ids(b, K + 1)) ++K;
+        if (K > best) {
+          best = K;
+          best_b = b;
+        }
+      }
+      if (best >= 0) {
+        start[a] = long(best_b * steps) + best;
+        needed[start[a]] = 1;
+      }
+    }
+  }
+
   bool run(dd::NodeId* V, double deadline) {
     dd::Manager& mg = *m->mgr;
     const size_t steps = sched.order.size(), nA = m->actions.size();
     Vp = mg.rename(*V, m->primeMap());
     acc.assign(nA * steps, 0);
     err.assign(nA * steps, 0.0);
-    Q.assign(nA, 0);
-    q_err.assign(nA, 0.0);
-    std::vector<dd::NodeId> ids, other;
+    plan();
+    Q.assign(keep_q ? nA : 0, 0);
+    max_err = 0;
     for (size_t a = 0; a < nA; ++a) {
-      for (size_t k = 0; k < steps; ++k) {
+      cur = a;
+      size_t k0 = 0;
+      if (start[a] >= 0) {
+        const size_t from = size_t(start[a]), K = from % steps;
+        acc[a * steps + K] = acc[from];
+        err[a * steps + K] = err[from];
+        k0 = K + 1;
+      }
+      for (size_t k = k0; k < steps; ++k) {
         const size_t at = a * steps + k;
-        const dd::NodeId before = k == 0 ? Vp : acc[at - 1];
-        auto factorIds = [&](size_t act, std::vector<dd::NodeId>* out) {
-          out->clear();
-          for (size_t i : sched.factors[act][k]) out->push_back(m->actions[act].cpt[i]);
-          std::sort(out->begin(), out->end());
-        };
-        factorIds(a, &ids);
-        bool reused = false;
-        for (size_t b = 0; b < a && !reused; ++b) {
-          if ((k == 0 ? Vp : acc[b * steps + k - 1]) != before) continue;
-          factorIds(b, &other);
-          if (other != ids) continue;
-          acc[at] = acc[b * steps + k];
-          err[at] = err[b * steps + k];
-          reused = true;
-        }
-        if (!reused) {
-          acc[at] = budgeted(V, at, "an elimination step", int(a), int(k), [&] {
-            const dd::NodeId in = k == 0 ? Vp : acc[at - 1];  // (renumbered by a collection)
-            dd::NodeId prod = mg.constant(1.0);
-            for (size_t i : sched.factors[a][k]) prod = mg.mul(prod, m->actions[a].cpt[i]);
-            return mg.sumProduct(in, prod, sched.order[k]);
+        acc[at] = budgeted(V, at, "an elimination step", int(a), int(k), [&] {
+          const dd::NodeId in = k == 0 ? Vp : acc[at - 1];  // (renumbered by a collection)
+          dd::NodeId prod = mg.constant(1.0);
+          for (size_t i : sched.factors[a][k]) prod = mg.mul(prod, m->actions[a].cpt[i]);
+          return mg.sumProduct(in, prod, sched.order[k]);
+        });
+        err[at] = k == 0 ? 0.0 : err[at - 1];
+        if (step_tolerance > 0 && sched.closed[a][k]) {
+          double e = 0;
+          acc[at] = budgeted(V, at + 1, "the partial-sum merge", int(a), int(k), [&] {
+            return mg.approximate(acc[at], tol(acc[at]), &e, grid);
           });
-          err[at] = k == 0 ? 0.0 : err[at - 1];
-          if (step_tolerance > 0 && sched.closed[a][k]) {
-            double e = 0;
-            acc[at] = budgeted(V, at + 1, "the partial-sum merge", int(a), int(k), [&] {
-              return mg.approximate(acc[at], tol(acc[at]), &e, grid);
-            });
-            err[at] += e;
-          }
-          if (trace && *trace) (*trace)(int(a), int(k), mg.size(acc[at]), mg.numNodes());
-          if (deadline > 0 && now() > deadline) return false;
-          collect(V, at + 1, false);
+          err[at] += e;
         }
+        if (trace && *trace) (*trace)(int(a), int(k), mg.size(acc[at]), mg.numNodes());
+        if (deadline > 0 && now() > deadline) return false;
+        collect(V, at + 1, false);
       }
       const FactoredAction& act = m->actions[a];
       const size_t last = (a + 1) * steps;
-      Q[a] = budgeted(V, last, "Q_a", int(a), -1, [&] {
-        dd::NodeId q = mg.apply(dd::Op::Sub, m->reward, act.cost);
-        return mg.add(q, mg.scale(steps ? acc[last - 1] : Vp, m->discount));
+      have_q = false;
+      q = budgeted(V, last, "Q_a", int(a), -1, [&] {
+        dd::NodeId r = mg.apply(dd::Op::Sub, m->reward, act.cost);
+        return mg.add(r, mg.scale(steps ? acc[last - 1] : Vp, m->discount));
       });
-      q_err[a] = steps ? std::fabs(m->discount) * err[last - 1] : 0.0;
+      have_q = true;
+      double qe = steps ? std::fabs(m->discount) * err[last - 1] : 0.0;
       if (step_tolerance > 0) {
         double e = 0;
-        Q[a] = budgeted(V, last, "the Q_a merge", int(a), -1,
-                        [&] { return mg.approximate(Q[a], tol(Q[a]), &e, grid); });
-        q_err[a] += e;
+        q = budgeted(V, last, "the Q_a merge", int(a), -1,
+                     [&] { return mg.approximate(q, tol(q), &e, grid); });
+        qe += e;
       }
-      if (trace && *trace) (*trace)(int(a), -1, mg.size(Q[a]), mg.numNodes());
+      max_err = std::max(max_err, qe);
+      if (trace && *trace) (*trace)(int(a), -1, mg.size(q), mg.numNodes());
+      if (keep_q) Q[a] = q;
+      // Running max and argmax (strictly better replaces: ties go to the first action).
+      if (a == 0) {
+        Vmax = q;
+        policy = mg.constant(0.0);
+      } else {
+        dd::NodeId new_policy = 0;
+        const dd::NodeId new_max = budgeted(V, last, "max_a Q_a", int(a), -1, [&] {
+          const dd::NodeId better =
+              mg.apply(dd::Op::Sub, mg.constant(1.0), mg.apply(dd::Op::GreaterEq, Vmax, q));
+          const dd::NodeId diff = mg.apply(dd::Op::Sub, mg.constant(double(a)), policy);
+          new_policy = mg.add(policy, mg.mul(better, diff));
+          return mg.max(Vmax, q);
+        });
+        Vmax = new_max;
+        policy = new_policy;
+      }
     }
     return true;
   }
@@ -213,7 +267,8 @@ struct Backup {
 std::vector<dd::NodeId> spuddBackup(FactoredModel* m, dd::NodeId V, double deadline) {
   Schedule sched = makeSchedule(m, false);
   size_t live = 0;
-  Backup b{m, sched, SIZE_MAX, &live, {}, nullptr, 0, false, false, {}, {}, {}, {}, 0};
+  Backup b{m, sched, SIZE_MAX, &live};
+  b.keep_q = true;
   if (!b.run(&V, deadline)) return {};
   return b.Q;
 }
@@ -232,7 +287,6 @@ SpuddSolution spuddValueIteration(FactoredModel* m, const ValueIterationOptions&
   sol.value = opts.start_iteration > 0 ? opts.start_value : mg.constant(0.0);
   sol.iterations = std::max(0, opts.start_iteration);
   sol.policy = mg.constant(0.0);
-  std::vector<dd::NodeId> Q;
   const double deadline = opts.time_limit > 0 ? t0 + opts.time_limit : 0;
   const Schedule sched = makeSchedule(m, opts.bottom_up, opts.shared_first);
   const double old_snap = mg.leafSnap();
@@ -240,61 +294,49 @@ SpuddSolution spuddValueIteration(FactoredModel* m, const ValueIterationOptions&
   const size_t old_limit = mg.nodeLimit();
   mg.setNodeLimit(opts.max_nodes);
   size_t live = mg.numNodes();
-  auto collectAll = [&](std::vector<dd::NodeId*> more) {
+  auto collectAll = [&]() {
     std::vector<dd::NodeId*> roots = m->roots();
     roots.push_back(&sol.value);
-    for (auto& q : Q) roots.push_back(&q);  // the final policy is built from the last Q
-    roots.insert(roots.end(), more.begin(), more.end());
+    roots.push_back(&sol.policy);  // the greedy policy of the last complete backup
     live = mg.collect(roots);
   };
   try {
-  for (int it = sol.iterations + 1; it <= max_it; ++it) {
-    Backup b{m, sched, opts.gc_nodes, &live, {}, &opts.trace, opts.approx_step_tolerance,
-             opts.approx_grid, opts.approx_relative, {}, {}, {}, {}, 0};
-    for (auto& q : Q) b.extra.push_back(&q);  // the last complete backup (for the policy)
-    if (!b.run(&sol.value, deadline)) break;  // out of time: keep V_{it-1} and its policy
-    Q.swap(b.Q);
-    double e_n = 0;  // the error this backup adds (max over actions, plus V's merge)
-    for (double e : b.q_err) e_n = std::max(e_n, e);
-    dd::NodeId V = Q[0];
-    for (size_t a = 1; a < Q.size(); ++a) {
-      try {
-        V = mg.max(V, Q[a]);
-      } catch (const dd::NodeLimitExceeded&) {
-        collectAll({&V});
-        try {
-          V = mg.max(V, Q[a]);
-        } catch (const dd::NodeLimitExceeded& e) {
-          throw std::runtime_error(m->source + ": " + e.what() + " in max_a Q_a of backup " +
-                                   std::to_string(it) + " with " + std::to_string(live) +
-                                   " nodes live; raise the budget or approximate more");
-        }
+    for (int it = sol.iterations + 1; it <= max_it; ++it) {
+      Backup b{m, sched, opts.gc_nodes, &live};
+      b.trace = &opts.trace;
+      b.step_tolerance = opts.approx_step_tolerance;
+      b.grid = opts.approx_grid;
+      b.relative = opts.approx_relative;
+      b.extra.push_back(&sol.policy);
+      if (!b.run(&sol.value, deadline)) break;  // out of time: keep V_{it-1} and its policy
+      // The greedy policy of this backup: the first action whose Q_a attains max_a Q_a.
+      sol.policy = b.policy;
+      dd::NodeId V = b.Vmax;
+      double e_n = b.max_err;  // the error this backup adds (max over actions, plus V's merge)
+      if (opts.trace) opts.trace(-1, -2, mg.size(V), mg.numNodes());
+      if (opts.approx_tolerance > 0) {
+        double e = 0;
+        const double t = opts.approx_relative
+                             ? opts.approx_tolerance * (mg.maxLeaf(V) - mg.minLeaf(V))
+                             : opts.approx_tolerance;
+        V = mg.approximate(V, t, &e, opts.approx_grid);
+        e_n += e;
       }
+      sol.approx_error_bound = std::fabs(g) * sol.approx_error_bound + e_n;
+      sol.bellman_error = mg.maxAbsDiff(V, sol.value);
+      sol.value = V;
+      sol.iterations = it;
+      sol.value_nodes = mg.size(sol.value);
+      if (opts.progress) opts.progress(sol, now() - t0);
+      if (horizon > 0) {
+        sol.converged = it == horizon;
+      } else if (sol.bellman_error < threshold) {
+        sol.converged = true;
+        break;
+      }
+      if (deadline > 0 && now() > deadline) break;
+      if (mg.numNodes() > std::max(opts.gc_nodes, 2 * live)) collectAll();
     }
-    if (opts.trace) opts.trace(-1, -2, mg.size(V), mg.numNodes());
-    if (opts.approx_tolerance > 0) {
-      double e = 0;
-      const double t = opts.approx_relative
-                           ? opts.approx_tolerance * (mg.maxLeaf(V) - mg.minLeaf(V))
-                           : opts.approx_tolerance;
-      V = mg.approximate(V, t, &e, opts.approx_grid);
-      e_n += e;
-    }
-    sol.approx_error_bound = std::fabs(g) * sol.approx_error_bound + e_n;
-    sol.bellman_error = mg.maxAbsDiff(V, sol.value);
-    sol.value = V;
-    sol.iterations = it;
-    sol.value_nodes = mg.size(sol.value);
-    if (opts.progress) opts.progress(sol, now() - t0);
-    if (horizon > 0) {
-      sol.converged = it == horizon;
-    } else if (sol.bellman_error < threshold) {
-      sol.converged = true;
-      break;
-    }
-    if (deadline > 0 && now() > deadline) break;
-    if (mg.numNodes() > std::max(opts.gc_nodes, 2 * live)) collectAll({});
-  }
   } catch (const dd::NodeLimitExceeded& e) {
     mg.setNodeLimit(old_limit);
     throw std::runtime_error(m->source + ": " + e.what() + " in backup " +
@@ -305,18 +347,6 @@ SpuddSolution spuddValueIteration(FactoredModel* m, const ValueIterationOptions&
     throw;
   }
   mg.setNodeLimit(old_limit);
-  // The greedy policy of the last backup: the first action whose Q attains max_a Q_a.
-  if (!Q.empty()) {
-    dd::NodeId Vmax = Q[0];
-    for (size_t a = 1; a < Q.size(); ++a) Vmax = mg.max(Vmax, Q[a]);
-    dd::NodeId pol = mg.constant(0.0);
-    for (int a = static_cast<int>(Q.size()) - 1; a >= 0; --a) {
-      dd::NodeId is_max = mg.apply(dd::Op::GreaterEq, Q[a], Vmax);
-      dd::NodeId diff = mg.apply(dd::Op::Sub, mg.constant(a), pol);
-      pol = mg.add(pol, mg.mul(is_max, diff));
-    }
-    sol.policy = pol;
-  }
   mg.setLeafSnap(old_snap);
   sol.seconds = now() - t0;
   sol.value_nodes = mg.size(sol.value);
