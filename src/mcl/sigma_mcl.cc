@@ -136,6 +136,10 @@ MclUpdateReport SigmaMcl::update(const StereoFrame& frame, const MotionInput& u)
     rep.particles = static_cast<int>(particles_.size());
     return rep;
   }
+  const Eigen::Isometry3d predicted = mean_ * u.delta;
+  rep.track_inliers = obs_.score(predicted, corr).inliers;
+  if (!dual.empty())
+    rep.best_candidate_offset_m = (dual.best().pose.translation() - predicted.translation()).norm();
   const bool in_grace = grace_left_ > 0;
   if (grace_left_ > 0) --grace_left_;
   if (corr.size() < static_cast<size_t>(params_.dual.min_correspondences)) {

@@ -86,6 +86,10 @@ struct MclUpdateReport {
   int candidates = 0;
   int best_candidate_inliers = 0;
   int best_particle_inliers = 0;
+  // Diagnostics (mcl_offline --log): correspondences the predicted mean pose (previous mean
+  // moved by u_t) explains, and the best candidate's distance from it [m] (-1: none).
+  int track_inliers = 0;
+  double best_candidate_offset_m = -1;
   int motion_samples = 0, dual_samples = 0;
   int dual_accepted = 0;  // dual samples the prior b(s~) does not suppress (w factor > 1e-6)
   bool initialized_now = false;  // this frame seeded the filter (global start)

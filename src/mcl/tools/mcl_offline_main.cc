@@ -6,7 +6,8 @@
 //       [--mixing-ratio 0.8] [--every N] [--max-frames N] [--gt-out gt.tum] [--kd-checks 16]
 //       [--threads 0]
 //
-// --kd-checks: leaves visited per query in the map's kd-trees (FLANN; more = closer to exact).
+// --start-frame S: begin at the bag's S-th stereo pair (frame numbers in --log stay the bag's;
+// to replay one segment of a long run). --kd-checks: leaves visited per query in the map's kd-trees (FLANN; more = closer to exact).
 //
 // --init global (default): the first frame with enough map correspondences seeds the particles
 // from the dual proposal; x,y,yaw: the base_link pose in the map (particles around it).
@@ -48,14 +49,14 @@ const char* kUsage =
     "       [--kd-checks 16] [--threads 0 (all cores)] [--no-wheel] [--no-fuse]\n"
     "       [--update-min-d M] [--update-min-a RAD] [--log updates.csv]\n"
     "       [--lost-frames 2] [--lost-min-inliers 10] [--lost-inlier-ratio 0.5]\n"
-    "       [--lost-track-max-inliers -1] [--init-min-inliers 10]\n";
+    "       [--lost-track-max-inliers -1] [--init-min-inliers 10] [--start-frame 0]\n";
 constexpr int kDefaultMapChecks = 16;
 }
 
 int main(int argc, char** argv) {
   using namespace sigma;
   std::string bag, map_dir, out, gt_out, log_path, init = "global";
-  int kidnap_at = -1, kidnap_skip = 60, every = 1, max_frames = 0;
+  int kidnap_at = -1, kidnap_skip = 60, every = 1, max_frames = 0, start_frame = 0;
   DescriptorIndexParams index;
   index.checks = kDefaultMapChecks;
   mcl::MclParams params;
@@ -84,6 +85,7 @@ int main(int argc, char** argv) {
       else if (a == "--update-min-d") ffp.update_min_d = std::stod(value());
       else if (a == "--update-min-a") ffp.update_min_a = std::stod(value());
       else if (a == "--max-frames") max_frames = std::stoi(value());
+      else if (a == "--start-frame") start_frame = std::max(0, std::stoi(value()));
       else if (a == "--log") log_path = value();
       else if (a == "--lost-frames") params.lost_frames = std::stoi(value());
       else if (a == "--lost-min-inliers") params.lost_min_inliers = std::stoi(value());
@@ -132,7 +134,7 @@ int main(int argc, char** argv) {
       filter.initializeAround(poseFromXYYaw(x, y, yaw) * T_base_cam, C);
     }
     size_t n = reader.size();
-    if (max_frames > 0) n = std::min(n, static_cast<size_t>(max_frames) * every);
+    if (max_frames > 0) n = std::min(n, static_cast<size_t>(start_frame + max_frames) * every);
     if (n == 0) throw std::runtime_error(bag + ": no synchronized stereo pairs");
     std::vector<StampedPose> traj, gt_traj;
     std::FILE* log = nullptr;
@@ -141,15 +143,15 @@ int main(int argc, char** argv) {
       if (!log) throw std::runtime_error("cannot write --log " + log_path);
       std::fprintf(log, "frame,stamp,correspondences,candidates,best_candidate_inliers,"
                         "best_particle_inliers,truth_inliers,lost,reseeded,particles,err_m,"
-                        "err_heading_deg\n");
+                        "err_heading_deg,track_inliers,best_candidate_offset_m,ess\n");
     }
     const mcl::ObservationModel log_obs(params.observation);
     std::vector<double> update_ms;
     double features_ms = 0, vo_ms = 0, corr_ms = 0, dual_ms = 0, filter_ms = 0;
-    int frames = 0, initialized_frame = -1, reseeds = 0, vo_failures = 0, kidnap_frame = -1;
+    int frames = start_frame, initialized_frame = -1, reseeds = 0, vo_failures = 0, kidnap_frame = -1;
     std::string last_extra;
     bool kidnapped_now = false;
-    for (size_t i = 0; i < n; i += every) {
+    for (size_t i = static_cast<size_t>(start_frame) * every; i < n; i += every) {
       if (kidnap_at >= 0 && frames == kidnap_at && kidnap_frame < 0) {
         i += static_cast<size_t>(kidnap_skip) * every;
         if (i >= n) break;
@@ -215,10 +217,11 @@ int main(int argc, char** argv) {
               err_deg = std::abs(std::atan2(a.y() * b.x() - a.x() * b.y(), a.x() * b.x() + a.y() * b.y())) * 180 / M_PI;
             }
           }
-          std::fprintf(log, "%d,%.6f,%d,%d,%d,%d,%d,%d,%d,%d,%.4f,%.3f\n", frames - 1, stamp,
+          std::fprintf(log, "%d,%.6f,%d,%d,%d,%d,%d,%d,%d,%d,%.4f,%.3f,%d,%.3f,%.1f\n", frames - 1, stamp,
                        rep.correspondences, rep.candidates, rep.best_candidate_inliers,
                        rep.best_particle_inliers, truth_inliers, rep.lost ? 1 : 0,
-                       rep.reseeded || rep.initialized_now ? 1 : 0, rep.particles, err, err_deg);
+                       rep.reseeded || rep.initialized_now ? 1 : 0, rep.particles, err, err_deg,
+                       rep.track_inliers, rep.best_candidate_offset_m, rep.ess);
         }
         last_extra = std::to_string(rep.correspondences) + " matches";
         if (const StampedPose* g = poseAt(gt, stamp); g && filter.initialized()) {
@@ -246,10 +249,10 @@ int main(int argc, char** argv) {
                 "\"vo_failures\":%d,\"kidnap_frame\":%d,\"particles\":%d,"
                 "\"ms_correspondences\":%.3f,\"ms_dual_proposal\":%.3f,\"ms_filter\":%.3f,"
                 "\"sources\":{%s},\"dropped\":%d}\n",
-                frames, mean, p95, features_ms / std::max(1, frames), vo_ms / std::max(1, frames),
+                frames - start_frame, mean, p95, features_ms / std::max(1, frames - start_frame), vo_ms / std::max(1, frames - start_frame),
                 initialized_frame, reseeds, vo_failures, kidnap_frame, params.particles,
-                corr_ms / std::max(1, frames), dual_ms / std::max(1, frames),
-                filter_ms / std::max(1, frames), sources.c_str(), front.droppedFrames());
+                corr_ms / std::max(1, frames - start_frame), dual_ms / std::max(1, frames - start_frame),
+                filter_ms / std::max(1, frames - start_frame), sources.c_str(), front.droppedFrames());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "\nmcl_offline: %s\n", e.what());
     return 1;
