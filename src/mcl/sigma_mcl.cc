@@ -221,6 +221,24 @@ MclUpdateReport SigmaMcl::update(const StereoFrame& frame, const MotionInput& u)
   }
 
   weights_timer.stop();
+  if (rep.best_particle_inliers < params_.weight_min_inliers) {
+    // Nothing supports any motion sample: the weights would only follow coincidental fits of
+    // wrong correspondences. Keep the motion samples (resampled from Bel(s_{t-1}), so the
+    // particle count stays) and drop the dual ones.
+    rep.unsupported = true;
+    if (n_motion > 0) {
+      const std::vector<double> uniform(n_motion, 1.0 / n_motion);
+      particles_.clear();
+      for (int i : lowVarianceResample(uniform, N, rng_)) particles_.push_back(next[i]);
+    } else {
+      particles_ = next;
+    }
+    weights_.assign(particles_.size(), 1.0 / particles_.size());
+    rep.particles = static_cast<int>(particles_.size());
+    estimate();
+    rep.ms_filter = msSince(t0);
+    return rep;
+  }
   StageTimer resample_timer(times_, "resample");
   const auto w = normalizeLogWeights(lw);
   rep.ess = effectiveSampleSize(w);

@@ -74,6 +74,15 @@ struct MclParams {
   // explains some correspondences is not lost, it is in an ambiguous place (periodic floor or
   // ceiling texture: the best candidate can be an alias a few tiles away).
   int lost_track_max_inliers = 1;
+  // Unsupported frames: when no motion sample explains at least this many correspondences, the
+  // frame's observation does not reweight the particles (motion update only; 0 = always
+  // reweight, the rule before 2026-12-15). In a view the map does not hold (or an aliased one)
+  // every correspondence is wrong, and the few particles that happen to fit one of them
+  // (d^2 below outlier_d2: a weight e^(outlier_d2/2) ~ 400 times the others) would take the
+  // whole cloud there: on the office_sparse random path of seed 1 the heading drifted 8 deg in
+  // 40 such frames, 0.1 deg with the wheel-bridged motion alone. The lost-track rule still
+  // looks at such frames (a kidnapped track explains nothing either).
+  int weight_min_inliers = 2;
   double cluster_radius = 0.5;       // [m] particles within this and cluster_angle of the
   double cluster_angle = 0.35;       // [rad] densest particle make up the mean pose
   // Particle weights over this many threads (0 = all cores); correspondences.threads and
@@ -96,6 +105,7 @@ struct MclUpdateReport {
   bool lost = false;             // weight collapse seen this frame
   bool reseeded = false;         // particles re-drawn from the dual proposal
   bool reseed_suppressed = false;  // lost, but within initial_pose_grace of an initial pose
+  bool unsupported = false;      // no motion sample explained weight_min_inliers: motion only
   int particles = 0;             // particle count after the update (KLD-sampling)
   double log_pi = 0;             // log pi(y_t)
   double ess = 0;                // effective sample size before resampling

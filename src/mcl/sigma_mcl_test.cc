@@ -389,3 +389,54 @@ TEST(SigmaMcl, KeepsATrackThroughAFewFramesOfAliasedViews) {
   }
   EXPECT_GE(lost, 2);  // the old rule (any weight collapse) would have re-seeded onto the alias
 }
+
+// A view the map does not hold (a wall the mapping tour never faced): every correspondence is
+// wrong, the best candidate explains a few of them by coincidence, and so does the odd motion
+// sample. Measured on the office_sparse random path of seed 1 (coverage map,
+// docs/robustness.md): 100 such frames, the truth explains 0-1, the filter's heading drifted
+// to 8-9 deg as the cloud followed coincidental fits (83 frames beyond 0.2 m / 6 deg). Such
+// frames now only move the particles (weight_min_inliers = 2): the track follows the motion.
+TEST(SigmaMcl, UnsupportedFramesMoveTheParticlesButDoNotReweightThem) {
+  std::mt19937_64 rng(31);
+  SyntheticRoom room;
+  const auto lms = makeRoomLandmarks(room, rng);
+  auto map = LandmarkMap::fromLandmarks(lms, "synthetic room");
+  // The unmapped view: the room's keys at shuffled positions (all correspondences wrong).
+  std::vector<Landmark> alien = lms;
+  std::vector<Eigen::Vector3d> pos;
+  for (const auto& l : lms) pos.push_back(l.P);
+  std::shuffle(pos.begin(), pos.end(), rng);
+  for (size_t i = 0; i < alien.size(); ++i) alien[i].P = pos[i];
+  const auto traj = planarLoop(room, 70);
+  const int kFrom = 10, kTo = 60;  // 50 frames of unmapped views
+  auto runWith = [&](int weight_min_inliers, int* unsupported) {
+    MclParams p;
+    p.particles = 300;
+    p.seed = 31;
+    p.weight_min_inliers = weight_min_inliers;
+    SigmaMcl mcl(map, p);
+    SyntheticView view;
+    std::mt19937_64 r(32);
+    double worst = 0;
+    *unsupported = 0;
+    for (int k = 0; k < 70; ++k) {
+      const bool unmapped = k >= kFrom && k < kTo;
+      const StereoFrame f = renderSyntheticView(unmapped ? alien : lms, traj[k].pose, view, traj[k].t, r);
+      // Accurate VO (a tenth of the usual variance): dead reckoning alone drifts a few cm.
+      const auto rep = mcl.update(f, motionFromVo(noisyVo(traj[k ? k - 1 : 0].pose, traj[k].pose, voCov() * 0.1, r)));
+      EXPECT_FALSE(rep.reseeded) << "frame " << k;
+      *unsupported += rep.unsupported;
+      if (unmapped) worst = std::max(worst, (mcl.meanPose().translation() - traj[k].pose.translation()).norm());
+    }
+    return worst;
+  };
+  int unsupported = 0, unsupported_old = 0;
+  const double worst = runWith(2, &unsupported);
+  const double worst_old = runWith(0, &unsupported_old);
+  std::printf("unmapped frames: worst error %.3f m (%d unsupported), weight_min_inliers 0: %.3f m\n",
+              worst, unsupported, worst_old);
+  EXPECT_GE(unsupported, (kTo - kFrom) / 2);
+  EXPECT_EQ(unsupported_old, 0);
+  EXPECT_LT(worst, 0.10);
+  EXPECT_GT(worst_old, worst + 0.04);  // the old rule let coincidental fits move the cloud
+}

@@ -49,7 +49,8 @@ const char* kUsage =
     "       [--kd-checks 16] [--threads 0 (all cores)] [--no-wheel] [--no-fuse]\n"
     "       [--update-min-d M] [--update-min-a RAD] [--log updates.csv]\n"
     "       [--lost-frames 2] [--lost-min-inliers 10] [--lost-inlier-ratio 0.5]\n"
-    "       [--lost-track-max-inliers -1] [--init-min-inliers 10] [--start-frame 0]\n";
+    "       [--lost-track-max-inliers -1] [--init-min-inliers 10] [--start-frame 0]\n"
+    "       [--weight-min-inliers 2]\n";
 constexpr int kDefaultMapChecks = 16;
 }
 
@@ -92,6 +93,7 @@ int main(int argc, char** argv) {
       else if (a == "--lost-inlier-ratio") params.lost_inlier_ratio = std::stod(value());
       else if (a == "--lost-track-max-inliers") params.lost_track_max_inliers = std::stoi(value());
       else if (a == "--init-min-inliers") params.init_min_inliers = std::stoi(value());
+      else if (a == "--weight-min-inliers") params.weight_min_inliers = std::stoi(value());
       else if (a == "-h" || a == "--help") { std::fputs(kUsage, stdout); return 0; }
       else throw std::invalid_argument("unknown argument " + a);
     }
@@ -143,7 +145,7 @@ int main(int argc, char** argv) {
       if (!log) throw std::runtime_error("cannot write --log " + log_path);
       std::fprintf(log, "frame,stamp,correspondences,candidates,best_candidate_inliers,"
                         "best_particle_inliers,truth_inliers,lost,reseeded,particles,err_m,"
-                        "err_heading_deg,track_inliers,best_candidate_offset_m,ess\n");
+                        "err_heading_deg,track_inliers,best_candidate_offset_m,ess,unsupported\n");
     }
     const mcl::ObservationModel log_obs(params.observation);
     std::vector<double> update_ms;
@@ -217,11 +219,11 @@ int main(int argc, char** argv) {
               err_deg = std::abs(std::atan2(a.y() * b.x() - a.x() * b.y(), a.x() * b.x() + a.y() * b.y())) * 180 / M_PI;
             }
           }
-          std::fprintf(log, "%d,%.6f,%d,%d,%d,%d,%d,%d,%d,%d,%.4f,%.3f,%d,%.3f,%.1f\n", frames - 1, stamp,
+          std::fprintf(log, "%d,%.6f,%d,%d,%d,%d,%d,%d,%d,%d,%.4f,%.3f,%d,%.3f,%.1f,%d\n", frames - 1, stamp,
                        rep.correspondences, rep.candidates, rep.best_candidate_inliers,
                        rep.best_particle_inliers, truth_inliers, rep.lost ? 1 : 0,
                        rep.reseeded || rep.initialized_now ? 1 : 0, rep.particles, err, err_deg,
-                       rep.track_inliers, rep.best_candidate_offset_m, rep.ess);
+                       rep.track_inliers, rep.best_candidate_offset_m, rep.ess, rep.unsupported ? 1 : 0);
         }
         last_extra = std::to_string(rep.correspondences) + " matches";
         if (const StampedPose* g = poseAt(gt, stamp); g && filter.initialized()) {
