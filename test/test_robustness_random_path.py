@@ -9,8 +9,13 @@ the same bag with and without the wheel-odometry bridge:
   - with the bridge every frame has a motion (no "none"), VO and the wheels are fused on the
     frames where both exist, VO failures are bridged by the wheels;
   - with the bridge the aligned ATE is <= 1 % of the distance and not worse than VO alone;
-  - without the bridge every VO failure is a frame without motion (today's behaviour).
-Runtime: about 1 minute on 2 idle cores."""
+  - without the bridge every VO failure is a frame without motion (today's behaviour);
+  - sigma-MCL (global start, 500 particles, bridge on) in a truth map of the same path driven
+    once more (seed 100: other odometry noise; the map tour of `make eval-robustness` is a
+    124 m coverage tour, too long for CI): within 0.2 m / 6 deg after <= 35 frames and never
+    beyond that for more than 30 frames (the issue's target; the sparse world's look-alike
+    floor tiles and unmapped views are where it used to get lost, docs/robustness.md).
+Runtime: about 2.5 minutes on 2 idle cores."""
 import os
 import shutil
 import sys
@@ -22,6 +27,7 @@ sys.path.insert(0, os.path.join(HERE, '..', 'src'))
 from sigma_robot import robustness as rb  # noqa: E402
 
 WORLD, SEED, LENGTH = 'office_sparse', 5, 12
+MAP_SEED = 100
 
 
 class TestRobustnessRandomPath(unittest.TestCase):
@@ -35,6 +41,11 @@ class TestRobustnessRandomPath(unittest.TestCase):
         cls.bridge = rb.vo(bag, cls.tmp, 'wheel', wheel=True)
         cls.alone = rb.vo(bag, cls.tmp, 'alone', wheel=False)
         print('path: %s\nVO + wheel bridge: %s\nVO alone: %s' % (cls.path, cls.bridge, cls.alone))
+        map_bag = os.path.join(cls.tmp, 'map.bag')
+        rb.record(WORLD, path, map_bag, MAP_SEED)
+        map_dir = rb.build_truth_map(map_bag, os.path.join(cls.tmp, 'map'))
+        cls.mcl = rb.mcl(bag, map_dir, cls.tmp, 'mcl', wheel=True)
+        print('sigma-MCL: %s' % cls.mcl)
 
     @classmethod
     def tearDownClass(cls):
@@ -53,6 +64,11 @@ class TestRobustnessRandomPath(unittest.TestCase):
     def test_bridge_drift_within_1_percent(self):
         self.assertLessEqual(self.bridge['drift_pct'], 1.0)
         self.assertLessEqual(self.bridge['ate'], self.alone['ate'] + 0.01)
+
+    def test_mcl_global_start_and_never_lost(self):
+        self.assertIsNotNone(self.mcl['converged_frame'], self.mcl)
+        self.assertLessEqual(self.mcl['converged_frame'], 35, self.mcl)
+        self.assertLessEqual(self.mcl['lost_max'], 30, self.mcl)
 
     def test_without_wheels_failures_leave_gaps(self):
         src = self.alone['sources']

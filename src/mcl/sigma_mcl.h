@@ -69,7 +69,11 @@ struct MclParams {
   int init_min_inliers = 10;
   int lost_min_inliers = 10;         // the best candidate must explain at least this many
   double lost_inlier_ratio = 0.5;    // ... and the best particle fewer than this share of it
-  int lost_frames = 2;               // consecutive frames before re-seeding
+  // Consecutive lost frames before re-seeding (2 before 2026-12-15). Meanwhile the track
+  // moves with the motion model (unsupported frames, weight_min_inliers), so a look-alike
+  // place that outscores it for a few frames (office_sparse seed 2: room A 12 m from room B,
+  // 2 frames) does not take the filter; a kidnapped robot is re-localized this many frames on.
+  int lost_frames = 10;
   // ... and the best particle at most this many (negative = no limit): a track that still
   // explains some correspondences is not lost, it is in an ambiguous place (periodic floor or
   // ceiling texture: the best candidate can be an alias a few tiles away).

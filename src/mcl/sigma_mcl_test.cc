@@ -241,6 +241,7 @@ TEST(SigmaMcl, InitialPoseIsHonouredForTheGraceWindow) {
   p.particles = 300;
   p.seed = 12;
   p.initial_pose_grace = 6;
+  p.lost_frames = 2;  // shorter than the grace window: the grace, not the lost count, is tested
   SigmaMcl mcl(map, p);
   const auto traj = planarLoop(room, 30);
   Eigen::Isometry3d wrong = traj[0].pose;
@@ -439,4 +440,51 @@ TEST(SigmaMcl, UnsupportedFramesMoveTheParticlesButDoNotReweightThem) {
   EXPECT_EQ(unsupported_old, 0);
   EXPECT_LT(worst, 0.10);
   EXPECT_GT(worst_old, worst + 0.04);  // the old rule let coincidental fits move the cloud
+}
+
+// Two identical places (office_sparse: room B looks like room A 12 m away when only floor
+// tiles are in view): for 8 frames the camera sees only what the look-alike place 3 m away
+// shows (the track explains nothing, the best candidate everything: "lost" on each). The
+// re-seed waits lost_frames (10) consecutive lost frames while the track follows the motion,
+// so the filter stays; with the old lost_frames = 2 it jumps to the look-alike place. A real
+// kidnap (RecoversFromKidnapping) is still re-localized within 30 frames.
+TEST(SigmaMcl, DoesNotJumpToALookAlikePlaceOnAFewAmbiguousFrames) {
+  std::mt19937_64 rng(41);
+  SyntheticRoom room;
+  const auto lms = makeRoomLandmarks(room, rng);
+  auto map = LandmarkMap::fromLandmarks(lms, "synthetic room");
+  const auto traj = planarLoop(room, 40);
+  Eigen::Isometry3d shift = Eigen::Isometry3d::Identity();
+  shift.translation() << 3.0, 0, 0;
+  auto runWith = [&](int lost_frames, int* lost, int* reseeds) {
+    MclParams p;
+    p.particles = 300;
+    p.seed = 41;
+    p.lost_frames = lost_frames;
+    SigmaMcl mcl(map, p);
+    SyntheticView view;
+    std::mt19937_64 r(42);
+    double worst = 0;
+    *lost = *reseeds = 0;
+    for (int k = 0; k < 40; ++k) {
+      const Eigen::Isometry3d T = traj[k].pose;
+      const bool ambiguous = k >= 15 && k < 23;
+      const StereoFrame f = renderSyntheticView(lms, ambiguous ? shift * T : T, view, traj[k].t, r);
+      const auto rep = mcl.update(f, motionFromVo(noisyVo(traj[k ? k - 1 : 0].pose, T, voCov(), r)));
+      *lost += ambiguous && rep.lost;
+      *reseeds += rep.reseeded;
+      if (k >= 3) worst = std::max(worst, (mcl.meanPose().translation() - T.translation()).norm());
+    }
+    return worst;
+  };
+  int lost = 0, reseeds = 0, lost_old = 0, reseeds_old = 0;
+  const double worst = runWith(MclParams().lost_frames, &lost, &reseeds);
+  const double worst_old = runWith(2, &lost_old, &reseeds_old);
+  std::printf("look-alike frames: worst error %.3f m (%d lost, %d re-seeds); lost_frames 2: %.3f m "
+              "(%d re-seeds)\n", worst, lost, reseeds, worst_old, reseeds_old);
+  EXPECT_GE(lost, 6);  // the frames really look like the other place
+  EXPECT_EQ(reseeds, 0);
+  EXPECT_LT(worst, 0.2);
+  EXPECT_GE(reseeds_old, 1);
+  EXPECT_GT(worst_old, 2.0);  // the old rule jumped to the look-alike place
 }

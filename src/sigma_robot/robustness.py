@@ -82,8 +82,14 @@ def build_map(world, tmp, seed=100, tour=MAP_TOUR):
     bag = os.path.join(tmp, name + '.bag')
     sim_record(bag, os.path.join(REPO, 'worlds', 'paths', tour), seed=seed, world=world, rate=5,
                speed=0.4, turn_rate=30)
-    run([exe('mcl_build_truth_map'), '--bag', bag, '--out', out, '--every', '2'])
+    build_truth_map(bag, out)
     os.remove(bag)
+    return out
+
+
+def build_truth_map(bag, out):
+    """mcl_build_truth_map on a recorded bag (every 2nd frame), as build_map does; returns out."""
+    run([exe('mcl_build_truth_map'), '--bag', bag, '--out', out, '--every', '2'])
     return out
 
 

@@ -33,7 +33,7 @@
 //             ~transform_tolerance (0.1 s) ~vo_timeout (0.5 s: features without a vo/odom of
 //                   the same stamp by then use wheel odometry) ~dual_candidates (100)
 //             ~ratio (0.8) ~outlier_d2 (12) ~min_trans_sigma (0.004) ~min_rot_sigma (0.004)
-//             ~lost_inlier_ratio (0.5) ~lost_frames (2) ~lost_track_max_inliers (1)
+//             ~lost_inlier_ratio (0.5) ~lost_frames (10) ~lost_track_max_inliers (1)
 //             ~init_min_inliers (10) ~weight_min_inliers (2) ~odom_alpha1..4 (0.2)
 //             ~kd_checks (16: leaves visited per query in the map's kd-trees)
 //             ~threads (0 = all cores: map search, candidate fits, particle weights)

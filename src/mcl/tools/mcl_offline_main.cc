@@ -48,7 +48,7 @@ const char* kUsage =
     "       [--mixing-ratio 0.8] [--every N] [--max-frames N] [--gt-out gt.tum]\n"
     "       [--kd-checks 16] [--threads 0 (all cores)] [--no-wheel] [--no-fuse]\n"
     "       [--update-min-d M] [--update-min-a RAD] [--log updates.csv]\n"
-    "       [--lost-frames 2] [--lost-min-inliers 10] [--lost-inlier-ratio 0.5]\n"
+    "       [--lost-frames 10] [--lost-min-inliers 10] [--lost-inlier-ratio 0.5]\n"
     "       [--lost-track-max-inliers -1] [--init-min-inliers 10] [--start-frame 0]\n"
     "       [--weight-min-inliers 2]\n";
 constexpr int kDefaultMapChecks = 16;
