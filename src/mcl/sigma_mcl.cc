@@ -203,6 +203,9 @@ MclUpdateReport SigmaMcl::update(const StereoFrame& frame, const MotionInput& u)
   for (int i = 0; i < N; ++i) {
     if (i < n_motion) rep.best_particle_inliers = std::max(rep.best_particle_inliers, inl[i]);
     rep.dual_accepted += accepted[i];
+    // Support: motion samples, and dual samples the motion prior accepts (a candidate near
+    // the track is support for it; one at a far look-alike place is not).
+    if (i < n_motion || accepted[i]) rep.best_supported_inliers = std::max(rep.best_supported_inliers, inl[i]);
   }
 
   // Weight collapse -> lost track -> re-seed from the dual proposal.
@@ -221,7 +224,7 @@ MclUpdateReport SigmaMcl::update(const StereoFrame& frame, const MotionInput& u)
   }
 
   weights_timer.stop();
-  if (rep.best_particle_inliers < params_.weight_min_inliers) {
+  if (rep.best_supported_inliers < params_.weight_min_inliers) {
     // Nothing supports any motion sample: the weights would only follow coincidental fits of
     // wrong correspondences. Keep the motion samples (resampled from Bel(s_{t-1}), so the
     // particle count stays) and drop the dual ones.

@@ -78,7 +78,8 @@ struct MclParams {
   // explains some correspondences is not lost, it is in an ambiguous place (periodic floor or
   // ceiling texture: the best candidate can be an alias a few tiles away).
   int lost_track_max_inliers = 1;
-  // Unsupported frames: when no motion sample explains at least this many correspondences, the
+  // Unsupported frames: when no motion sample (nor a dual sample the motion prior accepts, i.e.
+  // near the track) explains at least this many correspondences, the
   // frame's observation does not reweight the particles (motion update only; 0 = always
   // reweight, the rule before 2026-12-15). In a view the map does not hold (or an aliased one)
   // every correspondence is wrong, and the few particles that happen to fit one of them
@@ -98,7 +99,8 @@ struct MclUpdateReport {
   int correspondences = 0;
   int candidates = 0;
   int best_candidate_inliers = 0;
-  int best_particle_inliers = 0;
+  int best_particle_inliers = 0;   // best motion sample
+  int best_supported_inliers = 0;  // ... or dual sample the motion prior accepts
   // Diagnostics (mcl_offline --log): correspondences the predicted mean pose (previous mean
   // moved by u_t) explains, and the best candidate's distance from it [m] (-1: none).
   int track_inliers = 0;
