@@ -19,7 +19,7 @@
   <arg name="initial_pose_x" default="nan" doc="sigma-MCL initial base x in the map [m] (nan: global localization)"/>
   <arg name="initial_pose_y" default="nan" doc="sigma-MCL initial base y [m]"/>
   <arg name="initial_pose_a" default="0.0" doc="sigma-MCL initial base yaw [rad]"/>
-  <arg name="lost_frames" default="30" doc="sigma-MCL: consecutive lost-track frames before re-seeding from the dual proposal (the node's default 2 re-seeded ~50 times in 15 min of navigation, some onto wrong poses 8-18 m away)"/>
+  <arg name="lost_frames" default="30" doc="sigma-MCL: consecutive lost-track frames before re-seeding from the dual proposal (the node default, 10 since 2026-12-15, was 2: it re-seeded ~50 times in 15 min of navigation, some onto wrong poses 8-18 m away)"/>
   <arg name="follower" default="pomdp" doc="pomdp (thesis B.2.2) | pure_pursuit (baseline)"/>
   <arg name="planner" default="astar" doc="bfs | astar | ompl"/>
   <arg name="obstacle_memory" default="true" doc="false reproduces the thesis (obstacles forgotten out of view)"/>

@@ -200,12 +200,16 @@ MclUpdateReport SigmaMcl::update(const StereoFrame& frame, const MotionInput& u)
       if (!std::isfinite(lw[i])) lw[i] = -std::numeric_limits<double>::infinity();
     }
   });
+  const double support_r =
+      params_.weight_support_radius + 3 * std::sqrt(std::max(0.0, cov_.topLeftCorner<3, 3>().trace()));
   for (int i = 0; i < N; ++i) {
     if (i < n_motion) rep.best_particle_inliers = std::max(rep.best_particle_inliers, inl[i]);
     rep.dual_accepted += accepted[i];
-    // Support: motion samples, and dual samples the motion prior accepts (a candidate near
-    // the track is support for it; one at a far look-alike place is not).
-    if (i < n_motion || accepted[i]) rep.best_supported_inliers = std::max(rep.best_supported_inliers, inl[i]);
+    // Support: motion samples, and dual samples near the track (within support_radius plus
+    // 3 sigma of the belief's position spread of the predicted mean: a candidate there is
+    // evidence for the track, one at a far look-alike place is not).
+    if (i < n_motion || (next[i].translation() - predicted.translation()).norm() < support_r)
+      rep.best_supported_inliers = std::max(rep.best_supported_inliers, inl[i]);
   }
 
   // Weight collapse -> lost track -> re-seed from the dual proposal.

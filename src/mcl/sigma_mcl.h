@@ -78,8 +78,8 @@ struct MclParams {
   // explains some correspondences is not lost, it is in an ambiguous place (periodic floor or
   // ceiling texture: the best candidate can be an alias a few tiles away).
   int lost_track_max_inliers = 1;
-  // Unsupported frames: when no motion sample (nor a dual sample the motion prior accepts, i.e.
-  // near the track) explains at least this many correspondences, the
+  // Unsupported frames: when no motion sample (nor a dual sample near the track, below)
+  // explains at least this many correspondences, the
   // frame's observation does not reweight the particles (motion update only; 0 = always
   // reweight, the rule before 2026-12-15). In a view the map does not hold (or an aliased one)
   // every correspondence is wrong, and the few particles that happen to fit one of them
@@ -88,6 +88,12 @@ struct MclParams {
   // 40 such frames, 0.1 deg with the wheel-bridged motion alone. The lost-track rule still
   // looks at such frames (a kidnapped track explains nothing either).
   int weight_min_inliers = 2;
+  // ... dual samples count as support within this distance [m] (plus 3 sigma of the belief's
+  // position spread) of the predicted mean: after a long stretch of unsupported frames the
+  // cloud is wide and thin, and the candidate that explains the view near it must be able to
+  // correct it (office_sparse seed 2: 0.15-0.26 m from the track, 7-9 inliers, no motion
+  // sample explaining any; otherwise the estimate wandered 1.5 m off for 39 frames).
+  double weight_support_radius = 0.5;
   double cluster_radius = 0.5;       // [m] particles within this and cluster_angle of the
   double cluster_angle = 0.35;       // [rad] densest particle make up the mean pose
   // Particle weights over this many threads (0 = all cores); correspondences.threads and
@@ -100,7 +106,7 @@ struct MclUpdateReport {
   int candidates = 0;
   int best_candidate_inliers = 0;
   int best_particle_inliers = 0;   // best motion sample
-  int best_supported_inliers = 0;  // ... or dual sample the motion prior accepts
+  int best_supported_inliers = 0;  // ... or dual sample near the track (weight_support_radius)
   // Diagnostics (mcl_offline --log): correspondences the predicted mean pose (previous mean
   // moved by u_t) explains, and the best candidate's distance from it [m] (-1: none).
   int track_inliers = 0;
