@@ -176,6 +176,12 @@ MclUpdateReport SigmaMcl::update(const StereoFrame& frame, const MotionInput& u)
   // Samples near the previous mean rotation share precomputed information matrices.
   const Eigen::Matrix3d R_ref = (mean_ * u.delta).linear();
   const auto W_ref = obs_.informationAt(R_ref, corr);
+  const double support_r =
+      params_.weight_support_radius + 3 * std::sqrt(std::max(0.0, cov_.topLeftCorner<3, 3>().trace()));
+  // log of weight_support_floor x the uniform density over that ball x a cube of rotations.
+  const double log_floor = std::log(std::max(1e-300, params_.weight_support_floor)) -
+                           std::log(4.0 / 3.0 * M_PI * std::pow(support_r, 3) *
+                                    std::pow(2 * params_.cluster_angle, 3));
   proposal_timer.stop();
   StageTimer weights_timer(times_, "weights");
   // Weights in parallel (read-only models; per-particle results, reduced in order below).
@@ -189,7 +195,14 @@ MclUpdateReport SigmaMcl::update(const StereoFrame& frame, const MotionInput& u)
       inl[i] = sc.inliers;
       lw[i] = sc.log_likelihood;
       if (belief) {
-        const double lb = belief->logDensity(next[i]);
+        double lb = belief->logDensity(next[i]);
+        // Defensive prior near the track: the belief may be confidently a few decimetres off
+        // (after unsupported frames); a dual sample within support_r / cluster_angle of the
+        // predicted mean keeps at least weight_support_floor of a uniform density there.
+        if (i >= n_motion && params_.weight_support_floor > 0 &&
+            (next[i].translation() - predicted.translation()).norm() < support_r &&
+            Eigen::AngleAxisd(next[i].linear() * predicted.linear().transpose()).angle() < params_.cluster_angle)
+          lb = std::max(lb, log_floor);
         const double lq = dual.logDensity(next[i]);
         const double hi = std::max(std::log(phi) + lb, std::log(1 - phi) + lq);
         const double lmix = hi + std::log(std::exp(std::log(phi) + lb - hi) +
@@ -200,8 +213,6 @@ MclUpdateReport SigmaMcl::update(const StereoFrame& frame, const MotionInput& u)
       if (!std::isfinite(lw[i])) lw[i] = -std::numeric_limits<double>::infinity();
     }
   });
-  const double support_r =
-      params_.weight_support_radius + 3 * std::sqrt(std::max(0.0, cov_.topLeftCorner<3, 3>().trace()));
   for (int i = 0; i < N; ++i) {
     if (i < n_motion) rep.best_particle_inliers = std::max(rep.best_particle_inliers, inl[i]);
     rep.dual_accepted += accepted[i];

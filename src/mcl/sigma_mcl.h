@@ -94,6 +94,11 @@ struct MclParams {
   // correct it (office_sparse seed 2: 0.15-0.26 m from the track, 7-9 inliers, no motion
   // sample explaining any; otherwise the estimate wandered 1.5 m off for 39 frames).
   double weight_support_radius = 0.5;
+  // Defensive prior there: a dual sample within that radius (and cluster_angle) of the
+  // predicted mean has at least this share of a uniform prior density over the region, so a
+  // candidate that explains the view can pull a confidently drifted belief back (the KDE prior
+  // alone gave such samples ~0 weight: seed 2, 0.4-1.5 m off for 41 frames). 0 = off.
+  double weight_support_floor = 0.01;
   double cluster_radius = 0.5;       // [m] particles within this and cluster_angle of the
   double cluster_angle = 0.35;       // [rad] densest particle make up the mean pose
   // Particle weights over this many threads (0 = all cores); correspondences.threads and

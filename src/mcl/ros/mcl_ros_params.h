@@ -30,6 +30,7 @@ inline mcl::MclParams mclParamsFromRos(const ros::NodeHandle& pnh) {
   pnh.param("init_min_inliers", p.init_min_inliers, p.init_min_inliers);
   pnh.param("weight_min_inliers", p.weight_min_inliers, p.weight_min_inliers);
   pnh.param("weight_support_radius", p.weight_support_radius, p.weight_support_radius);
+  pnh.param("weight_support_floor", p.weight_support_floor, p.weight_support_floor);
   pnh.param("threads", p.threads, p.threads);  // 0 = all cores
   pnh.param("min_particles", p.min_particles, p.min_particles);  // 0 = particles
   pnh.param("max_particles", p.max_particles, p.max_particles);

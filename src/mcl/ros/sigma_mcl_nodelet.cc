@@ -35,7 +35,8 @@
 //             ~ratio (0.8) ~outlier_d2 (12) ~min_trans_sigma (0.004) ~min_rot_sigma (0.004)
 //             ~lost_inlier_ratio (0.5) ~lost_frames (10) ~lost_track_max_inliers (1)
 //             ~init_min_inliers (10) ~weight_min_inliers (2)
-//             ~weight_support_radius (0.5 m) ~odom_alpha1..4 (0.2)
+//             ~weight_support_radius (0.5 m)
+//             ~weight_support_floor (0.01) ~odom_alpha1..4 (0.2)
 //             ~kd_checks (16: leaves visited per query in the map's kd-trees)
 //             ~threads (0 = all cores: map search, candidate fits, particle weights)
 //             ~min_particles ~max_particles (0 = ~particles: KLD-sampling bounds, as amcl)
@@ -433,6 +434,7 @@ class SigmaMclNodelet : public nodelet::Nodelet {
     p.init_min_inliers = c.init_min_inliers;
     p.weight_min_inliers = c.weight_min_inliers;
     p.weight_support_radius = c.weight_support_radius;
+    p.weight_support_floor = c.weight_support_floor;
     p.initial_pose_grace = c.initial_pose_grace;
     p.correspondences.ratio = static_cast<float>(c.ratio);
     p.observation.outlier_d2 = c.outlier_d2;

@@ -50,7 +50,8 @@ const char* kUsage =
     "       [--update-min-d M] [--update-min-a RAD] [--log updates.csv]\n"
     "       [--lost-frames 10] [--lost-min-inliers 10] [--lost-inlier-ratio 0.5]\n"
     "       [--lost-track-max-inliers -1] [--init-min-inliers 10] [--start-frame 0]\n"
-    "       [--weight-min-inliers 2] [--weight-support-radius 0.5]\n";
+    "       [--weight-min-inliers 2] [--weight-support-radius 0.5]\n"
+    "       [--weight-support-floor 0.01]\n";
 constexpr int kDefaultMapChecks = 16;
 }
 
@@ -95,6 +96,7 @@ int main(int argc, char** argv) {
       else if (a == "--init-min-inliers") params.init_min_inliers = std::stoi(value());
       else if (a == "--weight-min-inliers") params.weight_min_inliers = std::stoi(value());
       else if (a == "--weight-support-radius") params.weight_support_radius = std::stod(value());
+      else if (a == "--weight-support-floor") params.weight_support_floor = std::stod(value());
       else if (a == "-h" || a == "--help") { std::fputs(kUsage, stdout); return 0; }
       else throw std::invalid_argument("unknown argument " + a);
     }
