@@ -488,3 +488,53 @@ TEST(SigmaMcl, DoesNotJumpToALookAlikePlaceOnAFewAmbiguousFrames) {
   EXPECT_GE(reseeds_old, 1);
   EXPECT_GT(worst_old, 2.0);  // the old rule jumped to the look-alike place
 }
+
+// A confidently drifted belief (0.4 m off, 1 cm spread: what a long stretch of unsupported
+// frames leaves, office_sparse seed 2) next to a view the map holds: the dual samples near the
+// track explain it, and the defensive prior (weight_support_floor) lets them pull the belief
+// back within a few frames without a re-seed. Without it the KDE prior gives them ~0 weight
+// and the belief stays off until the lost-track re-seed (lost_frames later).
+TEST(SigmaMcl, DefensivePriorPullsADriftedBeliefBack) {
+  std::mt19937_64 rng(51);
+  SyntheticRoom room;
+  const auto lms = makeRoomLandmarks(room, rng);
+  auto map = LandmarkMap::fromLandmarks(lms, "synthetic room");
+  const auto traj = planarLoop(room, 20);
+  auto runWith = [&](double floor, int* reseeds) {
+    MclParams p;
+    p.particles = 300;
+    p.seed = 51;
+    p.initial_pose_grace = 0;
+    p.weight_support_floor = floor;
+    SigmaMcl mcl(map, p);
+    Eigen::Isometry3d off = traj[0].pose;
+    off.translation() += Eigen::Vector3d(0.3, 0.25, 0);
+    Matrix6d cov = Matrix6d::Zero();
+    cov.diagonal() << 1e-4, 1e-4, 1e-6, 1e-6, 1e-6, 1e-5;
+    mcl.initializeAround(off, cov);
+    SyntheticView view;  // a weak view, as in the sparse world: 12 features, 2-3 of them wrong
+    view.max_features = 12;
+    view.clutter = 0;
+    std::mt19937_64 r(52);
+    *reseeds = 0;
+    int corrected_at = -1;
+    for (int k = 1; k < 20; ++k) {
+      const StereoFrame f = renderSyntheticView(lms, traj[k].pose, view, traj[k].t, r);
+      const auto rep = mcl.update(f, motionFromVo(noisyVo(traj[k - 1].pose, traj[k].pose, voCov(), r)));
+      *reseeds += rep.reseeded;
+      const double e = (mcl.meanPose().translation() - traj[k].pose.translation()).norm();
+      if (e < 0.1 && corrected_at < 0) corrected_at = k;
+      if (e >= 0.1) corrected_at = -1;
+    }
+    return corrected_at;
+  };
+  int reseeds = 0, reseeds_off = 0;
+  const int k = runWith(MclParams().weight_support_floor, &reseeds);
+  const int k_off = runWith(0, &reseeds_off);
+  std::printf("drifted belief: within 0.1 m from frame %d (%d re-seeds); floor 0: frame %d (%d re-seeds)\n",
+              k, reseeds, k_off, reseeds_off);
+  ASSERT_GT(k, 0);
+  EXPECT_LE(k, 3);
+  EXPECT_EQ(reseeds, 0);
+  EXPECT_TRUE(k_off < 0 || k_off > 5);  // without it: not corrected, or only by the re-seed
+}
