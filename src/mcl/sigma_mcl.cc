@@ -198,8 +198,10 @@ MclUpdateReport SigmaMcl::update(const StereoFrame& frame, const MotionInput& u)
         double lb = belief->logDensity(next[i]);
         // Defensive prior near the track: the belief may be confidently a few decimetres off
         // (after unsupported frames); a dual sample within support_r / cluster_angle of the
-        // predicted mean keeps at least weight_support_floor of a uniform density there.
-        if (i >= n_motion && params_.weight_support_floor > 0 &&
+        // predicted mean that explains at least lost_min_inliers correspondences keeps at
+        // least weight_support_floor of a uniform density there (a weaker one can be a local
+        // look-alike: office_sparse seed 2, 5 inliers 1.2 m away took the belief 0.5 m off).
+        if (i >= n_motion && params_.weight_support_floor > 0 && sc.inliers >= params_.lost_min_inliers &&
             (next[i].translation() - predicted.translation()).norm() < support_r &&
             Eigen::AngleAxisd(next[i].linear() * predicted.linear().transpose()).angle() < params_.cluster_angle)
           lb = std::max(lb, log_floor);

@@ -95,7 +95,7 @@ struct MclParams {
   // sample explaining any; otherwise the estimate wandered 1.5 m off for 39 frames).
   double weight_support_radius = 0.5;
   // Defensive prior there: a dual sample within that radius (and cluster_angle) of the
-  // predicted mean has at least this share of a uniform prior density over the region, so a
+  // predicted mean that explains at least lost_min_inliers correspondences has at least this share of a uniform prior density over the region, so a
   // candidate that explains the view can pull a confidently drifted belief back (the KDE prior
   // alone gave such samples ~0 weight: seed 2, 0.4-1.5 m off for 41 frames). 0 = off.
   double weight_support_floor = 0.01;
