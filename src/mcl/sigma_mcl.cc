@@ -136,6 +136,10 @@ MclUpdateReport SigmaMcl::update(const StereoFrame& frame, const MotionInput& u)
     rep.particles = static_cast<int>(particles_.size());
     return rep;
   }
+  const Eigen::Isometry3d predicted = mean_ * u.delta;
+  rep.track_inliers = obs_.score(predicted, corr).inliers;
+  if (!dual.empty())
+    rep.best_candidate_offset_m = (dual.best().pose.translation() - predicted.translation()).norm();
   const bool in_grace = grace_left_ > 0;
   if (grace_left_ > 0) --grace_left_;
   if (corr.size() < static_cast<size_t>(params_.dual.min_correspondences)) {
@@ -172,6 +176,12 @@ MclUpdateReport SigmaMcl::update(const StereoFrame& frame, const MotionInput& u)
   // Samples near the previous mean rotation share precomputed information matrices.
   const Eigen::Matrix3d R_ref = (mean_ * u.delta).linear();
   const auto W_ref = obs_.informationAt(R_ref, corr);
+  const double support_r =
+      params_.weight_support_radius + 3 * std::sqrt(std::max(0.0, cov_.topLeftCorner<3, 3>().trace()));
+  // log of weight_support_floor x the uniform density over that ball x a cube of rotations.
+  const double log_floor = std::log(std::max(1e-300, params_.weight_support_floor)) -
+                           std::log(4.0 / 3.0 * M_PI * std::pow(support_r, 3) *
+                                    std::pow(2 * params_.cluster_angle, 3));
   proposal_timer.stop();
   StageTimer weights_timer(times_, "weights");
   // Weights in parallel (read-only models; per-particle results, reduced in order below).
@@ -185,7 +195,16 @@ MclUpdateReport SigmaMcl::update(const StereoFrame& frame, const MotionInput& u)
       inl[i] = sc.inliers;
       lw[i] = sc.log_likelihood;
       if (belief) {
-        const double lb = belief->logDensity(next[i]);
+        double lb = belief->logDensity(next[i]);
+        // Defensive prior near the track: the belief may be confidently a few decimetres off
+        // (after unsupported frames); a dual sample within support_r / cluster_angle of the
+        // predicted mean that explains at least lost_min_inliers correspondences keeps at
+        // least weight_support_floor of a uniform density there (a weaker one can be a local
+        // look-alike: office_sparse seed 2, 5 inliers 1.2 m away took the belief 0.5 m off).
+        if (i >= n_motion && params_.weight_support_floor > 0 && sc.inliers >= params_.lost_min_inliers &&
+            (next[i].translation() - predicted.translation()).norm() < support_r &&
+            Eigen::AngleAxisd(next[i].linear() * predicted.linear().transpose()).angle() < params_.cluster_angle)
+          lb = std::max(lb, log_floor);
         const double lq = dual.logDensity(next[i]);
         const double hi = std::max(std::log(phi) + lb, std::log(1 - phi) + lq);
         const double lmix = hi + std::log(std::exp(std::log(phi) + lb - hi) +
@@ -199,6 +218,11 @@ MclUpdateReport SigmaMcl::update(const StereoFrame& frame, const MotionInput& u)
   for (int i = 0; i < N; ++i) {
     if (i < n_motion) rep.best_particle_inliers = std::max(rep.best_particle_inliers, inl[i]);
     rep.dual_accepted += accepted[i];
+    // Support: motion samples, and dual samples near the track (within support_radius plus
+    // 3 sigma of the belief's position spread of the predicted mean: a candidate there is
+    // evidence for the track, one at a far look-alike place is not).
+    if (i < n_motion || (next[i].translation() - predicted.translation()).norm() < support_r)
+      rep.best_supported_inliers = std::max(rep.best_supported_inliers, inl[i]);
   }
 
   // Weight collapse -> lost track -> re-seed from the dual proposal.
@@ -217,6 +241,24 @@ MclUpdateReport SigmaMcl::update(const StereoFrame& frame, const MotionInput& u)
   }
 
   weights_timer.stop();
+  if (rep.best_supported_inliers < params_.weight_min_inliers) {
+    // Nothing supports any motion sample: the weights would only follow coincidental fits of
+    // wrong correspondences. Keep the motion samples (resampled from Bel(s_{t-1}), so the
+    // particle count stays) and drop the dual ones.
+    rep.unsupported = true;
+    if (n_motion > 0) {
+      const std::vector<double> uniform(n_motion, 1.0 / n_motion);
+      particles_.clear();
+      for (int i : lowVarianceResample(uniform, N, rng_)) particles_.push_back(next[i]);
+    } else {
+      particles_ = next;
+    }
+    weights_.assign(particles_.size(), 1.0 / particles_.size());
+    rep.particles = static_cast<int>(particles_.size());
+    estimate();
+    rep.ms_filter = msSince(t0);
+    return rep;
+  }
   StageTimer resample_timer(times_, "resample");
   const auto w = normalizeLogWeights(lw);
   rep.ess = effectiveSampleSize(w);

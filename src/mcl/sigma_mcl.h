@@ -69,11 +69,36 @@ struct MclParams {
   int init_min_inliers = 10;
   int lost_min_inliers = 10;         // the best candidate must explain at least this many
   double lost_inlier_ratio = 0.5;    // ... and the best particle fewer than this share of it
-  int lost_frames = 2;               // consecutive frames before re-seeding
+  // Consecutive lost frames before re-seeding (2 before 2026-12-15). Meanwhile the track
+  // moves with the motion model (unsupported frames, weight_min_inliers), so a look-alike
+  // place that outscores it for a few frames (office_sparse seed 2: room A 12 m from room B,
+  // 2 frames) does not take the filter; a kidnapped robot is re-localized this many frames on.
+  int lost_frames = 10;
   // ... and the best particle at most this many (negative = no limit): a track that still
   // explains some correspondences is not lost, it is in an ambiguous place (periodic floor or
   // ceiling texture: the best candidate can be an alias a few tiles away).
   int lost_track_max_inliers = 1;
+  // Unsupported frames: when no motion sample (nor a dual sample near the track, below)
+  // explains at least this many correspondences, the
+  // frame's observation does not reweight the particles (motion update only; 0 = always
+  // reweight, the rule before 2026-12-15). In a view the map does not hold (or an aliased one)
+  // every correspondence is wrong, and the few particles that happen to fit one of them
+  // (d^2 below outlier_d2: a weight e^(outlier_d2/2) ~ 400 times the others) would take the
+  // whole cloud there: on the office_sparse random path of seed 1 the heading drifted 8 deg in
+  // 40 such frames, 0.1 deg with the wheel-bridged motion alone. The lost-track rule still
+  // looks at such frames (a kidnapped track explains nothing either).
+  int weight_min_inliers = 2;
+  // ... dual samples count as support within this distance [m] (plus 3 sigma of the belief's
+  // position spread) of the predicted mean: after a long stretch of unsupported frames the
+  // cloud is wide and thin, and the candidate that explains the view near it must be able to
+  // correct it (office_sparse seed 2: 0.15-0.26 m from the track, 7-9 inliers, no motion
+  // sample explaining any; otherwise the estimate wandered 1.5 m off for 39 frames).
+  double weight_support_radius = 0.5;
+  // Defensive prior there: a dual sample within that radius (and cluster_angle) of the
+  // predicted mean that explains at least lost_min_inliers correspondences has at least this share of a uniform prior density over the region, so a
+  // candidate that explains the view can pull a confidently drifted belief back (the KDE prior
+  // alone gave such samples ~0 weight: seed 2, 0.4-1.5 m off for 41 frames). 0 = off.
+  double weight_support_floor = 0.01;
   double cluster_radius = 0.5;       // [m] particles within this and cluster_angle of the
   double cluster_angle = 0.35;       // [rad] densest particle make up the mean pose
   // Particle weights over this many threads (0 = all cores); correspondences.threads and
@@ -85,13 +110,19 @@ struct MclUpdateReport {
   int correspondences = 0;
   int candidates = 0;
   int best_candidate_inliers = 0;
-  int best_particle_inliers = 0;
+  int best_particle_inliers = 0;   // best motion sample
+  int best_supported_inliers = 0;  // ... or dual sample near the track (weight_support_radius)
+  // Diagnostics (mcl_offline --log): correspondences the predicted mean pose (previous mean
+  // moved by u_t) explains, and the best candidate's distance from it [m] (-1: none).
+  int track_inliers = 0;
+  double best_candidate_offset_m = -1;
   int motion_samples = 0, dual_samples = 0;
   int dual_accepted = 0;  // dual samples the prior b(s~) does not suppress (w factor > 1e-6)
   bool initialized_now = false;  // this frame seeded the filter (global start)
   bool lost = false;             // weight collapse seen this frame
   bool reseeded = false;         // particles re-drawn from the dual proposal
   bool reseed_suppressed = false;  // lost, but within initial_pose_grace of an initial pose
+  bool unsupported = false;      // no motion sample explained weight_min_inliers: motion only
   int particles = 0;             // particle count after the update (KLD-sampling)
   double log_pi = 0;             // log pi(y_t)
   double ess = 0;                // effective sample size before resampling

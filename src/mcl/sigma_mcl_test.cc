@@ -241,6 +241,7 @@ TEST(SigmaMcl, InitialPoseIsHonouredForTheGraceWindow) {
   p.particles = 300;
   p.seed = 12;
   p.initial_pose_grace = 6;
+  p.lost_frames = 2;  // shorter than the grace window: the grace, not the lost count, is tested
   SigmaMcl mcl(map, p);
   const auto traj = planarLoop(room, 30);
   Eigen::Isometry3d wrong = traj[0].pose;
@@ -388,4 +389,152 @@ TEST(SigmaMcl, KeepsATrackThroughAFewFramesOfAliasedViews) {
     }
   }
   EXPECT_GE(lost, 2);  // the old rule (any weight collapse) would have re-seeded onto the alias
+}
+
+// A view the map does not hold (a wall the mapping tour never faced): every correspondence is
+// wrong, the best candidate explains a few of them by coincidence, and so does the odd motion
+// sample. Measured on the office_sparse random path of seed 1 (coverage map,
+// docs/robustness.md): 100 such frames, the truth explains 0-1, the filter's heading drifted
+// to 8-9 deg as the cloud followed coincidental fits (83 frames beyond 0.2 m / 6 deg). Such
+// frames now only move the particles (weight_min_inliers = 2): the track follows the motion.
+TEST(SigmaMcl, UnsupportedFramesMoveTheParticlesButDoNotReweightThem) {
+  std::mt19937_64 rng(31);
+  SyntheticRoom room;
+  const auto lms = makeRoomLandmarks(room, rng);
+  auto map = LandmarkMap::fromLandmarks(lms, "synthetic room");
+  // The unmapped view: the room's keys at shuffled positions (all correspondences wrong).
+  std::vector<Landmark> alien = lms;
+  std::vector<Eigen::Vector3d> pos;
+  for (const auto& l : lms) pos.push_back(l.P);
+  std::shuffle(pos.begin(), pos.end(), rng);
+  for (size_t i = 0; i < alien.size(); ++i) alien[i].P = pos[i];
+  const auto traj = planarLoop(room, 70);
+  const int kFrom = 10, kTo = 60;  // 50 frames of unmapped views
+  auto runWith = [&](int weight_min_inliers, int* unsupported) {
+    MclParams p;
+    p.particles = 300;
+    p.seed = 31;
+    p.weight_min_inliers = weight_min_inliers;
+    SigmaMcl mcl(map, p);
+    SyntheticView view;
+    std::mt19937_64 r(32);
+    double worst = 0;
+    *unsupported = 0;
+    for (int k = 0; k < 70; ++k) {
+      const bool unmapped = k >= kFrom && k < kTo;
+      const StereoFrame f = renderSyntheticView(unmapped ? alien : lms, traj[k].pose, view, traj[k].t, r);
+      // Accurate VO (a tenth of the usual variance): dead reckoning alone drifts a few cm.
+      const auto rep = mcl.update(f, motionFromVo(noisyVo(traj[k ? k - 1 : 0].pose, traj[k].pose, voCov() * 0.1, r)));
+      EXPECT_FALSE(rep.reseeded) << "frame " << k;
+      *unsupported += rep.unsupported;
+      if (unmapped) worst = std::max(worst, (mcl.meanPose().translation() - traj[k].pose.translation()).norm());
+    }
+    return worst;
+  };
+  int unsupported = 0, unsupported_old = 0;
+  const double worst = runWith(2, &unsupported);
+  const double worst_old = runWith(0, &unsupported_old);
+  std::printf("unmapped frames: worst error %.3f m (%d unsupported), weight_min_inliers 0: %.3f m\n",
+              worst, unsupported, worst_old);
+  EXPECT_GE(unsupported, (kTo - kFrom) / 2);
+  EXPECT_EQ(unsupported_old, 0);
+  EXPECT_LT(worst, 0.10);
+  EXPECT_GT(worst_old, worst + 0.04);  // the old rule let coincidental fits move the cloud
+}
+
+// Two identical places (office_sparse: room B looks like room A 12 m away when only floor
+// tiles are in view): for 8 frames the camera sees only what the look-alike place 3 m away
+// shows (the track explains nothing, the best candidate everything: "lost" on each). The
+// re-seed waits lost_frames (10) consecutive lost frames while the track follows the motion,
+// so the filter stays; with the old lost_frames = 2 it jumps to the look-alike place. A real
+// kidnap (RecoversFromKidnapping) is still re-localized within 30 frames.
+TEST(SigmaMcl, DoesNotJumpToALookAlikePlaceOnAFewAmbiguousFrames) {
+  std::mt19937_64 rng(41);
+  SyntheticRoom room;
+  const auto lms = makeRoomLandmarks(room, rng);
+  auto map = LandmarkMap::fromLandmarks(lms, "synthetic room");
+  const auto traj = planarLoop(room, 40);
+  Eigen::Isometry3d shift = Eigen::Isometry3d::Identity();
+  shift.translation() << 3.0, 0, 0;
+  auto runWith = [&](int lost_frames, int* lost, int* reseeds) {
+    MclParams p;
+    p.particles = 300;
+    p.seed = 41;
+    p.lost_frames = lost_frames;
+    SigmaMcl mcl(map, p);
+    SyntheticView view;
+    std::mt19937_64 r(42);
+    double worst = 0;
+    *lost = *reseeds = 0;
+    for (int k = 0; k < 40; ++k) {
+      const Eigen::Isometry3d T = traj[k].pose;
+      const bool ambiguous = k >= 15 && k < 23;
+      const StereoFrame f = renderSyntheticView(lms, ambiguous ? shift * T : T, view, traj[k].t, r);
+      const auto rep = mcl.update(f, motionFromVo(noisyVo(traj[k ? k - 1 : 0].pose, T, voCov(), r)));
+      *lost += ambiguous && rep.lost;
+      *reseeds += rep.reseeded;
+      if (k >= 3) worst = std::max(worst, (mcl.meanPose().translation() - T.translation()).norm());
+    }
+    return worst;
+  };
+  int lost = 0, reseeds = 0, lost_old = 0, reseeds_old = 0;
+  const double worst = runWith(MclParams().lost_frames, &lost, &reseeds);
+  const double worst_old = runWith(2, &lost_old, &reseeds_old);
+  std::printf("look-alike frames: worst error %.3f m (%d lost, %d re-seeds); lost_frames 2: %.3f m "
+              "(%d re-seeds)\n", worst, lost, reseeds, worst_old, reseeds_old);
+  EXPECT_GE(lost, 6);  // the frames really look like the other place
+  EXPECT_EQ(reseeds, 0);
+  EXPECT_LT(worst, 0.2);
+  EXPECT_GE(reseeds_old, 1);
+  EXPECT_GT(worst_old, 2.0);  // the old rule jumped to the look-alike place
+}
+
+// A confidently drifted belief (0.4 m off, 1 cm spread: what a long stretch of unsupported
+// frames leaves, office_sparse seed 2) next to a view the map holds: the dual samples near the
+// track explain it, and the defensive prior (weight_support_floor) lets them pull the belief
+// back within a few frames without a re-seed. Without it the KDE prior gives them ~0 weight
+// and the belief stays off until the lost-track re-seed (lost_frames later).
+TEST(SigmaMcl, DefensivePriorPullsADriftedBeliefBack) {
+  std::mt19937_64 rng(51);
+  SyntheticRoom room;
+  const auto lms = makeRoomLandmarks(room, rng);
+  auto map = LandmarkMap::fromLandmarks(lms, "synthetic room");
+  const auto traj = planarLoop(room, 20);
+  auto runWith = [&](double floor, int* reseeds) {
+    MclParams p;
+    p.particles = 300;
+    p.seed = 51;
+    p.initial_pose_grace = 0;
+    p.weight_support_floor = floor;
+    SigmaMcl mcl(map, p);
+    Eigen::Isometry3d off = traj[0].pose;
+    off.translation() += Eigen::Vector3d(0.3, 0.25, 0);
+    Matrix6d cov = Matrix6d::Zero();
+    cov.diagonal() << 1e-4, 1e-4, 1e-6, 1e-6, 1e-6, 1e-5;
+    mcl.initializeAround(off, cov);
+    SyntheticView view;  // a weak view, as in the sparse world: 12 features, 2-3 of them wrong
+    view.max_features = 12;
+    view.clutter = 0;
+    std::mt19937_64 r(52);
+    *reseeds = 0;
+    int corrected_at = -1;
+    for (int k = 1; k < 20; ++k) {
+      const StereoFrame f = renderSyntheticView(lms, traj[k].pose, view, traj[k].t, r);
+      const auto rep = mcl.update(f, motionFromVo(noisyVo(traj[k - 1].pose, traj[k].pose, voCov(), r)));
+      *reseeds += rep.reseeded;
+      const double e = (mcl.meanPose().translation() - traj[k].pose.translation()).norm();
+      if (e < 0.1 && corrected_at < 0) corrected_at = k;
+      if (e >= 0.1) corrected_at = -1;
+    }
+    return corrected_at;
+  };
+  int reseeds = 0, reseeds_off = 0;
+  const int k = runWith(MclParams().weight_support_floor, &reseeds);
+  const int k_off = runWith(0, &reseeds_off);
+  std::printf("drifted belief: within 0.1 m from frame %d (%d re-seeds); floor 0: frame %d (%d re-seeds)\n",
+              k, reseeds, k_off, reseeds_off);
+  ASSERT_GT(k, 0);
+  EXPECT_LE(k, 3);
+  EXPECT_EQ(reseeds, 0);
+  EXPECT_TRUE(k_off < 0 || k_off > 5);  // without it: not corrected, or only by the re-seed
 }
