@@ -90,6 +90,8 @@ Schedule makeSchedule(FactoredModel* m, bool bottom_up, bool shared_first = fals
 }
 
 struct Backup {
+  Backup(FactoredModel* model, const Schedule& schedule, size_t gc, size_t* live_nodes)
+      : m(model), sched(schedule), gc_nodes(gc), live(live_nodes) {}
   FactoredModel* m;
   const Schedule& sched;
   size_t gc_nodes;

@@ -110,7 +110,7 @@ def mcl(bag, map_dir, tmp, tag, wheel=True, seed=1, particles=500):
     which the error stays below for 10 frames), longest lost run after that."""
     out, gt = os.path.join(tmp, 'mcl_%s.tum' % tag), os.path.join(tmp, 'mcl_%s.gt.tum' % tag)
     r = run([exe('mcl_offline'), '--bag', bag, '--map', map_dir, '--out-traj', out,
-             '--gt-out', gt, '--seed', str(seed), '--particles', str(particles)] +
+             '--gt-out', gt, '--seed', str(seed), '--particles', str(particles)] + PLATFORM +
             ([] if wheel else ['--no-wheel']))
     s = last_json(r.stdout)
     err = evaluation.per_frame_errors(gt, out)

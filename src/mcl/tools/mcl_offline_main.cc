@@ -34,12 +34,14 @@
 #include "common/tum_io.h"
 #include "features/ros/stereo_info_geometry.h"
 #include "features/sift_stereo_matcher.h"
+#include "features/sift_stereo_param_table.h"
 #include "mcl/sigma_mcl.h"
 #include "common/cli_args.h"
 #include "common/offline_tools.h"
 #include "odometry/filter_front_end.h"
 #include "odometry/ros/vo_odom_msgs.h"
 #include "odometry/vo_front_end.h"
+#include "odometry/vo_param_table.h"
 
 namespace {
 const char* kUsage =
@@ -51,7 +53,8 @@ const char* kUsage =
     "       [--lost-frames 10] [--lost-min-inliers 10] [--lost-inlier-ratio 0.5]\n"
     "       [--lost-track-max-inliers -1] [--init-min-inliers 10] [--start-frame 0]\n"
     "       [--weight-min-inliers 2] [--weight-support-radius 0.5]\n"
-    "       [--weight-support-floor 0.01]\n";
+    "       [--weight-support-floor 0.01] [--params YAML]... (sift_stereo, visual_odometry\n"
+    "       sections: the platform files the nodelets load, e.g. params/wheel_odometry.yaml)\n";
 constexpr int kDefaultMapChecks = 16;
 }
 
@@ -64,6 +67,8 @@ int main(int argc, char** argv) {
   mcl::MclParams params;
   MotionSourceParams msp;
   FilterFrontEndParams ffp;
+  SiftStereoParams fp;
+  VisualOdometryParams vp;
   try {
     for (sigma::ArgCursor args(argc, argv); args.next();) {
       const std::string a = args.flag();
@@ -84,6 +89,11 @@ int main(int argc, char** argv) {
       else if (a == "--every") every = std::max(1, std::stoi(value()));
       else if (a == "--no-wheel") msp.use_wheel = false;
       else if (a == "--no-fuse") msp.fuse = false;
+      else if (a == "--params") {
+        const ParamTable ft = siftStereoParamTable(&fp);
+        const ParamTable vt = visualOdometryParamTable(&vp, &msp);
+        applyParamFile(value(), {&ft, &vt});
+      }
       else if (a == "--update-min-d") ffp.update_min_d = std::stod(value());
       else if (a == "--update-min-a") ffp.update_min_a = std::stod(value());
       else if (a == "--max-frames") max_frames = std::stoi(value());
@@ -116,8 +126,7 @@ int main(int argc, char** argv) {
     const StereoCamera cam = geo.camera;
     const Eigen::Isometry3d T_base_cam = reader.baseToCamera();
     const std::vector<StampedPose> gt = reader.groundTruthCamera();
-    const SiftStereoMatcher matcher;
-    VisualOdometryParams vp;
+    const SiftStereoMatcher matcher(fp);
     vp.essential.seed = static_cast<unsigned>(params.seed);
     VoFrontEnd vo(cam, vp, msp);
     vo.visualOdometry().setRectification(geo.R1);  // motion in the raw left optical frame
