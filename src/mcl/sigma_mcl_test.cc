@@ -96,6 +96,16 @@ int convergedAt(const FilterRun& r, double pos, double deg, size_t from = 0, siz
   return first < 0 ? kNever : first;
 }
 
+// A place the map does not hold: the same descriptors at shuffled positions.
+std::vector<Landmark> shuffledPositions(const std::vector<Landmark>& lms, std::mt19937_64& rng) {
+  std::vector<Landmark> alien = lms;
+  std::vector<Eigen::Vector3d> pos;
+  for (const auto& l : lms) pos.push_back(l.P);
+  std::shuffle(pos.begin(), pos.end(), rng);
+  for (size_t i = 0; i < alien.size(); ++i) alien[i].P = pos[i];
+  return alien;
+}
+
 }  // namespace
 
 TEST(SigmaMcl, GlobalLocalizationConvergesAndStays) {
@@ -312,11 +322,7 @@ TEST(SigmaMcl, GlobalStartWaitsForAViewTheMapHolds) {
   const auto lms = makeRoomLandmarks(room, rng);
   auto map = LandmarkMap::fromLandmarks(lms, "synthetic room");
   // The unmapped place: the same keys at shuffled positions (every correspondence is wrong).
-  std::vector<Landmark> alien = lms;
-  std::vector<Eigen::Vector3d> pos;
-  for (const auto& l : lms) pos.push_back(l.P);
-  std::shuffle(pos.begin(), pos.end(), rng);
-  for (size_t i = 0; i < alien.size(); ++i) alien[i].P = pos[i];
+  const std::vector<Landmark> alien = shuffledPositions(lms, rng);
   const auto traj = planarLoop(room, 30);
   MclParams p;
   p.particles = 300;
@@ -403,11 +409,7 @@ TEST(SigmaMcl, UnsupportedFramesMoveTheParticlesButDoNotReweightThem) {
   const auto lms = makeRoomLandmarks(room, rng);
   auto map = LandmarkMap::fromLandmarks(lms, "synthetic room");
   // The unmapped view: the room's keys at shuffled positions (all correspondences wrong).
-  std::vector<Landmark> alien = lms;
-  std::vector<Eigen::Vector3d> pos;
-  for (const auto& l : lms) pos.push_back(l.P);
-  std::shuffle(pos.begin(), pos.end(), rng);
-  for (size_t i = 0; i < alien.size(); ++i) alien[i].P = pos[i];
+  const std::vector<Landmark> alien = shuffledPositions(lms, rng);
   const auto traj = planarLoop(room, 70);
   const int kFrom = 10, kTo = 60;  // 50 frames of unmapped views
   auto runWith = [&](int weight_min_inliers, int* unsupported) {
