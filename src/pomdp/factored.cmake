@@ -2,7 +2,7 @@
 # SPUDD value iteration (and the flat oracle), flattening to the flat Model for Perseus,
 # multi-step actions, the factored policy file; the `mdp` tool; gtests; a libFuzzer target.
 add_library(sigma_factored
-  src/pomdp/add.cc src/pomdp/huge_alloc.cc src/pomdp/spudd_reader.cc src/pomdp/spudd_vi.cc
+  src/pomdp/add.cc src/pomdp/add_queries.cc src/pomdp/huge_alloc.cc src/pomdp/spudd_reader.cc src/pomdp/spudd_vi.cc
   src/pomdp/factored_flatten.cc src/pomdp/factored_policy.cc src/pomdp/multistep.cc)
 set_target_properties(sigma_factored PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(sigma_factored sigma_pomdp)
@@ -21,7 +21,7 @@ sigma_gtest(factored_test src/pomdp/add_test.cc src/pomdp/spudd_reader_test.cc
 if(SIGMA_CLANGXX)
   set(_sfuzz_out ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}/spudd_reader_fuzz)
   set(_sfuzz_src src/pomdp/fuzz/spudd_reader_fuzz.cc src/pomdp/spudd_reader.cc
-    src/pomdp/text_tokens.cc src/pomdp/add.cc src/pomdp/huge_alloc.cc)
+    src/pomdp/text_tokens.cc src/pomdp/add.cc src/pomdp/add_queries.cc src/pomdp/huge_alloc.cc)
   add_custom_command(OUTPUT ${_sfuzz_out}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}
     COMMAND ${SIGMA_CLANGXX} -std=c++17 -O1 -g -fsanitize=fuzzer,address
