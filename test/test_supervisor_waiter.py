@@ -153,6 +153,36 @@ class TransitionTest(unittest.TestCase):
         self.assertGreater(math.hypot(r.w.target[0] - first[0], r.w.target[1] - first[1]), 2.0)
         self.assertTrue(r.until('serving'))                 # never stops silently
 
+    def test_failed_group_is_retried_from_another_pose(self):
+        r = Rig(nav=['aborted'], params=dict(retry_after=5.0))
+        r.tick(2)
+        first_target, first_goal = r.w.target, r.w.goal
+        self.assertTrue(r.until('serving'))                 # the other group first
+        self.assertGreater(math.hypot(r.w.target[0] - first_target[0],
+                                      r.w.target[1] - first_target[1]), 2.0)
+        for _ in range(400):                                # then the failed one again
+            r.tick()
+            if r.w.state == 'serving' and math.hypot(r.w.target[0] - first_target[0],
+                                                     r.w.target[1] - first_target[1]) < 0.5:
+                break
+        else:
+            self.fail('the group whose trip failed was never served: %s' % r.w.timeline[-5:])
+        self.assertGreater(math.hypot(r.w.goal[0] - first_goal[0], r.w.goal[1] - first_goal[1]), 0.5)
+        self.assertGreaterEqual(len(r.w.served), 2)
+
+    def test_a_place_that_keeps_failing_is_given_up(self):
+        r = Rig(clusters=[GROUP_A + (3.0,)], nav=['aborted'] * 3, params=dict(retry_after=0.0))
+        for _ in range(200):
+            r.tick()
+            if len(r.w.failed) == 3:
+                break
+        self.assertEqual(len(r.w.failed), 3)
+        self.assertTrue(any(math.hypot(h[0] - GROUP_A[0], h[1] - GROUP_A[1]) < 0.5
+                            for h in r.w.history), r.w.history)   # C_h for good
+        poses = [(f[1], f[2]) for f in r.w.failed]           # three different serving poses
+        self.assertTrue(all(math.hypot(a[0] - b[0], a[1] - b[1]) >= 0.5
+                            for i, a in enumerate(poses) for b in poses[i + 1:]), poses)
+
     def test_every_failure_keeps_trying(self):
         r = Rig(nav=['aborted', 'timeout', 'rejected', 'aborted'])
         self.assertTrue(r.until('serving'))

@@ -176,10 +176,12 @@ class Desirability(object):
         """D at the cell holding (x, y)."""
         return float(self.evaluate(robot, people, history)['D'][self.grid.cell(x, y)])
 
-    def serving_pose(self, robot, target, people_xy=(), distance=0.9, min_person_distance=0.6):
+    def serving_pose(self, robot, target, people_xy=(), distance=0.9, min_person_distance=0.6,
+                     avoid=(), avoid_radius=0.5):
         """Where to stand to serve at `target`: the reachable feasible point at `distance` from it
-        (16 directions) that is closest by path from the robot and at least min_person_distance
-        from every person, facing the target. None when there is none."""
+        (16 directions) that is closest by path from the robot, at least min_person_distance
+        from every person and avoid_radius from every point of `avoid` (goals that failed),
+        facing the target. None when there is none."""
         cost = self.path_cost(robot[0], robot[1])
         best = None
         for k in range(16):
@@ -189,6 +191,8 @@ class Desirability(object):
             if not self.feasible[r, c] or not np.isfinite(cost[r, c]):
                 continue
             if any(math.hypot(x - px, y - py) < min_person_distance for px, py in people_xy):
+                continue
+            if any(math.hypot(x - ax, y - ay) < avoid_radius for ax, ay in avoid):
                 continue
             if best is None or cost[r, c] < best[0]:
                 best = (cost[r, c], x, y)

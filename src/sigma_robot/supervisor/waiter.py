@@ -29,6 +29,10 @@ DEFAULTS = dict(
     max_trips=0,            # trips after which Start -> Done (0 = keep serving)
     serve_distance=1.5,     # [m] stand-off from the group's centre (conversation distance)
     steal_cooldown=10.0,    # [s] between two "Stop stealing food!"
+    retry_after=60.0,       # [s] a target whose trip failed counts as visited (C_h) this long,
+    max_failures=3,         # then it is tried again from another serving pose, until it has
+                            # failed max_failures times (then it stays in the history)
+    avoid_radius=0.5,       # [m] serving poses this close to a failed goal are not used again
 )
 
 
@@ -44,6 +48,7 @@ class Waiter(object):
         self.history = []          # stopping places (x, y) for C_h, oldest first
         self.served = []           # (t, x, y) where food was offered
         self.failed = []           # (t, x, y, reason) goals the navigator did not reach
+        self._failed_targets = []  # (t, x, y) the planner's targets of those goals
         self.trips = 0
         self.target = None         # (x, y) the planner's target; goal = its serving pose
         self.goal = None
@@ -113,7 +118,7 @@ class Waiter(object):
         if robot is None:
             return None
         clusters = self.people.clusters()
-        history = list(self.history)
+        history = list(self.history) + self._recently_failed()
         if not clusters:        # nobody seen: where the robot is counts as visited (wander)
             history.append((robot[0], robot[1]))
         for _ in range(5):
@@ -126,11 +131,18 @@ class Waiter(object):
             if not near:        # nobody there: wander to the spot itself
                 return target, (target[0], target[1], math.atan2(target[1] - robot[1],
                                                                  target[0] - robot[0])), best[2], False
-            pose = self.planner.serving_pose(robot, target, near, self.p['serve_distance'])
+            pose = self.planner.serving_pose(robot, target, near, self.p['serve_distance'],
+                                             avoid=[(f[1], f[2]) for f in self.failed],
+                                             avoid_radius=self.p['avoid_radius'])
             if pose is not None:
                 return target, pose, best[2], True
             history.append(target)
         return None
+
+    def _recently_failed(self):
+        """Targets whose trip failed less than retry_after ago: visited for the planner, so the
+        next plan goes elsewhere first (the people who blocked the way may move on)."""
+        return [(x, y) for t, x, y in self._failed_targets if self.now - t < self.p['retry_after']]
 
     def _start_goal(self, planned):
         self.target, self.goal, d, people = planned[0], planned[1], planned[2], planned[3]
@@ -194,7 +206,11 @@ class Waiter(object):
             return
         # the navigator gave up: remember the place (C_h penalises it), apologise, re-plan
         self.failed.append((self.now, self.goal[0], self.goal[1], r.reason))
-        self.history.append(self.target)
+        self._failed_targets.append((self.now, self.target[0], self.target[1]))
+        tries = sum(1 for _, x, y in self._failed_targets
+                    if math.hypot(x - self.target[0], y - self.target[1]) < self.p['replan_distance'])
+        if tries >= self.p['max_failures']:         # given up on this place: C_h for good
+            self.history.append(self.target)
         self.event('nav_failed', reason=r.reason, text=r.text, goal=list(self.goal))
         if r.reason == 'aborted':
             self.say('sorry', 'sad')

@@ -22,7 +22,7 @@ TABLE = [
     ('no_more_food', 'start', 'done', 'No-more-food', 'stop'),
     # ours
     ('replan', 'to_serve_location', 'to_serve_location', 'Target-moved | Goal-failed',
-     'cancel the goal, re-run the goal planner (a failed goal joins the served history)'),
+     'cancel the goal, re-run the goal planner (a failed target counts as visited for retry_after s, then is retried from another serving pose)'),
     ('dock_failed', 'go_to_base', 'go_to_base', 'Dock-failed', 'say so, retry the docking'),
 ]
 
