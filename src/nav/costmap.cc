@@ -115,8 +115,9 @@ void Costmap::updateObstacles(const std::vector<Eigen::Vector2d>& obstacles,
                               const std::vector<Eigen::Vector2d>& free_points, double now,
                               const Eigen::Vector2d* eye) {
   const size_t n = hits_.size();
-  std::vector<uint8_t> in_view;
-  if (!p_.obstacle_memory) in_view.assign(n, 0);
+  // A cell gains one hit per view however many of the view's points fall in it: obstacle_hits
+  // counts views (a single frame's stereo mismatch puts dozens of points into a cell).
+  std::vector<uint8_t> in_view(n, 0);
   for (const auto& q : free_points) {
     int x, y;
     if (map_.cellOf(q, &x, &y)) hits_[size_t(y) * map_.width + x] = 0;
@@ -134,10 +135,8 @@ void Costmap::updateObstacles(const std::vector<Eigen::Vector2d>& obstacles,
       if (!los[i]) los[i] = explainedByStatic(*eye, q) ? 1 : 2;
       if (los[i] == 1) continue;
     }
-    if (!in_view.empty()) {
-      if (in_view[i]) continue;
-      in_view[i] = 1;
-    }
+    if (in_view[i]) continue;
+    in_view[i] = 1;
     if (hits_[i] < 255) ++hits_[i];
     seen_[i] = now;
   }

@@ -161,6 +161,23 @@ TEST(Costmap, StereoErrorsNearWallsAndDoorsAreExplainedByTheStaticMap) {
   EXPECT_EQ(cm2.obstacleCells(), 1);
 }
 
+// obstacle_hits counts views, not points: one frame's stereo mismatch puts dozens of points
+// into a cell (office goal 5 in nav_eval: a burst of 20 phantom cells in the doorway at once,
+// the door closed, the plan went the long way round). Before: one view marked them.
+TEST(Costmap, ObstacleHitsCountViewsNotPoints) {
+  GridMap m(20, 20, 0.1);
+  CostmapParams p = handParams();
+  p.obstacle_hits = 2;
+  Costmap cm(m, p);
+  const std::vector<Eigen::Vector2d> burst(25, Eigen::Vector2d(1.05, 1.05));
+  cm.updateObstacles(burst, {}, 0.0);
+  EXPECT_EQ(cm.obstacleCells(), 0) << "one view";
+  cm.updateObstacles({{1.05, 1.05}}, {}, 0.1);
+  EXPECT_EQ(cm.obstacleCells(), 1) << "the second view marks it";
+  cm.updateObstacles({}, {{1.05, 1.05}}, 0.2);
+  EXPECT_EQ(cm.obstacleCells(), 0) << "floor seen there clears it";
+}
+
 TEST(Costmap, WithoutMemoryObstaclesLeaveWithTheView) {
   GridMap m(20, 20, 0.1);
   CostmapParams p = handParams();
