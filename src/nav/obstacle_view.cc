@@ -45,6 +45,7 @@ void projectView(const cv::Mat& disparity, const cv::Mat& floor_mask, const Ster
     throw std::invalid_argument("projectView: need a CV_32F disparity and a CV_8U mask of one size");
   const int step = std::max(1, p.pixel_step);
   const Eigen::Vector2d cam_xy = T_map_cam.translation().head<2>();
+  const double cam_h = std::max(0.0, T_map_cam.translation().z());
   for (int v = 0; v < disparity.rows; v += step) {
     const float* d = disparity.ptr<float>(v);
     const unsigned char* m = floor_mask.ptr<unsigned char>(v);
@@ -53,7 +54,9 @@ void projectView(const cv::Mat& disparity, const cv::Mat& floor_mask, const Ster
       const Eigen::Vector3d P = T_map_cam * cam.triangulate(u, v, d[u]);
       if ((P.head<2>() - cam_xy).norm() > p.max_range) continue;
       if (m[u]) free_points->push_back(P.head<2>());
-      else if (P.z() >= p.min_height && P.z() <= p.max_height) obstacles->push_back(P.head<2>());
+      else if (P.z() >= std::max(p.min_height, cam_h * p.floor_disparity_margin / d[u]) &&
+               P.z() <= p.max_height)
+        obstacles->push_back(P.head<2>());
     }
   }
 }

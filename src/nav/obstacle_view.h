@@ -33,6 +33,10 @@ struct ProjectionParams {
   double max_range = 4.0;        // [m] ignore pixels farther than this (along the floor)
   double min_height = 0.05;      // [m] obstacle pixels between min and max height above floor
   double max_height = 1.6;
+  // A floor pixel whose disparity reads delta px too large triangulates H * delta / d above the
+  // floor (H: camera height, d: the disparity read): 7 cm per px at 2 m, 14 cm at 4 m. Obstacle
+  // pixels must stand higher than a floor pixel `floor_disparity_margin` px off would [px].
+  double floor_disparity_margin = 1.5;
   int left_margin = 64;          // SGBM's left border without a full search range [px]
 };
 // Projects pixels into the map frame (z up, floor at z = 0): floor-mask pixels to

@@ -1,0 +1,56 @@
+#include "nav/obstacle_view.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+
+namespace sigma {
+namespace nav {
+namespace {
+
+// The left optical frame 1 m above the floor looking along map +x, tilted down by `tilt`.
+Eigen::Isometry3d camera(double tilt) {
+  Eigen::Matrix3d R;
+  R.col(0) = Eigen::Vector3d(0, -1, 0);                              // x right
+  R.col(1) = Eigen::Vector3d(-std::sin(tilt), 0, -std::cos(tilt));   // y down
+  R.col(2) = Eigen::Vector3d(std::cos(tilt), 0, -std::sin(tilt));    // z forward
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = R;
+  T.translation() = Eigen::Vector3d(0, 0, 1.0);
+  return T;
+}
+
+// One non-floor pixel on the floor's ray, its disparity read `delta` px too large.
+size_t obstaclesFor(double delta, const ProjectionParams& p, double* height) {
+  const StereoCamera cam = StereoCamera::fromFov(320, 240, 66 * M_PI / 180, 0.12);
+  const Eigen::Isometry3d T = camera(0.5);
+  const int u = 160, v = 130;
+  const double d0 = -(T.linear() * cam.triangulate(u, v, 1.0)).z() / T.translation().z();  // the floor
+  cv::Mat disp(240, 320, CV_32F, cv::Scalar(0)), mask(240, 320, CV_8U, cv::Scalar(0));
+  disp.at<float>(v, u) = float(d0 + delta);
+  *height = (T * cam.triangulate(u, v, d0 + delta)).z();
+  std::vector<Eigen::Vector2d> obst, fr;
+  projectView(disp, mask, cam, T, p, &obst, &fr);
+  return obst.size();
+}
+
+// A floor pixel whose disparity is 1 px off stands 6 cm "above" the floor at 1.9 m: it used
+// to be marked (min_height 5 cm) and the office corridor filled with phantom cells.
+TEST(ProjectView, FloorDisparityErrorsAreNotObstacles) {
+  ProjectionParams p;
+  p.left_margin = 0;
+  double h = 0;
+  EXPECT_EQ(obstaclesFor(0.0, p, &h), 0u);
+  EXPECT_NEAR(h, 0.0, 1e-9);
+  EXPECT_EQ(obstaclesFor(1.0, p, &h), 0u) << "1 px off";
+  EXPECT_GT(h, p.min_height);  // the old rule's obstacle
+  EXPECT_EQ(obstaclesFor(5.0, p, &h), 1u) << "a real obstacle: 5 px closer than the floor";
+  EXPECT_GT(h, 0.2);
+  p.floor_disparity_margin = 0;  // the old rule
+  EXPECT_EQ(obstaclesFor(1.0, p, &h), 1u);
+}
+
+}  // namespace
+}  // namespace nav
+}  // namespace sigma
