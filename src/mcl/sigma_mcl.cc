@@ -230,6 +230,14 @@ MclUpdateReport SigmaMcl::update(const StereoFrame& frame, const MotionInput& u)
              rep.best_particle_inliers < params_.lost_inlier_ratio * dual.best().inliers &&
              (params_.lost_track_max_inliers < 0 ||
               rep.best_particle_inliers <= params_.lost_track_max_inliers);
+  if (rep.lost && params_.lost_min_offfloor_inliers > 0) {
+    std::vector<Correspondence> off_floor;
+    for (const auto& c : corr)
+      if (c.P_map.z() > params_.floor_band) off_floor.push_back(c);
+    rep.best_candidate_offfloor_inliers =
+        off_floor.empty() ? 0 : obs_.score(dual.best().pose, off_floor).inliers;
+    rep.lost = rep.best_candidate_offfloor_inliers >= params_.lost_min_offfloor_inliers;
+  }
   lost_count_ = rep.lost ? lost_count_ + 1 : 0;
   if (lost_count_ >= params_.lost_frames && in_grace) {
     rep.reseed_suppressed = true;

@@ -78,6 +78,15 @@ struct MclParams {
   // explains some correspondences is not lost, it is in an ambiguous place (periodic floor or
   // ceiling texture: the best candidate can be an alias a few tiles away).
   int lost_track_max_inliers = 1;
+  // ... and the best candidate must explain at least this many correspondences with landmarks
+  // more than floor_band above the map's floor (z = 0; 0 = no such rule). A floor tiled with a
+  // repeating texture (the office: 4 m tiles, 22 % of its floor landmarks have their nearest
+  // descriptor a whole number of tiles away) gives look-alike candidates made of floor
+  // landmarks only: turning in place in the corridor the track explained 0-1 correspondences
+  // for 3 s, the best candidate 10+ floor ones 8 m away, and the re-seed took the filter
+  // there (nav_eval goal 6, 2026-12-15). Walls and furniture are not periodic.
+  int lost_min_offfloor_inliers = 6;
+  double floor_band = 0.15;  // [m]
   // Unsupported frames: when no motion sample (nor a dual sample near the track, below)
   // explains at least this many correspondences, the
   // frame's observation does not reweight the particles (motion update only; 0 = always
@@ -120,6 +129,7 @@ struct MclUpdateReport {
   int dual_accepted = 0;  // dual samples the prior b(s~) does not suppress (w factor > 1e-6)
   bool initialized_now = false;  // this frame seeded the filter (global start)
   bool lost = false;             // weight collapse seen this frame
+  int best_candidate_offfloor_inliers = -1;  // of those above the floor band (-1: not computed)
   bool reseeded = false;         // particles re-drawn from the dual proposal
   bool reseed_suppressed = false;  // lost, but within initial_pose_grace of an initial pose
   bool unsupported = false;      // no motion sample explained weight_min_inliers: motion only

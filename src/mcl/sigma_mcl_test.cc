@@ -397,6 +397,72 @@ TEST(SigmaMcl, KeepsATrackThroughAFewFramesOfAliasedViews) {
   EXPECT_GE(lost, 2);  // the old rule (any weight collapse) would have re-seeded onto the alias
 }
 
+// A floor with a periodic texture (the office's 4 m tiles): the map holds the same floor
+// landmarks 4 m apart. For 20 frames (twice lost_frames) the camera sees one true wall feature
+// and 40 floor features that match the copy 4 m away best: the track explains <= 1, the best
+// candidate (the alias) all 40, but none of them above the floor, so the track is not lost and
+// the filter stays (the old rule, lost_min_offfloor_inliers 0, re-seeds onto the alias).
+int floorAliasRun(int offfloor_min, int* reseeds) {
+  std::mt19937_64 rng(31);
+  SyntheticRoom room;
+  auto lms = makeRoomLandmarks(room, rng);
+  std::vector<Landmark> floor;  // floor landmarks (z = 1 cm) in and around the room
+  std::uniform_real_distribution<double> U(0, 1);
+  for (int i = 0; i < 1500; ++i) {
+    Landmark l = lms[i];
+    l.P << -2 + 16 * U(rng), -1 + 10 * U(rng), 0.01;
+    for (auto& b : l.descriptor) b = static_cast<uint8_t>(U(rng) * 255);
+    floor.push_back(l);
+  }
+  lms.insert(lms.end(), floor.begin(), floor.end());
+  auto map = LandmarkMap::fromLandmarks(lms, "room with a tiled floor");
+  const auto traj = planarLoop(room, 50);
+  MclParams p;
+  p.particles = 300;
+  p.seed = 31;
+  p.lost_min_offfloor_inliers = offfloor_min;
+  SigmaMcl mcl(map, p);
+  SyntheticView view, one = view, floor_view = view;
+  one.max_features = 1, one.wrong_fraction = 0, one.clutter = 0;
+  floor_view.max_features = 40, floor_view.wrong_fraction = 0, floor_view.clutter = 0;
+  floor_view.cy = 40;  // the floor fills the image
+  double worst = 0;
+  *reseeds = 0;
+  for (int k = 0; k < 50; ++k) {
+    const Eigen::Isometry3d T = traj[k].pose;
+    StereoFrame f;
+    if (k >= 15 && k < 35) {  // one true feature + the floor as seen from one tile (4 m) on
+      f = renderSyntheticView(lms, T, one, traj[k].t, rng);
+      Eigen::Isometry3d tile_on = T;
+      tile_on.translation().x() += 4.0;
+      const StereoFrame a = renderSyntheticView(floor, tile_on, floor_view, traj[k].t, rng);
+      f.features.insert(f.features.end(), a.features.begin(), a.features.end());
+    } else {
+      f = renderSyntheticView(lms, T, view, traj[k].t, rng);
+    }
+    const auto rep = mcl.update(f, motionFromVo(noisyVo(traj[k ? k - 1 : 0].pose, T, voCov(), rng)));
+    *reseeds += rep.reseeded;
+    if (std::getenv("MCL_TEST_VERBOSE"))
+      std::printf("frame %d best_cand_in %d offfloor %d best_part_in %d lost %d reseed %d err %.2f\n", k,
+                  rep.best_candidate_inliers, rep.best_candidate_offfloor_inliers,
+                  rep.best_particle_inliers, rep.lost, rep.reseeded,
+                  (mcl.meanPose().translation() - T.translation()).norm());
+    if (k >= 3) worst = std::max(worst, (mcl.meanPose().translation() - T.translation()).norm());
+  }
+  return static_cast<int>(std::lround(100 * worst));
+}
+
+TEST(SigmaMcl, AFloorOnlyLookAlikeIsNotALostTrack) {
+  int reseeds = 0;
+  const int worst_cm = floorAliasRun(6, &reseeds);
+  EXPECT_EQ(reseeds, 0);
+  EXPECT_LT(worst_cm, 20) << "the filter stayed on the track";
+  int old_reseeds = 0;
+  const int old_worst_cm = floorAliasRun(0, &old_reseeds);
+  EXPECT_GE(old_reseeds, 1) << "the old rule re-seeds onto the alias";
+  EXPECT_GT(old_worst_cm, 300);
+}
+
 // A view the map does not hold (a wall the mapping tour never faced): every correspondence is
 // wrong, the best candidate explains a few of them by coincidence, and so does the odd motion
 // sample. Measured on the office_sparse random path of seed 1 (coverage map,

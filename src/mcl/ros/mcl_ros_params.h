@@ -27,6 +27,8 @@ inline mcl::MclParams mclParamsFromRos(const ros::NodeHandle& pnh) {
   pnh.param("lost_inlier_ratio", p.lost_inlier_ratio, p.lost_inlier_ratio);
   pnh.param("lost_frames", p.lost_frames, p.lost_frames);
   pnh.param("lost_track_max_inliers", p.lost_track_max_inliers, p.lost_track_max_inliers);
+  pnh.param("lost_min_offfloor_inliers", p.lost_min_offfloor_inliers, p.lost_min_offfloor_inliers);
+  pnh.param("floor_band", p.floor_band, p.floor_band);
   pnh.param("init_min_inliers", p.init_min_inliers, p.init_min_inliers);
   pnh.param("weight_min_inliers", p.weight_min_inliers, p.weight_min_inliers);
   pnh.param("weight_support_radius", p.weight_support_radius, p.weight_support_radius);

@@ -34,6 +34,7 @@
 //                   the same stamp by then use wheel odometry) ~dual_candidates (100)
 //             ~ratio (0.8) ~outlier_d2 (12) ~min_trans_sigma (0.004) ~min_rot_sigma (0.004)
 //             ~lost_inlier_ratio (0.5) ~lost_frames (10) ~lost_track_max_inliers (1)
+//             ~lost_min_offfloor_inliers (6) ~floor_band (0.15 m)
 //             ~init_min_inliers (10) ~weight_min_inliers (2)
 //             ~weight_support_radius (0.5 m)
 //             ~weight_support_floor (0.01) ~odom_alpha1..4 (0.2)
@@ -431,6 +432,8 @@ class SigmaMclNodelet : public nodelet::Nodelet {
     p.lost_inlier_ratio = c.lost_inlier_ratio;
     p.lost_frames = c.lost_frames;
     p.lost_track_max_inliers = c.lost_track_max_inliers;
+    p.lost_min_offfloor_inliers = c.lost_min_offfloor_inliers;
+    p.floor_band = c.floor_band;
     p.init_min_inliers = c.init_min_inliers;
     p.weight_min_inliers = c.weight_min_inliers;
     p.weight_support_radius = c.weight_support_radius;

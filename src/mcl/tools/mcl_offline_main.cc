@@ -51,7 +51,7 @@ const char* kUsage =
     "       [--kd-checks 16] [--threads 0 (all cores)] [--no-wheel] [--no-fuse]\n"
     "       [--update-min-d M] [--update-min-a RAD] [--log updates.csv]\n"
     "       [--lost-frames 10] [--lost-min-inliers 10] [--lost-inlier-ratio 0.5]\n"
-    "       [--lost-track-max-inliers -1] [--init-min-inliers 10] [--start-frame 0]\n"
+    "       [--lost-track-max-inliers -1] [--lost-min-offfloor-inliers 6] [--init-min-inliers 10] [--start-frame 0]\n"
     "       [--weight-min-inliers 2] [--weight-support-radius 0.5]\n"
     "       [--weight-support-floor 0.01] [--params YAML]... (sift_stereo, visual_odometry\n"
     "       sections: the platform files the nodelets load, e.g. params/wheel_odometry.yaml)\n";
@@ -103,6 +103,7 @@ int main(int argc, char** argv) {
       else if (a == "--lost-min-inliers") params.lost_min_inliers = std::stoi(value());
       else if (a == "--lost-inlier-ratio") params.lost_inlier_ratio = std::stod(value());
       else if (a == "--lost-track-max-inliers") params.lost_track_max_inliers = std::stoi(value());
+      else if (a == "--lost-min-offfloor-inliers") params.lost_min_offfloor_inliers = std::stoi(value());
       else if (a == "--init-min-inliers") params.init_min_inliers = std::stoi(value());
       else if (a == "--weight-min-inliers") params.weight_min_inliers = std::stoi(value());
       else if (a == "--weight-support-radius") params.weight_support_radius = std::stod(value());
