@@ -71,14 +71,16 @@ maps: build
 # José the waiter over 20 seeded runs in the reception (docs/supervisor.md); not in `make test`.
 eval-waiter: build
 	@source $(WS)/devel/setup.bash && nice -n 10 /usr/bin/python3 bench/eval_waiter.py --runs 20 --out out/eval_waiter
-# Closed-loop navigation on the simulator: NAV_GOALS seeded goals per follower (POMDP and
-# pure pursuit) + the walker scenario + NAV_DOCKS docking approaches in reception
+# Closed-loop navigation on the simulator, localized by sigma-MCL in the shipped maps (issue
+# #11's setting; NAV_LOC=ground_truth: the true pose): NAV_GOALS seeded goals per follower
+# (POMDP and pure pursuit) + the walker scenario + NAV_DOCKS docking approaches in reception
 # -> out/nav_eval.md (docs/navigation.md).
 NAV_GOALS ?= 20
 NAV_DOCKS ?= 10
+NAV_LOC ?= mcl
 eval-nav: build
 	@source $(WS)/devel/setup.bash && nice -n 10 /usr/bin/python3 -m sigma_robot.nav_eval \
-	  --goals $(NAV_GOALS) --walker --dock $(NAV_DOCKS) --out out/nav_eval.md
+	  --goals $(NAV_GOALS) --walker --dock $(NAV_DOCKS) --localization $(NAV_LOC) --out out/nav_eval.md
 
 # HOMER the messenger: 20 seeded deliveries per policy on the in-process mock (docs/messenger.md).
 eval-messenger: build
