@@ -335,9 +335,10 @@ def main(argv=None):
                 r['scenario'] = 'dock'
             all_rows += rows
             within = [r for r in docks if r['error_m'] <= 0.10 and r['yaw_error_deg'] <= 5.0]
-            dock_line = ('Docking (reception home base, %s, ground truth): %d / %d approaches end within '
-                         '10 cm and 5 deg; errors %s m, %s deg; contacts %d (all %d goals).\n\n' % (
-                             f, len(within), len(docks), [r['error_m'] for r in docks],
+            dock_line = ('Docking (reception home base, %s, localization %s, judged on the ground truth): '
+                         '%d / %d approaches end within 10 cm and 5 deg; errors %s m, %s deg; contacts %d '
+                         '(all %d goals).\n\n' % (
+                             f, a.localization, len(within), len(docks), [r['error_m'] for r in docks],
                              [r['yaw_error_deg'] for r in docks], sum(r['contacts'] for r in rows), len(rows)))
     with open(a.out, 'w') as out:
         out.write('# Navigation evaluation (%s, seed %d, localization %s)\n\n' % (a.world, a.seed, a.localization))
