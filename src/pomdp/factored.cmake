@@ -2,7 +2,7 @@
 # SPUDD value iteration (and the flat oracle), flattening to the flat Model for Perseus,
 # multi-step actions, the factored policy file; the `mdp` tool; gtests; a libFuzzer target.
 add_library(sigma_factored
-  src/pomdp/add.cc src/pomdp/add_queries.cc src/pomdp/huge_alloc.cc src/pomdp/spudd_reader.cc src/pomdp/spudd_vi.cc
+  src/pomdp/add.cc src/pomdp/add_queries.cc src/pomdp/aadd.cc src/pomdp/aadd_ops.cc src/pomdp/huge_alloc.cc src/pomdp/spudd_reader.cc src/pomdp/spudd_vi.cc
   src/pomdp/factored_flatten.cc src/pomdp/factored_policy.cc src/pomdp/multistep.cc)
 set_target_properties(sigma_factored PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(sigma_factored sigma_pomdp)
@@ -12,7 +12,7 @@ set_target_properties(sigma_mdp_tool PROPERTIES OUTPUT_NAME mdp)
 target_link_libraries(sigma_mdp_tool sigma_factored)
 install(TARGETS sigma_mdp_tool RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
-sigma_gtest(factored_test src/pomdp/add_test.cc src/pomdp/spudd_reader_test.cc
+sigma_gtest(factored_test src/pomdp/add_test.cc src/pomdp/aadd_test.cc src/pomdp/spudd_reader_test.cc
   src/pomdp/spudd_vi_test.cc src/pomdp/factored_flatten_test.cc src/pomdp/multistep_test.cc
   LIBS sigma_factored)
 
