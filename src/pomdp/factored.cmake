@@ -2,7 +2,8 @@
 # SPUDD value iteration (and the flat oracle), flattening to the flat Model for Perseus,
 # multi-step actions, the factored policy file; the `mdp` tool; gtests; a libFuzzer target.
 add_library(sigma_factored
-  src/pomdp/add.cc src/pomdp/add_queries.cc src/pomdp/aadd.cc src/pomdp/aadd_ops.cc src/pomdp/huge_alloc.cc src/pomdp/spudd_reader.cc src/pomdp/spudd_vi.cc
+  src/pomdp/add.cc src/pomdp/add_queries.cc src/pomdp/aadd.cc src/pomdp/aadd_ops.cc src/pomdp/huge_alloc.cc
+  src/pomdp/spudd_reader.cc src/pomdp/spudd_vi.cc src/pomdp/spudd_vi_affine.cc
   src/pomdp/factored_flatten.cc src/pomdp/factored_policy.cc src/pomdp/multistep.cc)
 set_target_properties(sigma_factored PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(sigma_factored sigma_pomdp)

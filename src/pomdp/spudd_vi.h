@@ -84,6 +84,24 @@ struct SpuddSolution {
   double approx_error_bound = 0;
 };
 
+// The variable-elimination schedule of one backup: next-state variables top-down (default) or
+// bottom-up, and for each action and step the CPTs (indices into act.cpt) that enter just
+// before that variable is summed out: a CPT enters at the first next-state variable in that
+// order that it tests or owns. Top-down replaces the primed variables at the top of V' by the
+// current-state variables their CPTs test, level by level; bottom-up (SPUDD's textbook order)
+// leaves the top primed variables and the current ones the lower CPTs test both in the
+// partial sums, which then branch on both (traffic_dual3: 580k-node partial sums against 60k).
+struct Schedule {
+  std::vector<int> order;                                  // next-state dd vars, bottom-up
+  std::vector<std::vector<std::vector<size_t>>> factors;  // [action][step] -> cpt indices
+  // [action][step]: every CPT entered so far has been summed over its own variable, so the
+  // rest of the regression is an expectation of the partial sum (non-expansive): merging its
+  // leaves there moves Q_a by at most the merge's change (times the discount).
+  std::vector<std::vector<char>> closed;
+};
+
+Schedule makeSchedule(FactoredModel* m, bool bottom_up, bool shared_first = false);
+
 // Resolved horizon (0 = infinite) and epsilon for a model and options.
 int effectiveHorizon(const FactoredModel& m, const ValueIterationOptions& o);
 double effectiveEpsilon(const FactoredModel& m, const ValueIterationOptions& o);

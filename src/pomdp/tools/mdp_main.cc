@@ -3,7 +3,7 @@
 //       [--approx T] [--approx-steps T] [--approx-mode merge|grid]
 //       [--approx-relative 1] [--max-nodes N | --max-memory-mb M]
 //       [--order top-down|bottom-up|shared-first] [--var-order file|controlled-first]
-//       [--gc-nodes N] [--snap S]
+//       [--gc-nodes N] [--snap S] [--dd add|affine]
 //       [--out FILE.policy] [--progress 1|2]
 //     Value iteration (SPUDD over ADDs, or flat on the enumerated model); prints one JSON line
 //     {"method","value_init","iterations","converged","bellman_error","seconds","cpu_seconds",
@@ -21,6 +21,8 @@
 //     --checkpoint FILE [--checkpoint-every N=25]: writes V_n (policy-file format, policy
 //     constant) and FILE.json {"iteration","bellman_error","cpu_seconds"} every N backups;
 //     --resume FILE continues value iteration from that V_n (the same iterates as one run).
+//     --dd affine: the same value iteration over affine ADDs (pomdp/spudd_vi_affine.h);
+//     --approx T then rounds V's normalised AADD coefficients to a 2^-k <= T grid.
 //   mdp flatten FILE --out FILE.pomdp [--discount G]
 //     Writes the enumerated POMDP in Cassandra's format (for `pomdp solve`); prints sizes.
 //   mdp info FILE      prints variables, actions, states, observations, dialect.
@@ -31,6 +33,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <iterator>
 #include <map>
@@ -42,6 +45,7 @@
 #include "pomdp/factored_policy.h"
 #include "pomdp/spudd_reader.h"
 #include "pomdp/spudd_vi.h"
+#include "pomdp/spudd_vi_affine.h"
 
 using namespace sigma::pomdp;
 namespace dd = sigma::dd;
@@ -61,7 +65,7 @@ int usage() {
                "           [--max-memory-mb M] [--order top-down|bottom-up|shared-first]\n"
                "           [--var-order file|controlled-first] [--gc-nodes N]\n"
                "           [--snap S] [--checkpoint FILE [--checkpoint-every N]] [--resume FILE]\n"
-               "           [--out FILE.policy] [--progress 1]\n"
+               "           [--out FILE.policy] [--progress 1] [--dd add|affine]\n"
                "       mdp flatten FILE --out FILE.pomdp [--discount G]\n"
                "       mdp info FILE\n";
   return 2;
@@ -99,6 +103,48 @@ VarOrder varOrder(const Args& args) {
   if (v == "file") return VarOrder::File;
   if (v == "controlled-first") return VarOrder::ControlledFirst;
   throw std::invalid_argument("--var-order: file or controlled-first, not " + v);
+}
+
+// `mdp solve --dd affine`: SPUDD value iteration over AADDs; the same JSON keys (the node
+// counts are AADD nodes), plus "dd": "affine".
+int solveAffine(FactoredModel* m, ValueIterationOptions o, bool progress,
+                std::function<void(int, int, size_t, size_t)> trace, const std::string& out,
+                double cpu_before) {
+  sigma::aadd::Manager am(sigma::aadd::Manager::aritiesOf(*m->mgr));
+  o.trace = trace;
+  std::function<void(const AffineSolution&, double)> report;
+  if (progress)
+    report = [&](const AffineSolution& s, double t) {
+      std::fprintf(stderr,
+                   "{\"iteration\": %d, \"bellman_error\": %.6g, \"seconds\": %.3f, "
+                   "\"cpu_seconds\": %.3f, \"value_nodes\": %zu, \"manager_nodes\": %zu, "
+                   "\"peak_rss_mb\": %.1f, \"rss_mb\": %.1f, \"approx_error_bound\": %.6g}\n",
+                   s.iterations, s.bellman_error, t, cpu_before + cpuSeconds(), s.value_nodes,
+                   am.numNodes(), peakRssMb(), currentRssMb(), s.approx_error_bound);
+    };
+  const AffineSolution s = affineValueIteration(m, &am, o, report);
+  if (!out.empty())
+    writeFactoredPolicy(out, *m, am.toAdd(m->mgr.get(), s.value), am.toAdd(m->mgr.get(), s.policy),
+                        s.value_init);
+  std::printf("{\"method\": \"spudd\", \"dd\": \"affine\", \"value_init\": %.12g, "
+              "\"iterations\": %d, \"converged\": %s, \"bellman_error\": %.3g, "
+              "\"seconds\": %.3f, \"cpu_seconds\": %.3f, \"peak_rss_mb\": %.1f, "
+              "\"add_nodes\": %zu, \"value_nodes\": %zu, \"policy_nodes\": %zu, "
+              "\"peak_nodes\": %zu, \"cache_hit_rate\": %.3f, \"states\": %.0f, "
+              "\"horizon\": %d, \"approx\": %g, \"approx_steps\": 0, "
+              "\"approx_error_bound\": %.6g",
+              s.value_init, s.iterations, s.converged ? "true" : "false", s.bellman_error,
+              s.seconds, cpuSeconds(), peakRssMb(),
+              am.size(std::vector<sigma::aadd::Edge>{s.value, s.policy}), s.value_nodes,
+              s.policy_nodes, s.peak_nodes,
+              am.cacheLookups() ? double(am.cacheHits()) / am.cacheLookups() : 0.0,
+              m->numStates(), effectiveHorizon(*m, o), o.approx_tolerance, s.approx_error_bound);
+  if (o.max_nodes) std::printf(", \"max_nodes\": %zu", o.max_nodes);
+  if (o.start_iteration > 0)
+    std::printf(", \"resumed_from\": %d, \"cpu_seconds_total\": %.3f", o.start_iteration,
+                cpu_before + cpuSeconds());
+  std::printf("}\n");
+  return 0;
 }
 
 int solve(const Args& args) {
@@ -184,6 +230,16 @@ int solve(const Args& args) {
     };
   const std::string method = args.get("method", "spudd");
   const std::string out = args.get("out", "");
+  const std::string ddkind = args.get("dd", "add");
+  if (ddkind != "add" && ddkind != "affine")
+    throw std::invalid_argument("--dd: add or affine, not " + ddkind);
+  if (ddkind == "affine") {
+    if (method != "spudd") throw std::invalid_argument("--dd affine needs --method spudd");
+    if (o.approx_step_tolerance > 0 || !checkpoint.empty())
+      throw std::invalid_argument("--dd affine: --approx-steps and --checkpoint are ADD-only");
+    return solveAffine(&m, o, progress, args.get("progress", "0") == "2" ? o.trace : nullptr,
+                       out, cpu_before);
+  }
   dd::NodeId value, policy;
   int iterations;
   bool converged;
