@@ -32,7 +32,7 @@ Manager::Manager(std::vector<int> arities) : arity_(std::move(arities)) {
   nodes_.push_back(Node{-1, 0});  // the terminal
   table_.assign(size_t(1) << 12, 0);
   cache_.resize(size_t(1) << 14);
-  setSnap(std::ldexp(1.0, -40));
+  setTolerance(std::ldexp(1.0, -36));
 }
 
 std::vector<int> Manager::aritiesOf(const dd::Manager& m) {
@@ -41,27 +41,32 @@ std::vector<int> Manager::aritiesOf(const dd::Manager& m) {
   return a;
 }
 
-void Manager::setSnap(double step) {
-  if (!(step > 0) || step > 0.25) throw std::invalid_argument("aadd::Manager: snap in (0, 1/4]");
-  int k = -std::ilogb(step);
-  if (std::ldexp(1.0, -k) > step) ++k;
-  snap_ = std::ldexp(1.0, -k);
-  inv_snap_ = std::ldexp(1.0, k);
+void Manager::setTolerance(double tol) {
+  if (!(tol > 0) || tol > 1.0 / 1024)
+    throw std::invalid_argument("aadd::Manager: tolerance in (0, 1/1024]");
+  tol_ = tol;
+  int k = -std::ilogb(64 * tol);  // hash grid: the power of two <= 64 tol
+  if (std::ldexp(1.0, -k) > 64 * tol) ++k;
+  inv_grid_ = std::ldexp(1.0, k);
 }
 
-double Manager::snapUnit(double x) const { return std::nearbyint(x * inv_snap_) * snap_; }
-
-uint64_t Manager::hashNode(int var, const Edge* kids) const {
+uint64_t Manager::hashNode(int var, const Edge* kids, const int64_t* cells) const {
   uint64_t h = uint64_t(var) * 0x2545F4914F6CDD1DULL;
   for (int i = 0; i < arity_[var]; ++i)
-    h = mix(mix(mix(h, bits(kids[i].c)), bits(kids[i].b)), kids[i].n);
+    h = mix(mix(mix(h, uint64_t(cells[2 * i])), uint64_t(cells[2 * i + 1])), kids[i].n);
   return h;
 }
 
 void Manager::insert(NodeId id) {
   const Node& nd = nodes_[id];
+  const int k = arity_[nd.var];
+  std::vector<int64_t> cells(2 * k);
+  for (int i = 0; i < k; ++i) {
+    cells[2 * i] = int64_t(std::floor(kids_[nd.first + i].c * inv_grid_));
+    cells[2 * i + 1] = int64_t(std::floor(kids_[nd.first + i].b * inv_grid_));
+  }
   const size_t mask = table_.size() - 1;
-  size_t s = hashNode(nd.var, &kids_[nd.first]) & mask;
+  size_t s = hashNode(nd.var, &kids_[nd.first], cells.data()) & mask;
   while (table_[s]) s = (s + 1) & mask;
   table_[s] = id;
   ++table_used_;
@@ -73,17 +78,56 @@ void Manager::growTable() {
   for (NodeId id = 1; id < nodes_.size(); ++id) insert(id);
 }
 
+// Tolerance-aware lookup: a node matches when its children have the same ids and
+// coefficients within tol_. The hash uses the grid cell of each coefficient; a coefficient
+// within tol_ of a cell boundary is also looked up in the neighbouring cell (up to 2^6 probe
+// sequences), so a match is found whichever side of the boundary round-off put it.
 NodeId Manager::findOrAdd(int var, const Edge* kids) {
   const int k = arity_[var];
-  const size_t mask = table_.size() - 1;
-  size_t s = hashNode(var, kids) & mask;
-  for (; table_[s]; s = (s + 1) & mask) {
-    const Node& nd = nodes_[table_[s]];
-    if (nd.var != var) continue;
-    bool same = true;
-    for (int i = 0; i < k && same; ++i) same = kids_[nd.first + i] == kids[i];
-    if (same) return table_[s];
+  int64_t cells_small[2 * kInline];
+  std::vector<int64_t> cells_big;
+  int64_t* cells = cells_small;
+  if (k > kInline) {
+    cells_big.resize(2 * k);
+    cells = cells_big.data();
   }
+  int alt_at[6], alt_by[6], n_alt = 0;
+  for (int j = 0; j < 2 * k; ++j) {
+    const double x = (j % 2 ? kids[j / 2].b : kids[j / 2].c) * inv_grid_;
+    cells[j] = int64_t(std::floor(x));
+    const double frac = x - double(cells[j]), near = tol_ * inv_grid_;
+    if (n_alt < 6 && (frac < near || frac > 1 - near)) {
+      alt_at[n_alt] = j;
+      alt_by[n_alt++] = frac < near ? -1 : 1;
+    }
+  }
+  const size_t mask = table_.size() - 1;
+  size_t home = 0;
+  for (int combo = 0; combo < (1 << n_alt); ++combo) {
+    for (int a = 0; a < n_alt; ++a)
+      if (combo >> a & 1) cells[alt_at[a]] += alt_by[a];
+    size_t s = hashNode(var, kids, cells) & mask;
+    for (int a = 0; a < n_alt; ++a)
+      if (combo >> a & 1) cells[alt_at[a]] -= alt_by[a];
+    if (combo == 0) home = s;
+    for (; table_[s]; s = (s + 1) & mask) {
+      const Node& nd = nodes_[table_[s]];
+      if (nd.var != var) continue;
+      bool same = true;
+      for (int i = 0; i < k && same; ++i) {
+        const Edge& e = kids_[nd.first + i];
+        same = e.n == kids[i].n && std::fabs(e.c - kids[i].c) <= tol_ &&
+               std::fabs(e.b - kids[i].b) <= tol_;
+      }
+      if (same) return table_[s];
+    }
+    if (combo == 0) {
+      size_t t = home;
+      while (table_[t]) t = (t + 1) & mask;
+      home = t;  // the free slot of the home sequence
+    }
+  }
+  size_t s = home;
   if (node_limit_ && nodes_.size() >= node_limit_)
     throw dd::NodeLimitExceeded("aadd::Manager: node budget of " + std::to_string(node_limit_) +
                                 " nodes exceeded");
@@ -114,16 +158,37 @@ Edge Manager::makeNode(int var, const Edge* in) {
     buf_big.resize(k);
     buf = buf_big.data();
   }
+  // The coefficients keep the range exactly [0, 1] (a child attaining lo gets c = 0,
+  // one attaining hi gets c + b = 1, no child exceeds 1), so minValue / maxValue stay exact
+  // and a function rebuilt from this node normalises to the same coefficients again.
+  int imin = -1, imax = -1;
+  for (int i = 0; i < k; ++i) {
+    if (imin < 0 && minValue(in[i]) == lo) imin = i;
+    if (imax < 0 && maxValue(in[i]) == hi) imax = i;
+  }
   for (int i = 0; i < k; ++i) {
     Edge e = in[i];
     if (e.n && e.b < 0) e = compose(Edge{e.c + e.b, -e.b, 0}, complement(e.n));
-    double c = snapUnit((e.c - lo) / r), b = e.n ? snapUnit(e.b / r) : 0;
+      double c = i == imin ? 0.0 : (e.c - lo) / r, b = e.n ? e.b / r : 0;
     c = std::min(1.0, std::max(0.0, c)) + 0.0;
-    buf[i] = b > 0 ? Edge{c, b, e.n} : Edge{c, 0, 0};
+    if (i == imax) {
+      if (e.n)
+        b = 1 - c;
+      else
+        c = 1;
+    }
+    b = std::min(b, 1 - c);
+    // A child whose variation is within the tolerance of this node's range is a constant
+    // (round-off left over from a cancellation; kept, it would split equal functions).
+    if (e.n && b <= tol_) {
+      c = i == imax ? 1.0 : i == imin ? 0.0 : c + b / 2;
+      b = 0;
+    }
+    buf[i] = e.n && b > 0 ? Edge{c, b, e.n} : Edge{c, 0, 0};
   }
-  // Children equal up to a few snap steps (round-off that survived the snapping) are equal.
+  // Children equal within the tolerance are equal.
   bool same = true;
-  const double tol = 8 * snap_;
+  const double tol = tol_;
   for (int i = 1; i < k && same; ++i)
     same = buf[i].n == buf[0].n && std::fabs(buf[i].c - buf[0].c) <= tol &&
            std::fabs(buf[i].b - buf[0].b) <= tol;

@@ -5,9 +5,13 @@
 // carry b = 0). Every other node is normalised: the functions its child edges denote have
 // minimum 0 and maximum 1 over all assignments (so f_n ranges exactly over [0, 1] and an
 // edge's range is [c, c + b]), and every child edge has b >= 0 (a child that would need a
-// negative scale is stored as its complement 1 - f). The normalised c and b of the child
-// edges are rounded to multiples of 2^-k (setSnap), so values equal up to round-off hash to
-// one node; nodes are unique, so equal normalised functions have equal ids. Sums of terms on
+// negative scale is stored as its complement 1 - f). The unique table matches the normalised
+// c and b of the child edges within a tolerance (setTolerance; hashed by grid cell, both cells
+// probed near a cell boundary), so functions equal up to round-off share one node; nodes are
+// unique, so equal normalised functions have equal ids. (Rounding the stored coefficients to a
+// grid instead does not work: the rounding error itself reaches the coefficients of the nodes
+// built from them, which then round to neighbouring grid points, and traffic_inst's partial
+// sums grew 1000x.) Sums of terms on
 // different variables cost one node per variable (an ADD needs one leaf per distinct sum).
 //
 // The operations normalise their operands before the cache lookup, as the paper does:
@@ -45,10 +49,10 @@ class Manager {
   int numVars() const { return int(arity_.size()); }
   int arity(int v) const { return arity_[v]; }
 
-  // Normalised c, b of child edges are rounded to multiples of 2^-k, the largest power of two
-  // <= step (default 2^-40 ~ 9.1e-13; the error this adds at a node is <= step / 2 of the
-  // range of the edge above it).
-  void setSnap(double step);
+  // Two nodes are the same when their child edges have the same ids and normalised c, b
+  // within tol (default 2^-36 ~ 1.5e-11); the error this adds at a node is <= 2 tol of the
+  // range of the edge above it.
+  void setTolerance(double tol);
 
   static Edge constant(double v) { return Edge{v, 0, 0}; }
   // The unique normalised node testing var with these children (each child's variables below
@@ -127,14 +131,13 @@ class Manager {
   Edge makeNode(int var, const Edge* kids);  // node() without the argument checks
   void growTable();
   void insert(NodeId id);
-  uint64_t hashNode(int var, const Edge* kids) const;
+  uint64_t hashNode(int var, const Edge* kids, const int64_t* cells) const;
   bool lookup(uint32_t tag, NodeId f, NodeId g, double p, double q, Edge* out);
   void store(uint32_t tag, NodeId f, NodeId g, double p, double q, const Edge& r);
   void sizeCache();
   // Child edge i of f at variable v (f itself when f does not test v), scaled by f's edge.
   Edge cofactor(const Edge& f, int v, int i) const;
   int top(const Edge& f) const { return f.n ? nodes_[f.n].var : 1 << 30; }
-  double snapUnit(double x) const;
 
   Edge addRec(NodeId f, NodeId g, double r);
   Edge mulRec(NodeId f, double p, NodeId g, double q);
@@ -157,7 +160,7 @@ class Manager {
   size_t table_used_ = 0;
   std::vector<CacheEntry> cache_;
   size_t lookups_ = 0, hits_ = 0, peak_nodes_ = 0, node_limit_ = 0;
-  double snap_ = 0, inv_snap_ = 0, zero_range_ = 0;
+  double tol_ = 0, inv_grid_ = 0, zero_range_ = 0;
   const std::vector<int>* rename_map_ = nullptr;
   uint32_t rename_serial_ = 0;
 };

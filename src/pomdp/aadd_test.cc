@@ -108,7 +108,7 @@ TEST(Aadd, EqualFunctionsShareOneNodeAndCollectKeepsRoots) {
   // (f + g) - g is f again, with as many nodes (the same node up to the snapping: a
   // coefficient of f + g may round to the neighbouring grid point), and f + g = g + f.
   const Edge back = fx.aadd.positive(fx.aadd.sub(fx.aadd.add(ef, eg), eg));
-  EXPECT_EQ(fx.aadd.size(back), fx.aadd.size(ef));
+  EXPECT_EQ(back.n, ef.n);
   EXPECT_NEAR(back.c, ef.c, 1e-9);
   EXPECT_NEAR(back.b, ef.b, 1e-9);
   fx.expectSame(back, f);
@@ -143,8 +143,8 @@ TEST(Aadd, AdditiveFunctionIsLinearInSizeAsAnAadd) {
   EXPECT_EQ(fx.add.size(f), size_t(2 * (1 << n) - 1));
   EXPECT_EQ(fx.aadd.size(e), size_t(n + 1));
   EXPECT_EQ(fx.aadd.size(fx.aadd.fromAdd(fx.add, f)), size_t(n + 1));
-  // The snapping of the normalised coefficients (2^-40) errs by <= depth x range x 2^-41.
-  const double tol = n * 3072 * std::ldexp(1.0, -41);
+  // The tolerance of the unique table (2^-36) errs by <= depth x range x 2^-35.
+  const double tol = n * 3072 * std::ldexp(1.0, -35);
   fx.expectSame(e, f, tol);
   fx.expectSame(fx.aadd.fromAdd(fx.add, fx.aadd.toAdd(&fx.add, e)), f, 2 * tol);
 }

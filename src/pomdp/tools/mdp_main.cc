@@ -109,8 +109,9 @@ VarOrder varOrder(const Args& args) {
 // counts are AADD nodes), plus "dd": "affine".
 int solveAffine(FactoredModel* m, ValueIterationOptions o, bool progress,
                 std::function<void(int, int, size_t, size_t)> trace, const std::string& out,
-                double cpu_before) {
+                double cpu_before, double aadd_tol) {
   sigma::aadd::Manager am(sigma::aadd::Manager::aritiesOf(*m->mgr));
+  if (aadd_tol > 0) am.setTolerance(aadd_tol);
   o.trace = trace;
   std::function<void(const AffineSolution&, double)> report;
   if (progress)
@@ -238,7 +239,7 @@ int solve(const Args& args) {
     if (o.approx_step_tolerance > 0 || !checkpoint.empty())
       throw std::invalid_argument("--dd affine: --approx-steps and --checkpoint are ADD-only");
     return solveAffine(&m, o, progress, args.get("progress", "0") == "2" ? o.trace : nullptr,
-                       out, cpu_before);
+                       out, cpu_before, args.num("aadd-tol", 0));
   }
   dd::NodeId value, policy;
   int iterations;
