@@ -13,7 +13,7 @@ set_target_properties(sigma_mdp_tool PROPERTIES OUTPUT_NAME mdp)
 target_link_libraries(sigma_mdp_tool sigma_factored)
 install(TARGETS sigma_mdp_tool RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
-sigma_gtest(factored_test src/pomdp/add_test.cc src/pomdp/aadd_test.cc src/pomdp/spudd_reader_test.cc
+sigma_gtest(factored_test src/pomdp/add_test.cc src/pomdp/aadd_test.cc src/pomdp/spudd_vi_affine_test.cc src/pomdp/spudd_reader_test.cc
   src/pomdp/spudd_vi_test.cc src/pomdp/factored_flatten_test.cc src/pomdp/multistep_test.cc
   LIBS sigma_factored)
 
