@@ -190,6 +190,20 @@ Edge Manager::sumOutRec(NodeId f, int var) {
 }
 
 Edge Manager::sumProduct(Edge f, Edge g, int var) {
+  // sum_v f_v g_v = (sum_v g_v) f_0 + sum_{v>0} g_v (f_v - f_0): when the g_v sum to a
+  // constant (a CPT of var), the products are of the differences f_v - f_0, which are small
+  // when f is additive in var (the products f_v g_v themselves are not additive: traffic_inst
+  // 12k-node products of a 1.2k-node partial sum, the differences 10x fewer nodes).
+  const int k = arity_.at(var);
+  Edge total = constant(0);
+  for (int i = 0; i < k; ++i) total = add(total, restrict(g, var, i));
+  if (!total.n) {
+    const Edge f0 = restrict(f, var, 0);
+    Edge s = scale(f0, total.c);
+    for (int i = 1; i < k; ++i)
+      s = add(s, mul(restrict(g, var, i), sub(restrict(f, var, i), f0)));
+    return s;
+  }
   Edge s = constant(0);
   for (int i = 0; i < arity_.at(var); ++i)
     s = add(s, mul(restrict(f, var, i), restrict(g, var, i)));
