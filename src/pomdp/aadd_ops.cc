@@ -97,7 +97,11 @@ Edge Manager::extremum(Edge f, Edge g, bool is_max) {
   if (is_max ? flo >= ghi : fhi <= glo) return f;
   if (is_max ? glo >= fhi : ghi <= flo) return g;
   if (f == g) return f;
-  if (!f.n || (g.n && g.n < f.n)) std::swap(f, g);
+  // ext(f, g) = g + ext(f - g, 0): f - g is small where f and g share structure (the Q_a of
+  // two actions that differ in a few CPTs), and the recursion against a constant keys on one
+  // node and one offset (traffic_inst backup 3: max_a Q_a 13 CPU s -> see docs).
+  if (f.n && g.n) return add(g, extremum(sub(f, g), constant(0), is_max));
+  if (!f.n) std::swap(f, g);
   // ext(c + s F, g) = c + s ext'(F, (g - c) / s), ext' = the other extremum when s < 0.
   const double s = f.b;
   const Edge gn = g.n ? Edge{(g.c - f.c) / s, g.b / s, g.n} : Edge{(g.c - f.c) / s, 0, 0};
