@@ -160,6 +160,9 @@ AffineSolution affineValueIteration(
 
   for (int it = sol.iterations + 1; it <= max_it; ++it) {
     bool out_of_time = false;
+    // The greedy policy (a running argmax, costlier than the max itself) is built in every
+    // backup of an infinite-horizon run, but only in the last one of a finite horizon.
+    const bool want_policy = horizon == 0 || it == max_it || opts.time_limit > 0;
     phase = 0;
     cur = 0;
     upto = 0;
@@ -202,8 +205,13 @@ AffineSolution affineValueIteration(
       } else {
         aadd::Edge new_policy;
         const aadd::Edge new_max = budgeted("max_a Q_a", a, -1, [&] {
-          const aadd::Edge better = am->sub(am->constant(1), am->greaterEq(Vmax, q));
-          new_policy = am->add(policy, am->mul(better, am->sub(am->constant(double(a)), policy)));
+          if (want_policy) {
+            const aadd::Edge better = am->sub(am->constant(1), am->greaterEq(Vmax, q));
+            new_policy =
+                am->add(policy, am->mul(better, am->sub(am->constant(double(a)), policy)));
+          } else {
+            new_policy = policy;
+          }
           return am->max(Vmax, q);
         });
         Vmax = new_max;

@@ -6,7 +6,9 @@
 //
 // Policy: the greedy policy of the last backup as an AADD whose values are action indices
 // (ties within 1e-9 of the values' magnitude go to the first action), built by the same running
-// argmax as the ADD path; --out converts value and policy to ADDs.
+// argmax as the ADD path -- in every backup of an infinite-horizon or time-limited run, only in
+// the last backup of a finite horizon (the argmax costs more than the max on traffic_inst);
+// --out converts value and policy to ADDs.
 //
 // Approximation (approx_tolerance > 0): after each backup V's normalised child coefficients
 // are rounded to multiples of 2^-k <= approx_tolerance (with approx_relative the same, since
