@@ -313,6 +313,38 @@ size_t Manager::size(const std::vector<Edge>& roots) const {
 
 size_t Manager::size(Edge f) const { return size(std::vector<Edge>{f}); }
 
+double Manager::meanProduct(Edge f, Edge g) const {
+  std::unordered_map<NodeId, double> mean;                // mean of f_n
+  std::unordered_map<uint64_t, double> pair;              // mean of f_n f_m
+  std::function<double(NodeId)> A = [&](NodeId n) -> double {
+    if (!n) return 0;
+    auto it = mean.find(n);
+    if (it != mean.end()) return it->second;
+    const int k = arity_[nodes_[n].var];
+    double s = 0;
+    for (int i = 0; i < k; ++i) {
+      const Edge e = kids_[nodes_[n].first + i];
+      s += e.c + e.b * A(e.n);
+    }
+    return mean[n] = s / k;
+  };
+  std::function<double(NodeId, NodeId)> M = [&](NodeId a, NodeId b) -> double {
+    if (!a || !b) return 0;
+    const uint64_t key = uint64_t(a) << 32 | b;
+    auto it = pair.find(key);
+    if (it != pair.end()) return it->second;
+    const Edge F{0, 1, a}, G{0, 1, b};
+    const int v = std::min(top(F), top(G)), k = arity_[v];
+    double s = 0;
+    for (int i = 0; i < k; ++i) {
+      const Edge x = cofactor(F, v, i), y = cofactor(G, v, i);
+      s += x.c * y.c + x.c * y.b * A(y.n) + x.b * y.c * A(x.n) + x.b * y.b * M(x.n, y.n);
+    }
+    return pair[key] = s / k;
+  };
+  return f.c * g.c + f.c * g.b * A(g.n) + f.b * g.c * A(f.n) + f.b * g.b * M(f.n, g.n);
+}
+
 Edge Manager::fromAdd(const dd::Manager& m, dd::NodeId f) {
   if (m.numVars() != numVars()) throw std::invalid_argument("aadd::fromAdd: other variables");
   std::unordered_map<dd::NodeId, Edge> memo;

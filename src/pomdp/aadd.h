@@ -94,6 +94,10 @@ class Manager {
   // Exact range of f (every node ranges over exactly [0, 1]).
   static double maxValue(const Edge& f) { return f.n ? f.c + (f.b > 0 ? f.b : 0) : f.c; }
   static double minValue(const Edge& f) { return f.n ? f.c + (f.b < 0 ? f.b : 0) : f.c; }
+  // The mean of f x g over all assignments (uniformly weighted), by a memoised recursion over
+  // node pairs (no product diagram: init x V summed out over 2^32 states would multiply the
+  // product's round-off by 2^32).
+  double meanProduct(Edge f, Edge g) const;
   // max_x |f(x) - g(x)|.
   double maxAbsDiff(Edge f, Edge g);
 

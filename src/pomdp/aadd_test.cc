@@ -92,6 +92,10 @@ TEST(Aadd, BinaryOperationsAgreeWithAdds) {
       fx.expectSame(fx.aadd.greaterEq(ef, eg), fx.add.apply(dd::Op::GreaterEq, f, g));
       fx.expectSame(fx.aadd.max(ef, ef), f);
       EXPECT_NEAR(fx.aadd.maxAbsDiff(ef, eg), fx.add.maxAbsDiff(f, g), 1e-9);
+      double mean = 0;
+      for (int i = 0; i < fx.total(); ++i)
+        mean += fx.add.evaluate(f, fx.assignment(i)) * fx.add.evaluate(g, fx.assignment(i));
+      EXPECT_NEAR(fx.aadd.meanProduct(ef, eg), mean / fx.total(), 1e-9);
       const int v = int(rng() % ar.size()), val = int(rng() % ar[v]);
       fx.expectSame(fx.aadd.restrict(ef, v, val), fx.add.restrict(f, v, val));
       fx.expectSame(fx.aadd.sumOut(ef, v), fx.add.sumOut(f, v));

@@ -248,9 +248,9 @@ AffineSolution affineValueIteration(
   sol.value_nodes = am->size(sol.value);
   sol.policy_nodes = am->size(sol.policy);
   sol.peak_nodes = am->peakNodes();
-  aadd::Edge p = am->mul(am_model.init, sol.value);
-  for (const auto& v : m->vars) p = am->sumOut(p, v.cur);
-  sol.value_init = p.c;
+  double states = 1;  // init and V test the current-state variables only
+  for (const auto& v : m->vars) states *= double(v.values.size());
+  sol.value_init = states * am->meanProduct(am_model.init, sol.value);
   return sol;
 }
 
