@@ -22,7 +22,8 @@
 //     constant) and FILE.json {"iteration","bellman_error","cpu_seconds"} every N backups;
 //     --resume FILE continues value iteration from that V_n (the same iterates as one run).
 //     --dd affine: the same value iteration over affine ADDs (pomdp/spudd_vi_affine.h);
-//     --approx T then rounds V's normalised AADD coefficients to a 2^-k <= T grid.
+//     --approx T then rounds V's normalised AADD coefficients to a 2^-k <= T grid;
+//     --aadd-tol T: the unique table's coefficient tolerance (2^-36).
 //   mdp flatten FILE --out FILE.pomdp [--discount G]
 //     Writes the enumerated POMDP in Cassandra's format (for `pomdp solve`); prints sizes.
 //   mdp info FILE      prints variables, actions, states, observations, dialect.
@@ -65,7 +66,7 @@ int usage() {
                "           [--max-memory-mb M] [--order top-down|bottom-up|shared-first]\n"
                "           [--var-order file|controlled-first] [--gc-nodes N]\n"
                "           [--snap S] [--checkpoint FILE [--checkpoint-every N]] [--resume FILE]\n"
-               "           [--out FILE.policy] [--progress 1] [--dd add|affine]\n"
+               "           [--out FILE.policy] [--progress 1] [--dd add|affine [--aadd-tol T]]\n"
                "       mdp flatten FILE --out FILE.pomdp [--discount G]\n"
                "       mdp info FILE\n";
   return 2;
