@@ -442,25 +442,17 @@ int floorAliasRun(int offfloor_min, int* reseeds) {
     }
     const auto rep = mcl.update(f, motionFromVo(noisyVo(traj[k ? k - 1 : 0].pose, T, voCov(), rng)));
     *reseeds += rep.reseeded;
-    if (std::getenv("MCL_TEST_VERBOSE"))
-      std::printf("frame %d best_cand_in %d offfloor %d best_part_in %d lost %d reseed %d err %.2f\n", k,
-                  rep.best_candidate_inliers, rep.best_candidate_offfloor_inliers,
-                  rep.best_particle_inliers, rep.lost, rep.reseeded,
-                  (mcl.meanPose().translation() - T.translation()).norm());
     if (k >= 3) worst = std::max(worst, (mcl.meanPose().translation() - T.translation()).norm());
   }
   return static_cast<int>(std::lround(100 * worst));
 }
 
 TEST(SigmaMcl, AFloorOnlyLookAlikeIsNotALostTrack) {
-  int reseeds = 0;
-  const int worst_cm = floorAliasRun(6, &reseeds);
+  int reseeds = 0, old_reseeds = 0;
+  EXPECT_LT(floorAliasRun(6, &reseeds), 20) << "the filter stayed on the track (cm)";
   EXPECT_EQ(reseeds, 0);
-  EXPECT_LT(worst_cm, 20) << "the filter stayed on the track";
-  int old_reseeds = 0;
-  const int old_worst_cm = floorAliasRun(0, &old_reseeds);
-  EXPECT_GE(old_reseeds, 1) << "the old rule re-seeds onto the alias";
-  EXPECT_GT(old_worst_cm, 300);
+  EXPECT_GT(floorAliasRun(0, &old_reseeds), 300) << "the old rule jumps onto the alias (cm)";
+  EXPECT_GE(old_reseeds, 1);
 }
 
 // A view the map does not hold (a wall the mapping tour never faced): every correspondence is

@@ -33,6 +33,36 @@ double expectOverInit(FactoredModel* m, dd::NodeId f) {
   return mg.value(p);
 }
 
+PrefixPlan planSharedPrefixes(const FactoredModel& m, const Schedule& sched) {
+  const size_t steps = sched.order.size(), nA = m.actions.size();
+  PrefixPlan pp;
+  pp.needed.assign(nA * steps, 0);
+  pp.start.assign(nA, -1);
+  auto ids = [&](size_t act, size_t k) {
+    std::vector<dd::NodeId> out;
+    for (size_t i : sched.factors[act][k]) out.push_back(m.actions[act].cpt[i]);
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  for (size_t a = 1; a < nA; ++a) {
+    long best = -1;
+    size_t best_b = 0;
+    for (size_t b = 0; b < a; ++b) {
+      long K = -1;
+      while (K + 1 < long(steps) && ids(a, K + 1) == ids(b, K + 1)) ++K;
+      if (K > best) {
+        best = K;
+        best_b = b;
+      }
+    }
+    if (best >= 0) {
+      pp.start[a] = long(best_b * steps) + best;
+      pp.needed[pp.start[a]] = 1;
+    }
+  }
+  return pp;
+}
+
 Schedule makeSchedule(FactoredModel* m, bool bottom_up, bool shared_first) {
   dd::Manager& mg = *m->mgr;
   Schedule s;
@@ -145,31 +175,9 @@ struct Backup {
   }
 
   void plan() {
-    const size_t steps = sched.order.size(), nA = m->actions.size();
-    needed.assign(nA * steps, 0);
-    start.assign(nA, -1);
-    auto ids = [&](size_t act, size_t k) {
-      std::vector<dd::NodeId> out;
-      for (size_t i : sched.factors[act][k]) out.push_back(m->actions[act].cpt[i]);
-      std::sort(out.begin(), out.end());
-      return out;
-    };
-    for (size_t a = 1; a < nA; ++a) {
-      long best = -1;
-      size_t best_b = 0;
-      for (size_t b = 0; b < a; ++b) {
-        long K = -1;
-        while (K + 1 < long(steps) && ids(a, K + 1) == ids(b, K + 1)) ++K;
-        if (K > best) {
-          best = K;
-          best_b = b;
-        }
-      }
-      if (best >= 0) {
-        start[a] = long(best_b * steps) + best;
-        needed[start[a]] = 1;
-      }
-    }
+    PrefixPlan pp = planSharedPrefixes(*m, sched);
+    start = std::move(pp.start);
+    needed = std::move(pp.needed);
   }
 
   bool run(dd::NodeId* V, double deadline) {

@@ -102,6 +102,15 @@ struct Schedule {
 
 Schedule makeSchedule(FactoredModel* m, bool bottom_up, bool shared_first = false);
 
+// Prefix sharing between actions: start[a] = b * steps + K when action a's CPTs at steps 0..K
+// are those of an earlier action b (the longest such prefix; -1: none), so a's regression
+// starts from b's partial sum after step K; needed[b * steps + K] marks those partial sums.
+struct PrefixPlan {
+  std::vector<long> start;
+  std::vector<char> needed;
+};
+PrefixPlan planSharedPrefixes(const FactoredModel& m, const Schedule& sched);
+
 // Resolved horizon (0 = infinite) and epsilon for a model and options.
 int effectiveHorizon(const FactoredModel& m, const ValueIterationOptions& o);
 double effectiveEpsilon(const FactoredModel& m, const ValueIterationOptions& o);

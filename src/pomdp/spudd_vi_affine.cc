@@ -92,27 +92,9 @@ AffineSolution affineValueIteration(
 
   // Prefix sharing (as in the ADD path): action a starts after step K of an earlier action b
   // when their CPTs at steps 0..K are the same ADDs.
-  std::vector<long> start(nA, -1);
-  std::vector<char> needed(nA * steps, 0);
-  auto ids = [&](size_t act, size_t k) {
-    std::vector<dd::NodeId> out;
-    for (size_t i : sched.factors[act][k]) out.push_back(m->actions[act].cpt[i]);
-    std::sort(out.begin(), out.end());
-    return out;
-  };
-  for (size_t a = 1; a < nA; ++a) {
-    long best = -1;
-    size_t best_b = 0;
-    for (size_t b = 0; b < a; ++b) {
-      long K = -1;
-      while (K + 1 < long(steps) && ids(a, K + 1) == ids(b, K + 1)) ++K;
-      if (K > best) best = K, best_b = b;
-    }
-    if (best >= 0) {
-      start[a] = long(best_b * steps) + best;
-      needed[start[a]] = 1;
-    }
-  }
+  const PrefixPlan prefixes = planSharedPrefixes(*m, sched);
+  const std::vector<long>& start = prefixes.start;
+  const std::vector<char>& needed = prefixes.needed;
 
   AffineSolution sol;
   sol.value = opts.start_iteration > 0 ? am->fromAdd(mg, opts.start_value) : am->constant(0);
