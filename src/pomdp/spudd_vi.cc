@@ -10,12 +10,21 @@
 namespace sigma {
 namespace pomdp {
 
-namespace {
-double now() {
+double viSeconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
       .count();
 }
-}  // namespace
+
+bool backupEnds(int it, int horizon, double bellman_error, double threshold, double deadline,
+                bool* converged) {
+  if (horizon > 0) {
+    *converged = it == horizon;
+  } else if (bellman_error < threshold) {
+    *converged = true;
+    return true;
+  }
+  return deadline > 0 && viSeconds() > deadline;
+}
 
 int effectiveHorizon(const FactoredModel& m, const ValueIterationOptions& o) {
   return o.horizon >= 0 ? o.horizon : m.horizon;
@@ -215,7 +224,7 @@ struct Backup {
           err[at] += e;
         }
         if (trace && *trace) (*trace)(int(a), int(k), mg.size(acc[at]), mg.numNodes());
-        if (deadline > 0 && now() > deadline) return false;
+        if (deadline > 0 && viSeconds() > deadline) return false;
         collect(V, at + 1, false);
       }
       const FactoredAction& act = m->actions[a];
@@ -269,7 +278,7 @@ std::vector<dd::NodeId> spuddBackup(FactoredModel* m, dd::NodeId V, double deadl
 
 SpuddSolution spuddValueIteration(FactoredModel* m, const ValueIterationOptions& opts) {
   dd::Manager& mg = *m->mgr;
-  const double t0 = now();
+  const double t0 = viSeconds();
   const int horizon = effectiveHorizon(*m, opts);
   const double eps = effectiveEpsilon(*m, opts);
   const double g = m->discount;
@@ -321,14 +330,8 @@ SpuddSolution spuddValueIteration(FactoredModel* m, const ValueIterationOptions&
       sol.value = V;
       sol.iterations = it;
       sol.value_nodes = mg.size(sol.value);
-      if (opts.progress) opts.progress(sol, now() - t0);
-      if (horizon > 0) {
-        sol.converged = it == horizon;
-      } else if (sol.bellman_error < threshold) {
-        sol.converged = true;
-        break;
-      }
-      if (deadline > 0 && now() > deadline) break;
+      if (opts.progress) opts.progress(sol, viSeconds() - t0);
+      if (backupEnds(it, horizon, sol.bellman_error, threshold, deadline, &sol.converged)) break;
       if (mg.numNodes() > std::max(opts.gc_nodes, 2 * live)) collectAll();
     }
   } catch (const dd::NodeLimitExceeded& e) {
@@ -342,7 +345,7 @@ SpuddSolution spuddValueIteration(FactoredModel* m, const ValueIterationOptions&
   }
   mg.setNodeLimit(old_limit);
   mg.setLeafSnap(old_snap);
-  sol.seconds = now() - t0;
+  sol.seconds = viSeconds() - t0;
   sol.value_nodes = mg.size(sol.value);
   sol.policy_nodes = mg.size(sol.policy);
   sol.peak_nodes = mg.peakNodes();
@@ -352,7 +355,7 @@ SpuddSolution spuddValueIteration(FactoredModel* m, const ValueIterationOptions&
 
 FlatSolution flatValueIteration(const Model& m, int horizon, double epsilon, int max_iterations,
                                 double time_limit) {
-  const double t0 = now();
+  const double t0 = viSeconds();
   const double g = m.discount;
   if (horizon <= 0 && g >= 1)
     throw std::invalid_argument("flatValueIteration: discount 1 needs a finite horizon");
@@ -380,9 +383,9 @@ FlatSolution flatValueIteration(const Model& m, int horizon, double epsilon, int
       sol.converged = true;
       break;
     }
-    if (time_limit > 0 && now() - t0 > time_limit) break;
+    if (time_limit > 0 && viSeconds() - t0 > time_limit) break;
   }
-  sol.seconds = now() - t0;
+  sol.seconds = viSeconds() - t0;
   return sol;
 }
 

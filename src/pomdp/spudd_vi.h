@@ -105,6 +105,13 @@ Schedule makeSchedule(FactoredModel* m, bool bottom_up, bool shared_first = fals
 // Prefix sharing between actions: start[a] = b * steps + K when action a's CPTs at steps 0..K
 // are those of an earlier action b (the longest such prefix; -1: none), so a's regression
 // starts from b's partial sum after step K; needed[b * steps + K] marks those partial sums.
+// Monotonic wall clock [s] (the solvers' time limits and timings).
+double viSeconds();
+// After backup `it`: sets *converged (finite horizon: it == horizon; else the Bellman error
+// below threshold); true when value iteration stops here (converged, or past the deadline).
+bool backupEnds(int it, int horizon, double bellman_error, double threshold, double deadline,
+                bool* converged);
+
 struct PrefixPlan {
   std::vector<long> start;
   std::vector<char> needed;

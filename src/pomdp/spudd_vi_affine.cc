@@ -11,11 +11,6 @@ namespace sigma {
 namespace pomdp {
 
 namespace {
-double now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
-
 struct AffineModel {
   std::vector<std::vector<aadd::Edge>> cpt;  // [action][state variable]
   std::vector<aadd::Edge> rc;                // [action] R - C_a
@@ -69,7 +64,7 @@ AffineSolution affineValueIteration(
     FactoredModel* m, aadd::Manager* am, const ValueIterationOptions& opts,
     const std::function<void(const AffineSolution&, double)>& progress) {
   dd::Manager& mg = *m->mgr;
-  const double t0 = now();
+  const double t0 = viSeconds();
   const int horizon = effectiveHorizon(*m, opts);
   const double eps = effectiveEpsilon(*m, opts), g = m->discount;
   if (horizon == 0 && g >= 1)
@@ -168,7 +163,7 @@ AffineSolution affineValueIteration(
         });
         upto = at + 1;
         if (opts.trace) opts.trace(int(a), int(k), am->size(acc[at]), am->numNodes());
-        if (deadline > 0 && now() > deadline) {
+        if (deadline > 0 && viSeconds() > deadline) {
           out_of_time = true;
           break;
         }
@@ -214,19 +209,13 @@ AffineSolution affineValueIteration(
     sol.value = V;
     sol.iterations = it;
     sol.value_nodes = am->size(sol.value);
-    if (progress) progress(sol, now() - t0);
-    if (horizon > 0) {
-      sol.converged = it == horizon;
-    } else if (sol.bellman_error < threshold) {
-      sol.converged = true;
-      break;
-    }
-    if (deadline > 0 && now() > deadline) break;
+    if (progress) progress(sol, viSeconds() - t0);
+    if (backupEnds(it, horizon, sol.bellman_error, threshold, deadline, &sol.converged)) break;
     Vp = am->constant(0);
     collect(false);
   }
   am->setNodeLimit(0);
-  sol.seconds = now() - t0;
+  sol.seconds = viSeconds() - t0;
   sol.value_nodes = am->size(sol.value);
   sol.policy_nodes = am->size(sol.policy);
   sol.peak_nodes = am->peakNodes();
