@@ -106,6 +106,36 @@ VarOrder varOrder(const Args& args) {
   throw std::invalid_argument("--var-order: file or controlled-first, not " + v);
 }
 
+// The head of `mdp solve`'s JSON line (both diagram kinds; `dd` empty: not printed), without
+// the closing brace: the caller adds its approximation keys, then solveJsonTail.
+struct SolveJson {
+  std::string method, dd;
+  double value_init = 0, bellman = 0, seconds = 0, cache_hit_rate = 0, states = 0;
+  int iterations = 0, horizon = 0;
+  bool converged = false;
+  size_t add_nodes = 0, value_nodes = 0, policy_nodes = 0, peak_nodes = 0;
+};
+void printSolveJsonHead(const SolveJson& j) {
+  std::printf("{\"method\": \"%s\", ", j.method.c_str());
+  if (!j.dd.empty()) std::printf("\"dd\": \"%s\", ", j.dd.c_str());
+  std::printf("\"value_init\": %.12g, \"iterations\": %d, \"converged\": %s, "
+              "\"bellman_error\": %.3g, \"seconds\": %.3f, \"cpu_seconds\": %.3f, "
+              "\"peak_rss_mb\": %.1f, \"add_nodes\": %zu, \"value_nodes\": %zu, "
+              "\"policy_nodes\": %zu, \"peak_nodes\": %zu, \"cache_hit_rate\": %.3f, "
+              "\"states\": %.0f, \"horizon\": %d",
+              j.value_init, j.iterations, j.converged ? "true" : "false", j.bellman, j.seconds,
+              cpuSeconds(), peakRssMb(), j.add_nodes, j.value_nodes, j.policy_nodes, j.peak_nodes,
+              j.cache_hit_rate, j.states, j.horizon);
+}
+// The node budget and, when resumed, where from and the CPU time of the earlier runs; "}".
+void printSolveJsonTail(const ValueIterationOptions& o, double cpu_before) {
+  if (o.max_nodes) std::printf(", \"max_nodes\": %zu", o.max_nodes);
+  if (o.start_iteration > 0)
+    std::printf(", \"resumed_from\": %d, \"cpu_seconds_total\": %.3f", o.start_iteration,
+                cpu_before + cpuSeconds());
+  std::printf("}\n");
+}
+
 // `mdp solve --dd affine`: SPUDD value iteration over AADDs; the same JSON keys (the node
 // counts are AADD nodes), plus "dd": "affine".
 int solveAffine(FactoredModel* m, ValueIterationOptions o, bool progress,
@@ -128,24 +158,25 @@ int solveAffine(FactoredModel* m, ValueIterationOptions o, bool progress,
   if (!out.empty())
     writeFactoredPolicy(out, *m, am.toAdd(m->mgr.get(), s.value), am.toAdd(m->mgr.get(), s.policy),
                         s.value_init);
-  std::printf("{\"method\": \"spudd\", \"dd\": \"affine\", \"value_init\": %.12g, "
-              "\"iterations\": %d, \"converged\": %s, \"bellman_error\": %.3g, "
-              "\"seconds\": %.3f, \"cpu_seconds\": %.3f, \"peak_rss_mb\": %.1f, "
-              "\"add_nodes\": %zu, \"value_nodes\": %zu, \"policy_nodes\": %zu, "
-              "\"peak_nodes\": %zu, \"cache_hit_rate\": %.3f, \"states\": %.0f, "
-              "\"horizon\": %d, \"approx\": %g, \"approx_steps\": 0, "
-              "\"approx_error_bound\": %.6g",
-              s.value_init, s.iterations, s.converged ? "true" : "false", s.bellman_error,
-              s.seconds, cpuSeconds(), peakRssMb(),
-              am.size(std::vector<sigma::aadd::Edge>{s.value, s.policy}), s.value_nodes,
-              s.policy_nodes, s.peak_nodes,
-              am.cacheLookups() ? double(am.cacheHits()) / am.cacheLookups() : 0.0,
-              m->numStates(), effectiveHorizon(*m, o), o.approx_tolerance, s.approx_error_bound);
-  if (o.max_nodes) std::printf(", \"max_nodes\": %zu", o.max_nodes);
-  if (o.start_iteration > 0)
-    std::printf(", \"resumed_from\": %d, \"cpu_seconds_total\": %.3f", o.start_iteration,
-                cpu_before + cpuSeconds());
-  std::printf("}\n");
+  SolveJson j;
+  j.method = "spudd";
+  j.dd = "affine";
+  j.value_init = s.value_init;
+  j.iterations = s.iterations;
+  j.converged = s.converged;
+  j.bellman = s.bellman_error;
+  j.seconds = s.seconds;
+  j.add_nodes = am.size(std::vector<sigma::aadd::Edge>{s.value, s.policy});
+  j.value_nodes = s.value_nodes;
+  j.policy_nodes = s.policy_nodes;
+  j.peak_nodes = s.peak_nodes;
+  j.cache_hit_rate = am.cacheLookups() ? double(am.cacheHits()) / am.cacheLookups() : 0.0;
+  j.states = m->numStates();
+  j.horizon = effectiveHorizon(*m, o);
+  printSolveJsonHead(j);
+  std::printf(", \"approx\": %g, \"approx_steps\": 0, \"approx_error_bound\": %.6g",
+              o.approx_tolerance, s.approx_error_bound);
+  printSolveJsonTail(o, cpu_before);
   return 0;
 }
 
@@ -276,28 +307,27 @@ int solve(const Args& args) {
     throw std::invalid_argument("--method: spudd or flat, not " + method);
   }
   if (!out.empty()) writeFactoredPolicy(out, m, value, policy, value_init);
-  const size_t vn = m.mgr->size(value), pn = m.mgr->size(policy);
-  std::printf("{\"method\": \"%s\", \"value_init\": %.12g, \"iterations\": %d, \"converged\": "
-              "%s, \"bellman_error\": %.3g, \"seconds\": %.3f, \"cpu_seconds\": %.3f, "
-              "\"peak_rss_mb\": %.1f, "
-              "\"add_nodes\": %zu, \"value_nodes\": %zu, \"policy_nodes\": %zu, "
-              "\"peak_nodes\": %zu, \"cache_hit_rate\": %.3f, \"states\": %.0f, "
-              "\"horizon\": %d",
-              method.c_str(), value_init, iterations, converged ? "true" : "false", bellman,
-              seconds, cpuSeconds(), peakRssMb(), m.mgr->size(std::vector<dd::NodeId>{value, policy}), vn, pn,
-              peak_nodes,
-              m.mgr->cacheLookups() ? double(m.mgr->cacheHits()) / m.mgr->cacheLookups() : 0.0,
-              m.numStates(), effectiveHorizon(m, o));
+  SolveJson j;
+  j.method = method;
+  j.value_init = value_init;
+  j.iterations = iterations;
+  j.converged = converged;
+  j.bellman = bellman;
+  j.seconds = seconds;
+  j.add_nodes = m.mgr->size(std::vector<dd::NodeId>{value, policy});
+  j.value_nodes = m.mgr->size(value);
+  j.policy_nodes = m.mgr->size(policy);
+  j.peak_nodes = peak_nodes;
+  j.cache_hit_rate = m.mgr->cacheLookups() ? double(m.mgr->cacheHits()) / m.mgr->cacheLookups() : 0.0;
+  j.states = m.numStates();
+  j.horizon = effectiveHorizon(m, o);
+  printSolveJsonHead(j);
   if (method == "spudd")
     std::printf(", \"approx\": %g, \"approx_steps\": %g, \"approx_mode\": \"%s\", "
                 "\"approx_relative\": %s, \"approx_error_bound\": %.6g",
                 o.approx_tolerance, o.approx_step_tolerance, amode.c_str(),
                 o.approx_relative ? "true" : "false", error_bound);
-  if (o.max_nodes) std::printf(", \"max_nodes\": %zu", o.max_nodes);
-  if (o.start_iteration > 0)  // resumed: where from, and the CPU time of the earlier runs
-    std::printf(", \"resumed_from\": %d, \"cpu_seconds_total\": %.3f", o.start_iteration,
-                cpu_before + cpuSeconds());
-  std::printf("}\n");
+  printSolveJsonTail(o, cpu_before);
   return 0;
 }
 
