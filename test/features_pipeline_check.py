@@ -40,9 +40,16 @@ class FeaturesPipeline(CollectingTest, unittest.TestCase):
         with self.lock:
             msgs = list(self.features)
         self.assertGreaterEqual(len(msgs), 3)
+        # Features of frames the image subscriber connected too late to see are not checked
+        # against the image stamps (subscriptions connect one by one: a race, not an error).
+        first_image = min(self.left_stamps) if self.left_stamps else None
+        self.assertIsNotNone(first_image, 'no /stereo/left/image_raw received')
+        seen = [m for m in msgs if m.header.stamp.to_nsec() >= first_image]
+        self.assertGreaterEqual(len(seen), 2)
         for m in msgs:
             self.assertEqual(m.header.frame_id, self.info.header.frame_id)
-            self.assertIn(m.header.stamp.to_nsec(), self.left_stamps)
+            if m in seen:
+                self.assertIn(m.header.stamp.to_nsec(), self.left_stamps)
             self.assertGreater(len(m.features), 50)
             self.assertGreaterEqual(m.left_keypoints, len(m.features))
             for f in m.features[:50]:
