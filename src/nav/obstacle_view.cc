@@ -52,9 +52,10 @@ void projectView(const cv::Mat& disparity, const cv::Mat& floor_mask, const Ster
     for (int u = p.left_margin; u < disparity.cols; u += step) {
       if (!(d[u] > 0)) continue;
       const Eigen::Vector3d P = T_map_cam * cam.triangulate(u, v, d[u]);
-      if ((P.head<2>() - cam_xy).norm() > p.max_range) continue;
+      const double range = (P.head<2>() - cam_xy).norm();
+      if (range > p.max_range) continue;
       if (m[u]) free_points->push_back(P.head<2>());
-      else if (P.z() >= std::max(p.min_height, cam_h * p.floor_disparity_margin / d[u]) &&
+      else if (range <= p.obstacle_range && P.z() >= std::max(p.min_height, cam_h * p.floor_disparity_margin / d[u]) &&
                P.z() <= p.max_height)
         obstacles->push_back(P.head<2>());
     }

@@ -31,6 +31,11 @@ void cleanMask(cv::Mat* mask, int ksize);
 struct ProjectionParams {
   int pixel_step = 2;            // every n-th row / column
   double max_range = 4.0;        // [m] ignore pixels farther than this (along the floor)
+  // Obstacle pixels farther than this are not marked (costmap_2d's obstacle_range; floor pixels
+  // still clear up to max_range). Depth error grows with range^2: with f*b = 30 px m (320 px,
+  // 0.12 m baseline) one px of disparity is 0.2 m at 2.5 m but 0.5 m at 4 m, and a far wall's
+  // few-px mismatch lands as a phantom at the end of the range [m].
+  double obstacle_range = 2.5;
   double min_height = 0.05;      // [m] obstacle pixels between min and max height above floor
   double max_height = 1.6;
   // A floor pixel whose disparity reads delta px too large triangulates H * delta / d above the
@@ -40,7 +45,8 @@ struct ProjectionParams {
   int left_margin = 64;          // SGBM's left border without a full search range [px]
 };
 // Projects pixels into the map frame (z up, floor at z = 0): floor-mask pixels to
-// `free_points`, non-floor pixels with a disparity and a height in range to `obstacles`.
+// `free_points`, non-floor pixels with a disparity, a height in range and within obstacle_range to
+// `obstacles`.
 // `T_map_cam` = the left optical frame in the map.
 void projectView(const cv::Mat& disparity, const cv::Mat& floor_mask, const StereoCamera& cam,
                  const Eigen::Isometry3d& T_map_cam, const ProjectionParams& p,

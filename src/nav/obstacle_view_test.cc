@@ -51,6 +51,45 @@ TEST(ProjectView, FloorDisparityErrorsAreNotObstacles) {
   EXPECT_EQ(obstaclesFor(1.0, p, &h), 1u);
 }
 
+// A wall pixel 1 m up, straight ahead at `depth` (level camera), plus a floor-mask pixel at the
+// same depth: how many of each projectView keeps.
+void wallAndFloorAt(double depth, const ProjectionParams& p, size_t* obst, size_t* fr) {
+  const StereoCamera cam = StereoCamera::fromFov(320, 240, 66 * M_PI / 180, 0.12);
+  const Eigen::Isometry3d T = camera(0.0);
+  const float d = float(cam.fx * cam.baseline / depth);
+  cv::Mat disp(240, 320, CV_32F, cv::Scalar(0)), mask(240, 320, CV_8U, cv::Scalar(0));
+  disp.at<float>(120, 160) = d;
+  disp.at<float>(120, 200) = d;
+  mask.at<unsigned char>(120, 200) = 255;
+  std::vector<Eigen::Vector2d> o, f;
+  projectView(disp, mask, cam, T, p, &o, &f);
+  *obst = o.size();
+  *fr = f.size();
+  if (!o.empty()) {
+    EXPECT_NEAR(o[0].x(), depth, 1e-6);
+  }
+}
+
+// Obstacles are marked within obstacle_range only (a far wall read a few px too close became a
+// phantom band across the corridor at the 4 m max_range); floor pixels clear up to max_range.
+TEST(ProjectView, ObstaclesBeyondObstacleRangeAreNotMarked) {
+  ProjectionParams p;
+  p.left_margin = 0;
+  ASSERT_LT(p.obstacle_range, p.max_range);
+  size_t o = 0, f = 0;
+  wallAndFloorAt(0.8 * p.obstacle_range, p, &o, &f);
+  EXPECT_EQ(o, 1u);
+  EXPECT_EQ(f, 1u);
+  wallAndFloorAt(0.5 * (p.obstacle_range + p.max_range), p, &o, &f);
+  EXPECT_EQ(o, 0u) << "beyond obstacle_range";
+  EXPECT_EQ(f, 1u) << "floor still clears";
+  wallAndFloorAt(1.1 * p.max_range, p, &o, &f);
+  EXPECT_EQ(o + f, 0u);
+  p.obstacle_range = p.max_range;  // the old rule marks the far wall pixel
+  wallAndFloorAt(0.5 * (2.5 + p.max_range), p, &o, &f);
+  EXPECT_EQ(o, 1u);
+}
+
 }  // namespace
 }  // namespace nav
 }  // namespace sigma

@@ -175,6 +175,7 @@ class NavigatorNodelet : public nodelet::Nodelet {
     cp_.obstacle_range_error = c.obstacle_range_error;
     mask_median_ = c.mask_median;
     proj_.max_range = c.max_range;
+    proj_.obstacle_range = c.obstacle_range;
     proj_.floor_disparity_margin = c.floor_disparity_margin;
     windows_.top = c.window_top;
     try {
