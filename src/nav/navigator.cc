@@ -134,6 +134,12 @@ bool Navigator::footprintClear(const Eigen::Vector2d& a, const Eigen::Vector2d& 
   return true;
 }
 
+bool Navigator::goalBesideStatic() const {
+  int gx, gy;
+  return cm_->cellOf(goal_.head<2>(), &gx, &gy) &&
+         cm_->staticObstacleDistance(gx, gy) - 0.5 * cm_->resolution() < p_.dock_clearance;
+}
+
 bool Navigator::choosePredock(const Eigen::Vector2d& from, std::string* why) {
   if (!(p_.dock_clearance > 0)) return false;
   const Eigen::Vector2d g = goal_.head<2>();
@@ -323,7 +329,10 @@ NavCommand Navigator::approach(const Eigen::Vector3d& pose, double now) {
   c.status = NavStatus::kActive;
   const Eigen::Vector2d dxy = goal_.head<2>() - pose.head<2>();
   const double d = dxy.norm();
-  if (short_by_ <= 0 && d > p_.xy_goal_tolerance * (reached_xy_ ? 2.0 : 1.0)) {
+  const bool static_dock = dock_ && goalBesideStatic();
+  const double xy_tol = static_dock ? p_.dock_xy_goal_tolerance : p_.xy_goal_tolerance;
+  const double yaw_tol = static_dock ? p_.dock_yaw_goal_tolerance : p_.yaw_goal_tolerance;
+  if (short_by_ <= 0 && d > xy_tol * (reached_xy_ ? 2.0 : 1.0)) {
     reached_xy_ = false;
     const double bearing = wrap(std::atan2(dxy.y(), dxy.x()) - pose.z());
     if (std::abs(bearing) > 0.3) {
@@ -354,15 +363,12 @@ NavCommand Navigator::approach(const Eigen::Vector3d& pose, double now) {
     // the goal heading and the goal ends there (the text says so).
     // Not for a goal beside a static obstacle (a dock: precise, and what blocks it is most
     // likely the local layer's stereo phantoms, which the recoveries clear).
-    int gx, gy;
-    const bool beside_static = cm_->cellOf(goal_.head<2>(), &gx, &gy) &&
-                               cm_->staticObstacleDistance(gx, gy) - 0.5 * cm_->resolution() < p_.dock_clearance;
-    if (beside_static || !(d <= p_.blocked_goal_tolerance && now - wait_since_ >= p_.blocked_goal_wait)) return c;
+    if (goalBesideStatic() || !(d <= p_.blocked_goal_tolerance && now - wait_since_ >= p_.blocked_goal_wait)) return c;
     short_by_ = d;
   }
   reached_xy_ = true;
   const double err = wrap(goal_.z() - pose.z());
-  if (std::abs(err) < p_.yaw_goal_tolerance) {
+  if (std::abs(err) < yaw_tol) {
     status_ = NavStatus::kSucceeded;
     path_.clear();
     c.status = status_;

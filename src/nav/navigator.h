@@ -56,6 +56,12 @@ struct NavigatorParams {
   double dock_facing = 1.5;          // [m] ... or facing an obstacle this close ahead (<= 0: not)
   double predock_distance = 1.2;     // [m]
   double predock_tolerance = 0.3;    // [m]
+  // A docking goal beside a static obstacle (closer than dock_clearance to the map's: a home
+  // base) ends within these, tighter than the goal tolerances: the judged dock is 10 cm and 5
+  // deg (José, thesis §2.3), and the robot stops as soon as it is inside its own tolerance,
+  // with localization error on top.
+  double dock_xy_goal_tolerance = 0.05;             // [m]
+  double dock_yaw_goal_tolerance = 2.5 * M_PI / 180;  // [rad]
   // Final approach (both kinds): a forward step that would bring the robot's disc closer than
   // this to an obstacle (static or local layer) is not taken; the robot waits (recoveries).
   double footprint_margin = 0.05;    // [m]
@@ -120,6 +126,8 @@ class Navigator {
   bool footprintClear(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
   // Picks the pre-dock point for goal_ (dock_, predock_); false if it is not a docking goal.
   bool choosePredock(const Eigen::Vector2d& from, std::string* why);
+  // The goal lies within dock_clearance of the static map's obstacles (a home base).
+  bool goalBesideStatic() const;
 
   NavigatorParams p_;
   PlannerParams pp_;
