@@ -321,7 +321,7 @@ def main(argv=None):
                 table.append((f, a.world, summary(rows)))
             if a.walker:
                 rows = run_one('office_walker', f, 1, a.seed, a.localization, a.rate,
-                               goals_json='[[13.0, 5.0, 0.0]]', log=log)
+                               goals_json='[[13.0, 5.0, 0.0]]', log=log, debug=a.debug)
                 for r in rows:
                     r['scenario'] = 'walker'
                 all_rows += rows
@@ -329,7 +329,7 @@ def main(argv=None):
         if a.dock:
             f = a.followers.split(',')[0]
             rows = run_one('reception', f, 0, a.seed, a.localization, a.rate,
-                           goals_json=json.dumps(dock_goals(a.dock, a.seed)), log=log)
+                           goals_json=json.dumps(dock_goals(a.dock, a.seed)), log=log, debug=a.debug)
             docks = [r for r in rows if r['goal'] % 2 == 1]
             for r in docks:
                 r['scenario'] = 'dock'
