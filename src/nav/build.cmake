@@ -16,12 +16,15 @@ add_executable(nav_train_floor src/nav/tools/train_floor_main.cc)
 target_link_libraries(nav_train_floor sigma_nav sigma_sim)
 add_executable(nav_path_follow src/nav/tools/path_follow_main.cc)
 target_link_libraries(nav_path_follow sigma_nav)
+add_executable(nav_view_phantoms src/nav/tools/view_phantoms_main.cc)
+target_link_libraries(nav_view_phantoms sigma_nav sigma_sim)
+target_compile_definitions(nav_view_phantoms PRIVATE SIGMA_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_executable(nav_bench bench/nav_bench.cc)
 target_link_libraries(nav_bench sigma_nav sigma_sim)
 target_compile_definitions(nav_bench PRIVATE SIGMA_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
-install(TARGETS sigma_nav nav_bench nav_train_floor nav_path_follow
+install(TARGETS sigma_nav nav_bench nav_train_floor nav_path_follow nav_view_phantoms
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -69,6 +69,41 @@ TEST(Docking, ReceptionHomeBaseFromRandomStarts) {
     }
 }
 
+// The office corridor's walker (worlds/office.yaml: x = 17.85, 0.6 m/s) stops for the robot
+// (the simulator's walkers_yield): the robot meets him standing beside its path. Kinematic
+// drive on the office's true grid with him in the local layer (as the stereo marks him):
+// north-to-south and south-to-north legs past him at seeded random places along the corridor.
+TEST(Corridor, PassesAStandingPersonBesideThePath) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> uy(5.5, 14.5), ux(17.6, 17.9);
+  for (const char* follower : {"pomdp", "pure_pursuit"})
+    for (int k = 0; k < 6; ++k) {
+      NavigatorParams p;
+      p.follower = follower;
+      Navigator nav(p, PlannerParams(), pomdp());
+      auto cm = pgmCostmap(std::string(SIGMA_SOURCE_DIR) + "/maps/office/grid.pgm", 0.15, {-0.6, -0.45});
+      CostmapParams cp = cm->params();
+      cp.obstacle_decay = 0;
+      cm->setParams(cp);
+      const Eigen::Vector2d person(ux(rng), uy(rng));
+      std::vector<Eigen::Vector2d> pts;
+      for (double a = -M_PI; a < M_PI; a += 0.1) pts.push_back(person + 0.3 * Eigen::Vector2d(std::cos(a), std::sin(a)));
+      cm->updateObstacles(pts, {}, 0.0);
+      cm->updateObstacles(pts, {}, 0.1);
+      nav.setCostmap(cm);
+      const bool south = k % 2 == 0;
+      const Eigen::Vector3d from(17.2, south ? 17.5 : 2.5, south ? -M_PI / 2 : M_PI / 2);
+      const Eigen::Vector3d to(17.2, south ? 2.5 : 17.5, south ? -M_PI / 2 : M_PI / 2);
+      const DriveResult r = drive(nav, from, to, 300);
+      const double clear = (r.pose.head<2>() - person).norm();
+      EXPECT_EQ(r.status, NavStatus::kSucceeded) << follower << " person at " << person.transpose() << ": "
+                                                 << r.text << " at " << r.pose.transpose();
+      std::printf("[ %s ] person (%.2f, %.2f), %s: %.1f s, %s at (%.2f, %.2f)\n", follower, person.x(), person.y(),
+                  south ? "south" : "north", r.time, r.text.c_str(), r.pose.x(), r.pose.y());
+      (void)clear;
+    }
+}
+
 }  // namespace
 }  // namespace nav
 }  // namespace sigma
