@@ -6,7 +6,7 @@
 //   Per frame at 320 x 240 (a simulator view of the office, tilt 0.5 rad): SGBM disparity,
 //   floor mask + median, POMDP windows + floor projection, one POMDP belief update + action
 //   (target: floor detection + POMDP step < 15 ms; SGBM reported separately).
-//   rosrun sigma_robot nav_bench [runs=5] [seed=1]
+//   rosrun sigma_robot nav_bench [runs=5] [seed=1] [all|plan]   (plan: only the grid planners)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -68,7 +68,12 @@ static double median(std::vector<double> v) {
 int main(int argc, char** argv) {
   const int runs = argc > 1 ? std::atoi(argv[1]) : 5;
   const uint64_t seed = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 1;
-  {
+  const std::string only = argc > 3 ? argv[3] : "all";
+  if (only != "all" && only != "plan") {
+    std::fprintf(stderr, "nav_bench: unknown mode '%s' (all | plan)\n", only.c_str());
+    return 2;
+  }
+  if (only == "all") {
     const std::string src = SIGMA_SOURCE_DIR;
     const sim::World world = sim::loadWorld(src + "/worlds/office.yaml");
     const StereoCamera cam = StereoCamera::fromFov(320, 240, 66 * M_PI / 180, 0.12);
@@ -139,6 +144,7 @@ int main(int argc, char** argv) {
   }
   // OMPL: a shorter problem too (across 3 rooms), time to the first solution.
   for (const char* algo : {"rrtstar", "prmstar"}) {
+    if (only != "all") break;
     for (const Eigen::Vector2d& g : {Eigen::Vector2d(27.5, 27.5), goal}) {
       PlannerParams pp;
       pp.ompl_planner = algo;
