@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <random>
+#include <time.h>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,7 @@
 #include "nav/ompl_planner.h"
 #include "nav/path_follow_pomdp.h"
 #include "nav/planner.h"
+#include "nav_bench_reference.h"
 #include "pomdp/pomdp_reader.h"
 #include "sim/sim_robot.h"
 
@@ -58,6 +60,13 @@ static GridMap latticeOfRooms(int n, uint64_t seed, bool walls = true) {
       for (int xx = x; xx < std::min(n, x + s); ++xx) m.at(xx, yy) = 100;
   }
   return m;
+}
+
+// CPU time of this thread [ms] (the machine is shared: wall time includes waiting for a core).
+static double threadCpuMs() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
 }
 
 static double median(std::vector<double> v) {
@@ -126,20 +135,43 @@ int main(int argc, char** argv) {
               "\"ms\": %.1f}\n", n * n, median(t_inf));
   const Eigen::Vector2d start(2.5, 2.5), goal(97.5, 97.5);
   const Costmap open_floor(latticeOfRooms(n, seed, false), cp);
+  // `plan` mode also times the previous A* (bench/nav_bench_reference.h) on the same grids,
+  // interleaved run by run with the current one, and compares the costs.
   for (const char* name : {"astar", "bfs", "astar_open", "bfs_open"}) {
     const std::string nm(name);
     const Costmap& cmap = nm.find("open") == std::string::npos ? cm : open_floor;
     auto pl = makePlanner(nm.substr(0, nm.find('_')));
-    std::vector<double> t;
-    PlanResult res;
+    const bool ref = only == "plan" && nm.substr(0, 5) == "astar";
+    std::vector<double> t, cpu, t_ref, cpu_ref;
+    PlanResult res, res_ref;
+    Cell s, g;
+    cmap.cellOf(start, &s.x, &s.y);
+    cmap.cellOf(goal, &g.x, &g.y);
     for (int r = 0; r < runs; ++r) {
-      const auto t0 = std::chrono::steady_clock::now();
+      auto t0 = std::chrono::steady_clock::now();
+      double c0 = threadCpuMs();
       res = pl->plan(cmap, start, goal);
       t.push_back(msSince(t0));
+      cpu.push_back(threadCpuMs() - c0);
+      if (!ref) continue;
+      t0 = std::chrono::steady_clock::now();
+      c0 = threadCpuMs();
+      res_ref = referenceAStar(cmap, s, g, PlannerParams().cost_weight);
+      t_ref.push_back(msSince(t0));
+      cpu_ref.push_back(threadCpuMs() - c0);
     }
     std::printf("{\"bench\": \"nav_plan_%s\", \"cells\": %d, \"ok\": %s, \"length_m\": %.2f, "
-                "\"expanded\": %ld, \"ms\": %.1f, \"target_ms\": 100}\n",
-                name, n * n, res.ok ? "true" : "false", res.length, res.expanded, median(t));
+                "\"cost\": %.9f, \"expanded\": %ld, \"ms\": %.1f, \"cpu_ms\": %.1f, "
+                "\"target_ms\": 100}\n",
+                name, n * n, res.ok ? "true" : "false", res.length, res.cost, res.expanded,
+                median(t), median(cpu));
+    if (ref)
+      std::printf("{\"bench\": \"nav_plan_%s_before\", \"cells\": %d, \"ok\": %s, "
+                  "\"cells_on_path\": %zu, \"cost\": %.9f, \"cost_rel_diff\": %.2e, "
+                  "\"expanded\": %ld, \"ms\": %.1f, \"cpu_ms\": %.1f, \"speedup_cpu\": %.1f}\n",
+                  name, n * n, res_ref.ok ? "true" : "false", res_ref.cells.size(), res_ref.cost,
+                  (res.cost - res_ref.cost) / res_ref.cost, res_ref.expanded, median(t_ref),
+                  median(cpu_ref), median(cpu_ref) / median(cpu));
     std::fflush(stdout);
   }
   // OMPL: a shorter problem too (across 3 rooms), time to the first solution.

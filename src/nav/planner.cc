@@ -2,9 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
 #include <limits>
-#include <queue>
 #include <stdexcept>
 
 #include "nav/ompl_planner.h"
@@ -81,9 +79,29 @@ PlanResult Planner::plan(const Costmap& cm, const Eigen::Vector2d& start,
 }
 
 namespace {
-std::vector<Cell> backtrack(const std::vector<int>& parent, int w, int goal) {
+// Copies the costs into a (w + 2) x (h + 2) grid bordered by kUnknown cells.
+void padCosts(const Costmap& cm, std::vector<uint8_t>* pad) {
+  const int w = cm.width(), h = cm.height(), W = w + 2;
+  pad->resize(size_t(W) * (h + 2));
+  uint8_t* out = pad->data();
+  const uint8_t* in = cm.costs().data();
+  std::fill(out, out + W, Costmap::kUnknown);
+  for (int y = 0; y < h; ++y) {
+    uint8_t* row = out + size_t(y + 1) * W;
+    row[0] = row[W - 1] = Costmap::kUnknown;
+    std::copy(in + size_t(y) * w, in + size_t(y + 1) * w, row + 1);
+  }
+  std::fill(out + size_t(h + 1) * W, out + size_t(h + 2) * W, Costmap::kUnknown);
+}
+
+// Cells from the start to padded index `goal`, following the moves in `dir_of(i)` back.
+template <class DirOf>
+std::vector<Cell> backtrack(int W, size_t start, size_t goal, const long* off, DirOf dir_of) {
   std::vector<Cell> cells;
-  for (int i = goal; i >= 0; i = parent[i]) cells.push_back({i % w, i / w});
+  for (size_t i = goal;; i -= off[dir_of(i)]) {
+    cells.push_back({int(i % W) - 1, int(i / W) - 1});
+    if (i == start) break;
+  }
   std::reverse(cells.begin(), cells.end());
   return cells;
 }
@@ -91,34 +109,43 @@ std::vector<Cell> backtrack(const std::vector<int>& parent, int w, int goal) {
 
 PlanResult BfsPlanner::search(const Costmap& cm, Cell s, Cell g, const Eigen::Vector2d&,
                               const Eigen::Vector2d&) {
+  // from_ holds, per padded cell, the move that reached it, kUnseen, or kBlocked (not
+  // traversable, the border included): one test per neighbour.
+  constexpr uint8_t kUnseen = 0xff, kBlocked = 0xfe, kStart = 4;
   PlanResult r;
-  const int w = cm.width(), h = cm.height();
-  std::vector<int> parent(size_t(w) * h, -2);
-  std::vector<int> queue;
-  queue.reserve(1024);
-  const int si = s.y * w + s.x, gi = g.y * w + g.x;
-  parent[si] = -1;
-  queue.push_back(si);
-  static const int dx[4] = {1, -1, 0, 0}, dy[4] = {0, 0, 1, -1};
-  for (size_t head = 0; head < queue.size(); ++head) {
-    const int i = queue[head];
+  const int w = cm.width(), h = cm.height(), W = w + 2;
+  from_.resize(size_t(W) * (h + 2));
+  uint8_t* from = from_.data();
+  std::fill(from, from + W, kBlocked);
+  std::fill(from + size_t(h + 1) * W, from + size_t(h + 2) * W, kBlocked);
+  const uint8_t* in = cm.costs().data();
+  for (int y = 0; y < h; ++y) {
+    uint8_t* row = from + size_t(y + 1) * W;
+    row[0] = row[W - 1] = kBlocked;
+    const uint8_t* c = in + size_t(y) * w;
+    for (int x = 0; x < w; ++x) row[x + 1] = c[x] < Costmap::kInscribed ? kUnseen : kBlocked;
+  }
+  const size_t si = size_t(s.y + 1) * W + s.x + 1, gi = size_t(g.y + 1) * W + g.x + 1;
+  const long off[4] = {1, -1, W, -W};  // the order of the original (+x, -x, +y, -y)
+  queue_.clear();
+  from[si] = kStart;
+  queue_.push_back(uint32_t(si));
+  for (size_t head = 0; head < queue_.size(); ++head) {
+    const size_t i = queue_[head];
     ++r.expanded;
     if (i == gi) break;
-    const int x = i % w, y = i / w;
     for (int k = 0; k < 4; ++k) {
-      const int nx = x + dx[k], ny = y + dy[k];
-      if (!cm.traversable(nx, ny)) continue;
-      const int ni = ny * w + nx;
-      if (parent[ni] != -2) continue;
-      parent[ni] = i;
-      queue.push_back(ni);
+      const size_t ni = i + off[k];
+      if (from[ni] != kUnseen) continue;
+      from[ni] = uint8_t(k);
+      queue_.push_back(uint32_t(ni));
     }
   }
-  if (parent[gi] == -2) {
+  if (from[gi] == kUnseen || from[gi] == kBlocked) {
     r.error = "no path (bfs: the goal is not connected to the start)";
     return r;
   }
-  r.cells = backtrack(parent, w, gi);
+  r.cells = backtrack(W, si, gi, off, [from](size_t i) { return from[i]; });
   r.cost = static_cast<double>(r.cells.size() - 1);
   r.ok = true;
   return r;
@@ -132,68 +159,111 @@ bool AStarPlanner::moveAllowed(const Costmap& cm, Cell a, Cell b) {
 }
 
 double AStarPlanner::stepCost(const Costmap& cm, Cell to, bool diagonal, double cost_weight) {
-  const double len = diagonal ? M_SQRT2 : 1.0;
-  return len * (1.0 + cost_weight * cm.cost(to.x, to.y) / 252.0);
+  return stepCost(cm.cost(to.x, to.y), diagonal, cost_weight);
 }
 
+double AStarPlanner::stepCost(uint8_t cost, bool diagonal, double cost_weight) {
+  const double len = diagonal ? M_SQRT2 : 1.0;
+  return len * (1.0 + cost_weight * cost / 252.0);
+}
+
+// A* with a bucketed open list (see kBucketWidth): cells in padded coordinates, g in double.
 PlanResult AStarPlanner::search(const Costmap& cm, Cell s, Cell g, const Eigen::Vector2d&,
                                 const Eigen::Vector2d&) {
   PlanResult r;
-  const int w = cm.width(), h = cm.height();
-  const size_t n = size_t(w) * h;
-  std::vector<float> gcost(n, std::numeric_limits<float>::infinity());
-  std::vector<int> parent(n, -1);
-  std::vector<uint8_t> closed(n, 0);
-  auto heur = [&](int x, int y) {
-    const int ax = std::abs(x - g.x), ay = std::abs(y - g.y);
-    return static_cast<float>(std::max(ax, ay) + (M_SQRT2 - 1.0) * std::min(ax, ay));
+  if (!(p_.cost_weight >= 0)) {
+    r.error = "astar: cost_weight must be >= 0 (got " + std::to_string(p_.cost_weight) + ")";
+    return r;
+  }
+  const int W = cm.width() + 2;
+  padCosts(cm, &pad_);
+  if (node_.size() != pad_.size()) {
+    node_.assign(pad_.size(), Node{0.0, 0, 0, 0});
+    gen_ = 0;
+  }
+  if (++gen_ == 0) {  // wrapped: forget every stamp
+    for (Node& n : node_) n.gen = 0;
+    gen_ = 1;
+  }
+  const uint32_t gen = gen_;
+  double step[2][256];
+  for (int c = 0; c < 256; ++c) {
+    step[0][c] = stepCost(uint8_t(c), false, p_.cost_weight);
+    step[1][c] = stepCost(uint8_t(c), true, p_.cost_weight);
+  }
+  // f grows along a move by at most the step cost plus the heuristic's change (<= the length).
+  const size_t R = size_t(std::ceil(M_SQRT2 * (2.0 + p_.cost_weight) / kBucketWidth)) + 3;
+  buckets_.resize(R);
+  for (auto& b : buckets_) b.clear();
+
+  const uint32_t sx = s.x + 1, sy = s.y + 1, gx = g.x + 1, gy = g.y + 1;
+  const size_t si = size_t(sy) * W + sx, gi = size_t(gy) * W + gx;
+  constexpr double kD = M_SQRT2 - 1.0;
+  auto heur = [gx, gy](uint32_t x, uint32_t y) {
+    const uint32_t ax = x > gx ? x - gx : gx - x, ay = y > gy ? y - gy : gy - y;
+    return ax > ay ? ax + kD * ay : ay + kD * ax;
   };
-  // Ties in f go to the node nearer the goal (smaller h): same optimal cost, far fewer
-  // expansions on open floor, where many cells share one f.
-  struct Entry {
-    float f, h;
-    int i;
-    bool operator>(const Entry& o) const { return f > o.f || (f == o.f && h > o.h); }
+  const double f0 = heur(sx, sy), inv = 1.0 / kBucketWidth;
+  const uint8_t* pc = pad_.data();
+  Node* node = node_.data();
+  node[si] = Node{0.0, gen, 0, 0};
+  buckets_[0].push_back(uint64_t(sx) | uint64_t(sy) << 32);
+  size_t open = 1;
+  size_t cur = 0;
+  auto relax = [&](size_t ni, uint32_t nx, uint32_t ny, uint8_t dir, double ng) {
+    Node& m = node[ni];
+    if (m.gen == gen) {
+      if (!(ng < m.g)) return;
+    } else {
+      m.gen = gen;
+    }
+    m.g = ng;
+    m.dir = dir;
+    m.closed = 0;
+    const double db = (ng + heur(nx, ny) - f0) * inv;
+    const size_t b = db > double(cur) ? size_t(db) : cur;
+    buckets_[b % R].push_back(uint64_t(nx) | uint64_t(ny) << 32);
+    ++open;
   };
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
-  const int si = s.y * w + s.x, gi = g.y * w + g.x;
-  gcost[si] = 0;
-  open.push({heur(s.x, s.y), heur(s.x, s.y), si});
-  static const int dx[8] = {1, -1, 0, 0, 1, 1, -1, -1}, dy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
-  const float cw = static_cast<float>(p_.cost_weight / 252.0);
-  const std::vector<uint8_t>& cost = cm.costs();
-  while (!open.empty()) {
-    const int i = open.top().i;
-    open.pop();
-    if (closed[i]) continue;
-    closed[i] = 1;
-    ++r.expanded;
-    if (i == gi) break;
-    const int x = i % w, y = i / w;
-    for (int k = 0; k < 8; ++k) {
-      const int nx = x + dx[k], ny = y + dy[k];
-      if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-      const int ni = ny * w + nx;
-      if (closed[ni] || cost[ni] >= Costmap::kInscribed) continue;
-      const bool diag = k >= 4;
-      if (diag && (cost[y * w + nx] >= Costmap::kInscribed || cost[ny * w + x] >= Costmap::kInscribed))
-        continue;
-      const float step = (diag ? float(M_SQRT2) : 1.f) * (1.f + cw * cost[ni]);
-      const float ng = gcost[i] + step;
-      if (ng < gcost[ni]) {
-        gcost[ni] = ng;
-        parent[ni] = i;
-        const float hn = heur(nx, ny);
-        open.push({ng + hn, hn, ni});
-      }
+  constexpr uint8_t kI = Costmap::kInscribed;
+  double best = std::numeric_limits<double>::infinity();  // the goal's g
+  for (; open > 0; ++cur) {
+    if (node[gi].gen == gen) best = node[gi].g;
+    if (f0 + cur * kBucketWidth >= best) break;  // every open cell has f >= best
+    std::vector<uint64_t>& bucket = buckets_[cur % R];
+    while (!bucket.empty()) {
+      const uint64_t e = bucket.back();
+      bucket.pop_back();
+      --open;
+      const uint32_t x = uint32_t(e), y = uint32_t(e >> 32);
+      const size_t i = size_t(y) * W + x;
+      Node& n = node[i];
+      if (n.closed) continue;
+      const double gc = n.g;
+      if (gc + heur(x, y) >= best) continue;
+      n.closed = 1;
+      ++r.expanded;
+      const uint8_t* c = pc + i;
+      const uint8_t ce = c[1], cw = c[-1], cn = c[W], cs = c[-W];
+      if (ce < kI) relax(i + 1, x + 1, y, 0, gc + step[0][ce]);
+      if (cw < kI) relax(i - 1, x - 1, y, 1, gc + step[0][cw]);
+      if (cn < kI) relax(i + W, x, y + 1, 2, gc + step[0][cn]);
+      if (cs < kI) relax(i - W, x, y - 1, 3, gc + step[0][cs]);
+      uint8_t d;  // diagonals: both orthogonal neighbours must be traversable (no corner cutting)
+      if (ce < kI && cn < kI && (d = c[W + 1]) < kI) relax(i + W + 1, x + 1, y + 1, 4, gc + step[1][d]);
+      if (ce < kI && cs < kI && (d = c[1 - W]) < kI) relax(i - W + 1, x + 1, y - 1, 5, gc + step[1][d]);
+      if (cw < kI && cn < kI && (d = c[W - 1]) < kI) relax(i + W - 1, x - 1, y + 1, 6, gc + step[1][d]);
+      if (cw < kI && cs < kI && (d = c[-W - 1]) < kI) relax(i - W - 1, x - 1, y - 1, 7, gc + step[1][d]);
     }
   }
-  if (!closed[gi]) {
+  for (auto& b : buckets_) b.clear();
+  if (node[gi].gen != gen) {
     r.error = "no path (astar: the goal is not connected to the start)";
     return r;
   }
-  r.cells = backtrack(parent, w, gi);
-  r.cost = gcost[gi];
+  const long off[8] = {1, -1, W, -W, W + 1, 1 - W, W - 1, -W - 1};
+  r.cells = backtrack(W, si, gi, off, [node](size_t i) { return node[i].dir; });
+  r.cost = node[gi].g;
   r.ok = true;
   return r;
 }

@@ -10,6 +10,7 @@
 // traversable cell within `start_snap`; a goal there is moved within `goal_snap` (a dock next
 // to a wall); a goal on a lethal / unknown cell or off the map is refused with a reason.
 #pragma once
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -66,6 +67,9 @@ class Planner {
 // "bfs" | "astar" | "ompl"; throws std::invalid_argument naming the known planners otherwise.
 std::unique_ptr<Planner> makePlanner(const std::string& name, const PlannerParams& p = {});
 
+// The grid planners keep their per-search buffers between calls (a planner object runs one
+// search at a time): the costmap copied into a grid padded by one untraversable cell on every
+// side (no bounds checks in the inner loops), and the search state, reset lazily.
 class BfsPlanner : public Planner {
  public:
   using Planner::Planner;
@@ -74,6 +78,11 @@ class BfsPlanner : public Planner {
  protected:
   PlanResult search(const Costmap& cm, Cell s, Cell g, const Eigen::Vector2d&,
                     const Eigen::Vector2d&) override;
+
+ private:
+  std::vector<uint8_t> pad_;     // padded costs
+  std::vector<uint8_t> from_;    // direction each cell was reached by; kUnseen if not
+  std::vector<uint32_t> queue_;  // padded indices
 };
 
 class AStarPlanner : public Planner {
@@ -82,12 +91,30 @@ class AStarPlanner : public Planner {
   std::string name() const override { return "astar"; }
   // The step cost the search minimises (exposed for the brute-force test).
   static double stepCost(const Costmap& cm, Cell to, bool diagonal, double cost_weight);
+  static double stepCost(uint8_t cost, bool diagonal, double cost_weight);
   // Whether the 8-connected move a -> b is allowed (both traversable, no corner cutting).
   static bool moveAllowed(const Costmap& cm, Cell a, Cell b);
+  // Width of the open list's f buckets [cells of length]. Within a bucket the order is LIFO;
+  // a cell reached again at a lower cost is re-opened, and the search stops only when no open
+  // cell has f below the goal's cost, so the result stays optimal for any width (a narrower
+  // one re-opens fewer cells; a wider one touches fewer buckets).
+  static constexpr double kBucketWidth = 0.25;
 
  protected:
   PlanResult search(const Costmap& cm, Cell s, Cell g, const Eigen::Vector2d&,
                     const Eigen::Vector2d&) override;
+
+ private:
+  struct Node {
+    double g;      // cost from the start (valid if gen == the search's generation)
+    uint32_t gen;  // search generation that last touched the cell
+    uint8_t dir;   // move by which the best g was reached (0..7)
+    uint8_t closed;
+  };
+  std::vector<uint8_t> pad_;
+  std::vector<Node> node_;
+  std::vector<std::vector<uint64_t>> buckets_;  // ring of f buckets; entries x | y << 32
+  uint32_t gen_ = 0;
 };
 
 // Nearest traversable cell to c within `radius` cells (c itself if traversable); false if none.

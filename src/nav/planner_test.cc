@@ -1,8 +1,10 @@
 #include "nav/planner.h"
 
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <limits>
+#include <queue>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -137,6 +139,113 @@ TEST(Planner, AStarOptimalAgainstBellmanFordOnInflatedGrids) {
       EXPECT_NEAR(r.cost, bf, 1e-3 * bf) << trial;
     }
   }
+}
+
+// Plain Dijkstra (binary heap, double costs, no heuristic) with the A* metric or, if !eight,
+// 4-connected unit steps (the BFS metric). Infinity if g is unreachable.
+double dijkstra(const Costmap& cm, Cell s, Cell g, bool eight, double weight) {
+  const int w = cm.width(), h = cm.height();
+  std::vector<double> d(size_t(w) * h, std::numeric_limits<double>::infinity());
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  d[s.y * w + s.x] = 0;
+  open.push({0.0, s.y * w + s.x});
+  while (!open.empty()) {
+    const auto [di, i] = open.top();
+    open.pop();
+    if (di > d[i]) continue;
+    const Cell a{i % w, i / w};
+    if (a == g) return di;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const bool diag = dx && dy;
+        if ((!dx && !dy) || (diag && !eight)) continue;
+        const Cell b{a.x + dx, a.y + dy};
+        if (!AStarPlanner::moveAllowed(cm, a, b)) continue;
+        const double nd = di + (eight ? AStarPlanner::stepCost(cm, b, diag, weight) : 1.0);
+        if (nd < d[b.y * w + b.x]) {
+          d[b.y * w + b.x] = nd;
+          open.push({nd, b.y * w + b.x});
+        }
+      }
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+// Random boxes and specks on a w x h grid of 5 cm cells.
+GridMap clutteredGrid(int w, int h, std::mt19937& rng) {
+  GridMap m(w, h, 0.05);
+  std::uniform_int_distribution<int> px(0, w - 1), py(0, h - 1), size(2, 24);
+  for (int b = 0; b < w * h / 2500; ++b) {
+    const int x = px(rng), y = py(rng), sx = size(rng), sy = size(rng);
+    for (int yy = y; yy < std::min(h, y + sy); ++yy)
+      for (int xx = x; xx < std::min(w, x + sx); ++xx) m.at(xx, yy) = 100;
+  }
+  for (int k = 0; k < w * h / 2000; ++k) m.at(px(rng), py(rng)) = 100;
+  return m;
+}
+
+// The bucketed A* (and the padded BFS) against plain Dijkstra on random inflated 200 x 200
+// costmaps, several cost weights; one planner object for every query and map size, so the
+// reused buffers are exercised too (a smaller map between the large ones).
+TEST(Planner, AStarAndBfsEqualDijkstraOnRandomInflatedCostmaps) {
+  auto astar = makePlanner("astar");
+  auto bfs = makePlanner("bfs");
+  int solved = 0, unreachable = 0;
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    std::mt19937 rng(seed);
+    const int w = seed == 3 ? 120 : 200, h = seed == 3 ? 90 : 200;
+    const Costmap cm(clutteredGrid(w, h, rng), CostmapParams());
+    std::uniform_int_distribution<int> px(0, w - 1), py(0, h - 1);
+    for (int q = 0; q < 3; ++q) {
+      Cell s, g;
+      do s = {px(rng), py(rng)}; while (!cm.traversable(s.x, s.y));
+      do g = {px(rng), py(rng)}; while (!cm.traversable(g.x, g.y));
+      for (const double weight : {0.0, 3.0, 25.0}) {
+        PlannerParams pp;
+        pp.cost_weight = weight;
+        auto a = makePlanner("astar", pp);
+        const double ref = dijkstra(cm, s, g, true, weight);
+        for (Planner* pl : {a.get(), weight == 3.0 ? astar.get() : a.get()}) {
+          const PlanResult r = pl->plan(cm, cm.centre(s.x, s.y), cm.centre(g.x, g.y));
+          ASSERT_EQ(r.ok, std::isfinite(ref)) << seed << " " << q << " " << r.error;
+          if (!r.ok) continue;
+          EXPECT_NEAR(r.cost, ref, 1e-9 * ref) << seed << " " << q << " weight " << weight;
+          expectConnectedValid(cm, r, true);
+          double sum = 0;  // the reported cost is the path's cost
+          for (size_t k = 1; k < r.cells.size(); ++k) {
+            const Cell c0 = r.cells[k - 1], c1 = r.cells[k];
+            EXPECT_TRUE(AStarPlanner::moveAllowed(cm, c0, c1)) << k;
+            sum += AStarPlanner::stepCost(cm, c1, c0.x != c1.x && c0.y != c1.y, weight);
+          }
+          EXPECT_NEAR(sum, r.cost, 1e-9 * ref);
+          EXPECT_EQ(r.cells.front(), s);
+          EXPECT_EQ(r.cells.back(), g);
+        }
+      }
+      const double ref4 = dijkstra(cm, s, g, false, 0.0);
+      const PlanResult b = bfs->plan(cm, cm.centre(s.x, s.y), cm.centre(g.x, g.y));
+      ASSERT_EQ(b.ok, std::isfinite(ref4)) << seed << " " << q;
+      if (b.ok) {
+        ++solved;
+        EXPECT_EQ(b.cost, ref4) << seed << " " << q;
+        expectConnectedValid(cm, b, false);
+      } else {
+        ++unreachable;
+      }
+    }
+  }
+  EXPECT_GE(solved, 8);
+  std::printf("[          ] %d queries solved, %d unreachable\n", solved, unreachable);
+}
+
+TEST(Planner, AStarRefusesANegativeCostWeight) {
+  PlannerParams pp;
+  pp.cost_weight = -1;
+  Costmap cm(GridMap(10, 10, 0.1), pointRobot());
+  const PlanResult r = makePlanner("astar", pp)->plan(cm, {0.15, 0.15}, {0.85, 0.85});
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.error.find("cost_weight must be >= 0"), std::string::npos) << r.error;
 }
 
 GridMap roomsWithDoor() {
