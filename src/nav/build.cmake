@@ -2,7 +2,7 @@
 # floor detector, path-following POMDP; the NavigatorNodelet and the map loader (src/nav/ros),
 # tools (src/nav/tools) and the benchmark (bench/nav_bench.cc).
 find_package(ompl REQUIRED)
-add_library(sigma_nav src/nav/costmap.cc src/nav/planner.cc src/nav/ompl_planner.cc
+add_library(sigma_nav src/nav/costmap.cc src/nav/planner.cc src/nav/grid_buffer.cc src/nav/ompl_planner.cc
   src/nav/floor_model.cc src/nav/obstacle_view.cc src/nav/path_follow_pomdp.cc
   src/nav/navigator.cc)
 target_include_directories(sigma_nav PRIVATE ${OMPL_INCLUDE_DIRS})

@@ -80,7 +80,7 @@ PlanResult Planner::plan(const Costmap& cm, const Eigen::Vector2d& start,
 
 namespace {
 // Copies the costs into a (w + 2) x (h + 2) grid bordered by kUnknown cells.
-void padCosts(const Costmap& cm, std::vector<uint8_t>* pad) {
+void padCosts(const Costmap& cm, GridBuffer<uint8_t>* pad) {
   const int w = cm.width(), h = cm.height(), W = w + 2;
   pad->resize(size_t(W) * (h + 2));
   uint8_t* out = pad->data();
@@ -114,7 +114,7 @@ PlanResult BfsPlanner::search(const Costmap& cm, Cell s, Cell g, const Eigen::Ve
   constexpr uint8_t kUnseen = 0xff, kBlocked = 0xfe, kStart = 4;
   PlanResult r;
   const int w = cm.width(), h = cm.height(), W = w + 2;
-  from_.resize(size_t(W) * (h + 2));
+  from_.resize(size_t(W) * (h + 2));  // every cell written below
   uint8_t* from = from_.data();
   std::fill(from, from + W, kBlocked);
   std::fill(from + size_t(h + 1) * W, from + size_t(h + 2) * W, kBlocked);
@@ -175,24 +175,27 @@ PlanResult AStarPlanner::search(const Costmap& cm, Cell s, Cell g, const Eigen::
     r.error = "astar: cost_weight must be >= 0 (got " + std::to_string(p_.cost_weight) + ")";
     return r;
   }
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  constexpr uint8_t kClosed = 8, kDir = 7;
   const int W = cm.width() + 2;
   padCosts(cm, &pad_);
-  if (node_.size() != pad_.size()) {
-    node_.assign(pad_.size(), Node{0.0, 0, 0, 0});
-    gen_ = 0;
+  const size_t N = pad_.size();
+  const bool fresh = g_.resize(N) | state_.resize(N);
+  if (fresh || !clean_) {  // new buffers, or an earlier search threw before its reset
+    std::fill(g_.data(), g_.data() + N, kInf);
+    std::fill(state_.data(), state_.data() + N, uint8_t(0));
   }
-  if (++gen_ == 0) {  // wrapped: forget every stamp
-    for (Node& n : node_) n.gen = 0;
-    gen_ = 1;
-  }
-  const uint32_t gen = gen_;
+  clean_ = false;
   double step[2][256];
   for (int c = 0; c < 256; ++c) {
     step[0][c] = stepCost(uint8_t(c), false, p_.cost_weight);
     step[1][c] = stepCost(uint8_t(c), true, p_.cost_weight);
   }
-  // f grows along a move by at most the step cost plus the heuristic's change (<= the length).
-  const size_t R = size_t(std::ceil(M_SQRT2 * (2.0 + p_.cost_weight) / kBucketWidth)) + 3;
+  // f grows along a move by at most the step cost plus the heuristic's change (<= the length);
+  // the ring (a power of two) spans that with a margin.
+  size_t R = 4;
+  while (R < std::ceil(M_SQRT2 * (2.0 + p_.cost_weight) / kBucketWidth) + 3) R *= 2;
+  const size_t mask = R - 1;
   buckets_.resize(R);
   for (auto& b : buckets_) b.clear();
 
@@ -205,44 +208,40 @@ PlanResult AStarPlanner::search(const Costmap& cm, Cell s, Cell g, const Eigen::
   };
   const double f0 = heur(sx, sy), inv = 1.0 / kBucketWidth;
   const uint8_t* pc = pad_.data();
-  Node* node = node_.data();
-  node[si] = Node{0.0, gen, 0, 0};
+  double* gv = g_.data();
+  uint8_t* st = state_.data();
+  gv[si] = 0.0;
   buckets_[0].push_back(uint64_t(sx) | uint64_t(sy) << 32);
-  size_t open = 1;
-  size_t cur = 0;
+  size_t open = 1, cur = 0;
+  uint32_t ymin = sy, ymax = sy;  // rows of the expanded cells (their neighbours: +-1)
   auto relax = [&](size_t ni, uint32_t nx, uint32_t ny, uint8_t dir, double ng) {
-    Node& m = node[ni];
-    if (m.gen == gen) {
-      if (!(ng < m.g)) return;
-    } else {
-      m.gen = gen;
-    }
-    m.g = ng;
-    m.dir = dir;
-    m.closed = 0;
+    if (!(ng < gv[ni])) return;
+    gv[ni] = ng;
+    st[ni] = dir;  // (re-)opened
     const double db = (ng + heur(nx, ny) - f0) * inv;
     const size_t b = db > double(cur) ? size_t(db) : cur;
-    buckets_[b % R].push_back(uint64_t(nx) | uint64_t(ny) << 32);
+    buckets_[b & mask].push_back(uint64_t(nx) | uint64_t(ny) << 32);
     ++open;
   };
   constexpr uint8_t kI = Costmap::kInscribed;
-  double best = std::numeric_limits<double>::infinity();  // the goal's g
+  double best = kInf;  // the goal's g
   for (; open > 0; ++cur) {
-    if (node[gi].gen == gen) best = node[gi].g;
+    best = gv[gi];
     if (f0 + cur * kBucketWidth >= best) break;  // every open cell has f >= best
-    std::vector<uint64_t>& bucket = buckets_[cur % R];
+    std::vector<uint64_t>& bucket = buckets_[cur & mask];
     while (!bucket.empty()) {
       const uint64_t e = bucket.back();
       bucket.pop_back();
       --open;
       const uint32_t x = uint32_t(e), y = uint32_t(e >> 32);
       const size_t i = size_t(y) * W + x;
-      Node& n = node[i];
-      if (n.closed) continue;
-      const double gc = n.g;
+      if (st[i] & kClosed) continue;
+      const double gc = gv[i];
       if (gc + heur(x, y) >= best) continue;
-      n.closed = 1;
+      st[i] |= kClosed;
       ++r.expanded;
+      ymin = std::min(ymin, y);
+      ymax = std::max(ymax, y);
       const uint8_t* c = pc + i;
       const uint8_t ce = c[1], cw = c[-1], cn = c[W], cs = c[-W];
       if (ce < kI) relax(i + 1, x + 1, y, 0, gc + step[0][ce]);
@@ -257,14 +256,19 @@ PlanResult AStarPlanner::search(const Costmap& cm, Cell s, Cell g, const Eigen::
     }
   }
   for (auto& b : buckets_) b.clear();
-  if (node[gi].gen != gen) {
+  if (gv[gi] < kInf) {
+    const long off[8] = {1, -1, W, -W, W + 1, 1 - W, W - 1, -W - 1};
+    r.cells = backtrack(W, si, gi, off, [st](size_t i) { return st[i] & kDir; });
+    r.cost = gv[gi];
+    r.ok = true;
+  } else {
     r.error = "no path (astar: the goal is not connected to the start)";
-    return r;
   }
-  const long off[8] = {1, -1, W, -W, W + 1, 1 - W, W - 1, -W - 1};
-  r.cells = backtrack(W, si, gi, off, [node](size_t i) { return node[i].dir; });
-  r.cost = node[gi].g;
-  r.ok = true;
+  // Every cell touched lies in the rows ymin - 1 .. ymax + 1 (inside the padded grid).
+  const size_t r0 = size_t(ymin - 1) * W, r1 = size_t(ymax + 2) * W;
+  std::fill(gv + r0, gv + r1, kInf);
+  std::fill(st + r0, st + r1, uint8_t(0));
+  clean_ = true;
   return r;
 }
 

@@ -18,6 +18,7 @@
 #include <Eigen/Core>
 
 #include "nav/costmap.h"
+#include "nav/grid_buffer.h"
 
 namespace sigma {
 namespace nav {
@@ -80,8 +81,7 @@ class BfsPlanner : public Planner {
                     const Eigen::Vector2d&) override;
 
  private:
-  std::vector<uint8_t> pad_;     // padded costs
-  std::vector<uint8_t> from_;    // direction each cell was reached by; kUnseen if not
+  GridBuffer<uint8_t> from_;     // per padded cell: the move that reached it, unseen, blocked
   std::vector<uint32_t> queue_;  // padded indices
 };
 
@@ -105,16 +105,11 @@ class AStarPlanner : public Planner {
                     const Eigen::Vector2d&) override;
 
  private:
-  struct Node {
-    double g;      // cost from the start (valid if gen == the search's generation)
-    uint32_t gen;  // search generation that last touched the cell
-    uint8_t dir;   // move by which the best g was reached (0..7)
-    uint8_t closed;
-  };
-  std::vector<uint8_t> pad_;
-  std::vector<Node> node_;
+  GridBuffer<uint8_t> pad_;     // padded costs
+  GridBuffer<double> g_;        // cost from the start; +inf between searches (reset by rows)
+  GridBuffer<uint8_t> state_;   // move that reached the cell (bits 0-2) | closed (bit 3); 0
   std::vector<std::vector<uint64_t>> buckets_;  // ring of f buckets; entries x | y << 32
-  uint32_t gen_ = 0;
+  bool clean_ = false;  // g_ and state_ hold their reset values (false: refill them)
 };
 
 // Nearest traversable cell to c within `radius` cells (c itself if traversable); false if none.
