@@ -237,7 +237,7 @@ PlanResult AStarPlanner::search(const Costmap& cm, Cell s, Cell g, const Eigen::
       const size_t i = size_t(y) * W + x;
       if (st[i] & kClosed) continue;
       const double gc = gv[i];
-      if (gc + heur(x, y) >= best) continue;
+      if (best < kInf && gc + heur(x, y) >= best) continue;
       st[i] |= kClosed;
       ++r.expanded;
       ymin = std::min(ymin, y);

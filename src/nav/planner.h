@@ -98,7 +98,7 @@ class AStarPlanner : public Planner {
   // a cell reached again at a lower cost is re-opened, and the search stops only when no open
   // cell has f below the goal's cost, so the result stays optimal for any width (a narrower
   // one re-opens fewer cells; a wider one touches fewer buckets).
-  static constexpr double kBucketWidth = 0.25;
+  static constexpr double kBucketWidth = 0.0625;
 
  protected:
   PlanResult search(const Costmap& cm, Cell s, Cell g, const Eigen::Vector2d&,
