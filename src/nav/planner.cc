@@ -79,19 +79,49 @@ PlanResult Planner::plan(const Costmap& cm, const Eigen::Vector2d& start,
 }
 
 namespace {
-// Copies the costs into a (w + 2) x (h + 2) grid bordered by kUnknown cells.
-void padCosts(const Costmap& cm, GridBuffer<uint8_t>* pad) {
+// Copies the costs into a (w + 2) x (h + 2) grid bordered by kUnknown cells; the smallest
+// cost of every column and row on the way.
+void padCosts(const Costmap& cm, GridBuffer<uint8_t>* pad, std::vector<uint8_t>* colmin,
+              std::vector<uint8_t>* rowmin) {
   const int w = cm.width(), h = cm.height(), W = w + 2;
   pad->resize(size_t(W) * (h + 2));
+  colmin->assign(w, Costmap::kUnknown);
+  rowmin->assign(h, Costmap::kUnknown);
   uint8_t* out = pad->data();
+  uint8_t* cmin = colmin->data();
   const uint8_t* in = cm.costs().data();
   std::fill(out, out + W, Costmap::kUnknown);
   for (int y = 0; y < h; ++y) {
     uint8_t* row = out + size_t(y + 1) * W;
+    const uint8_t* c = in + size_t(y) * w;
     row[0] = row[W - 1] = Costmap::kUnknown;
-    std::copy(in + size_t(y) * w, in + size_t(y + 1) * w, row + 1);
+    std::copy(c, c + w, row + 1);
+    uint8_t m = Costmap::kUnknown;
+    for (int x = 0; x < w; ++x) {
+      m = std::min(m, c[x]);
+      cmin[x] = std::min(cmin[x], c[x]);
+    }
+    (*rowmin)[y] = m;
   }
   std::fill(out + size_t(h + 1) * W, out + size_t(h + 2) * W, Costmap::kUnknown);
+}
+
+// The band term of the A* heuristic along one axis, in padded coordinates: a path from
+// coordinate v to the goal's g enters every column (row) between, v excluded and g included,
+// at least once, and the step into column u costs at least 1 + m(u) for the cheapest
+// traversable cell of u, m = cost_weight * cost / 252 (0 if u has none). band[v] = sum of
+// m(u) over those u.
+std::vector<double> bandCosts(const std::vector<uint8_t>& minima, uint32_t goal, double weight) {
+  const size_t n = minima.size() + 2;
+  auto m = [&](size_t u) {
+    if (u == 0 || u == n - 1) return 0.0;
+    const uint8_t c = minima[u - 1];
+    return c < Costmap::kInscribed ? weight * c / 252.0 : 0.0;
+  };
+  std::vector<double> band(n, 0.0);
+  for (size_t v = goal; v-- > 0;) band[v] = band[v + 1] + m(v + 1);
+  for (size_t v = goal + 1; v < n; ++v) band[v] = band[v - 1] + m(v - 1);
+  return band;
 }
 
 // Cells from the start to padded index `goal`, following the moves in `dir_of(i)` back.
@@ -105,6 +135,25 @@ std::vector<Cell> backtrack(int W, size_t start, size_t goal, const long* off, D
   std::reverse(cells.begin(), cells.end());
   return cells;
 }
+// The A* heuristic toward padded cell (gx, gy): the octile distance (every step costs at
+// least its length) plus the band terms. A path's cost is sum len (1 + e) >= octile +
+// sum len e, and sum len e >= a bx + b by for the column and row bands bx, by with a, b <= 1
+// and a + b <= sqrt(2) (a straight step enters a new column or a new row, a diagonal one, of
+// length sqrt(2), both); (1, sqrt(2) - 1) and (sqrt(2) - 1, 1) are the best such pairs.
+// Admissible and consistent (a move changes each term by at most its share of the step cost).
+struct Heuristic {
+  static constexpr double kD = M_SQRT2 - 1.0;
+  Heuristic(const std::vector<uint8_t>& colmin, const std::vector<uint8_t>& rowmin, uint32_t gx,
+            uint32_t gy, double weight)
+      : gx(gx), gy(gy), bx(bandCosts(colmin, gx, weight)), by(bandCosts(rowmin, gy, weight)) {}
+  double operator()(uint32_t x, uint32_t y) const {
+    const uint32_t ax = x > gx ? x - gx : gx - x, ay = y > gy ? y - gy : gy - y;
+    const double ex = bx[x], ey = by[y];
+    return (ax > ay ? ax + kD * ay : ay + kD * ax) + std::max(ex + kD * ey, kD * ex + ey);
+  }
+  uint32_t gx, gy;
+  std::vector<double> bx, by;
+};
 }  // namespace
 
 PlanResult BfsPlanner::search(const Costmap& cm, Cell s, Cell g, const Eigen::Vector2d&,
@@ -167,6 +216,18 @@ double AStarPlanner::stepCost(uint8_t cost, bool diagonal, double cost_weight) {
   return len * (1.0 + cost_weight * cost / 252.0);
 }
 
+std::vector<double> AStarPlanner::heuristicField(const Costmap& cm, Cell goal,
+                                                 double cost_weight) {
+  GridBuffer<uint8_t> pad;
+  std::vector<uint8_t> colmin, rowmin;
+  padCosts(cm, &pad, &colmin, &rowmin);
+  const Heuristic h(colmin, rowmin, goal.x + 1, goal.y + 1, cost_weight);
+  std::vector<double> field(size_t(cm.width()) * cm.height());
+  for (int y = 0; y < cm.height(); ++y)
+    for (int x = 0; x < cm.width(); ++x) field[size_t(y) * cm.width() + x] = h(x + 1, y + 1);
+  return field;
+}
+
 // A* with a bucketed open list (see kBucketWidth): cells in padded coordinates, g in double.
 PlanResult AStarPlanner::search(const Costmap& cm, Cell s, Cell g, const Eigen::Vector2d&,
                                 const Eigen::Vector2d&) {
@@ -178,7 +239,8 @@ PlanResult AStarPlanner::search(const Costmap& cm, Cell s, Cell g, const Eigen::
   constexpr double kInf = std::numeric_limits<double>::infinity();
   constexpr uint8_t kClosed = 8, kDir = 7;
   const int W = cm.width() + 2;
-  padCosts(cm, &pad_);
+  std::vector<uint8_t> colmin, rowmin;
+  padCosts(cm, &pad_, &colmin, &rowmin);
   const size_t N = pad_.size();
   const bool fresh = g_.resize(N) | state_.resize(N);
   if (fresh || !clean_) {  // new buffers, or an earlier search threw before its reset
@@ -191,21 +253,17 @@ PlanResult AStarPlanner::search(const Costmap& cm, Cell s, Cell g, const Eigen::
     step[0][c] = stepCost(uint8_t(c), false, p_.cost_weight);
     step[1][c] = stepCost(uint8_t(c), true, p_.cost_weight);
   }
-  // f grows along a move by at most the step cost plus the heuristic's change (<= the length);
-  // the ring (a power of two) spans that with a margin.
+  // f grows along a move by at most the step cost plus the heuristic's change (<= the length
+  // + sqrt(2) cost_weight); the ring (a power of two) spans that with a margin.
   size_t R = 4;
-  while (R < std::ceil(M_SQRT2 * (2.0 + p_.cost_weight) / kBucketWidth) + 3) R *= 2;
+  while (R < std::ceil(M_SQRT2 * (2.0 + 2.0 * p_.cost_weight) / kBucketWidth) + 3) R *= 2;
   const size_t mask = R - 1;
   buckets_.resize(R);
   for (auto& b : buckets_) b.clear();
 
   const uint32_t sx = s.x + 1, sy = s.y + 1, gx = g.x + 1, gy = g.y + 1;
   const size_t si = size_t(sy) * W + sx, gi = size_t(gy) * W + gx;
-  constexpr double kD = M_SQRT2 - 1.0;
-  auto heur = [gx, gy](uint32_t x, uint32_t y) {
-    const uint32_t ax = x > gx ? x - gx : gx - x, ay = y > gy ? y - gy : gy - y;
-    return ax > ay ? ax + kD * ay : ay + kD * ax;
-  };
+  const Heuristic heur(colmin, rowmin, gx, gy, p_.cost_weight);
   const double f0 = heur(sx, sy), inv = 1.0 / kBucketWidth;
   const uint8_t* pc = pad_.data();
   double* gv = g_.data();

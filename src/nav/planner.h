@@ -2,8 +2,10 @@
 //   bfs    the thesis' planner (§B.1): breadth-first search, 4-connected, over the cells the
 //          robot centre may occupy (the costmap's inscribed radius = robot radius + clearance,
 //          a fixed clearance); fewest cells.
-//   astar  8-connected A* (default): step cost = length * (1 + cost_weight * cost / 252), an
-//          octile-distance heuristic (admissible), no corner cutting past untraversable cells.
+//   astar  8-connected A* (default): step cost = length * (1 + cost_weight * cost / 252), no
+//          corner cutting past untraversable cells; heuristic: the octile distance plus the
+//          cheapest crossing of every column and row between the cell and the goal (admissible
+//          and consistent: see planner.cc), so the result is optimal.
 //   ompl   OMPL's RRT* or PRM* in SE(2) (src/nav/ompl_planner.h), the costmap as validity
 //          checker, a time budget, path simplification.
 // A start inside the inscribed radius (the robot brushed a wall) is moved to the nearest
@@ -94,6 +96,9 @@ class AStarPlanner : public Planner {
   static double stepCost(uint8_t cost, bool diagonal, double cost_weight);
   // Whether the 8-connected move a -> b is allowed (both traversable, no corner cutting).
   static bool moveAllowed(const Costmap& cm, Cell a, Cell b);
+  // The search's heuristic toward `goal` for every cell (row-major, width x height); exposed
+  // for the test of admissibility and consistency.
+  static std::vector<double> heuristicField(const Costmap& cm, Cell goal, double cost_weight);
   // Width of the open list's f buckets [cells of length]. Within a bucket the order is LIFO;
   // a cell reached again at a lower cost is re-opened, and the search stops only when no open
   // cell has f below the goal's cost, so the result stays optimal for any width (a narrower

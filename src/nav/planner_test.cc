@@ -239,6 +239,125 @@ TEST(Planner, AStarAndBfsEqualDijkstraOnRandomInflatedCostmaps) {
   std::printf("[          ] %d queries solved, %d unreachable\n", solved, unreachable);
 }
 
+// Rooms whose walls span the whole grid, with one door of random width and place per wall
+// segment: every column and row near a wall has only costly cells, so the heuristic's band
+// terms are large here (on random clutter they are ~0).
+GridMap roomLattice(int rooms, int room, std::mt19937& rng) {
+  const int n = rooms * room;
+  GridMap m(n, n, 0.05);
+  for (int k = 1; k < rooms; ++k)
+    for (int i = 0; i < n; ++i)
+      for (int t = 0; t < 2; ++t) m.at(k * room + t, i) = m.at(i, k * room + t) = 100;
+  std::uniform_int_distribution<int> width(16, 30);
+  for (int k = 1; k < rooms; ++k)
+    for (int r = 0; r < rooms; ++r)
+      for (const bool vertical : {true, false}) {
+        const int wd = width(rng);
+        const int at = r * room + 2 + std::uniform_int_distribution<int>(0, room - 4 - wd)(rng);
+        for (int i = at; i < at + wd; ++i)
+          for (int t = 0; t < 2; ++t) (vertical ? m.at(k * room + t, i) : m.at(i, k * room + t)) = 0;
+      }
+  return m;
+}
+
+TEST(Planner, AStarEqualsDijkstraThroughWallsWithDoors) {
+  auto astar = makePlanner("astar");
+  int solved = 0;
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    std::mt19937 rng(100 + seed);
+    const Costmap cm(roomLattice(4, 60, rng), CostmapParams());
+    std::uniform_int_distribution<int> p(0, cm.width() - 1);
+    for (int q = 0; q < 3; ++q) {
+      Cell s, g;
+      do s = {p(rng), p(rng)}; while (!cm.traversable(s.x, s.y));
+      do g = {p(rng), p(rng)}; while (!cm.traversable(g.x, g.y));
+      for (const double weight : {0.0, 3.0, 25.0, 100.0}) {
+        PlannerParams pp;
+        pp.cost_weight = weight;
+        auto a = makePlanner("astar", pp);
+        const double ref = dijkstra(cm, s, g, true, weight);
+        for (Planner* pl : {a.get(), weight == 3.0 ? astar.get() : a.get()}) {
+          const PlanResult r = pl->plan(cm, cm.centre(s.x, s.y), cm.centre(g.x, g.y));
+          ASSERT_EQ(r.ok, std::isfinite(ref)) << seed << " " << q << " " << r.error;
+          if (!r.ok) continue;
+          ++solved;
+          EXPECT_NEAR(r.cost, ref, 1e-9 * ref) << seed << " " << q << " weight " << weight;
+          expectConnectedValid(cm, r, true);
+        }
+      }
+    }
+  }
+  EXPECT_GE(solved, 60);
+}
+
+// Cost of the cheapest path from every cell to g (Dijkstra on the reversed moves).
+std::vector<double> costsToGoal(const Costmap& cm, Cell g, double weight) {
+  const int w = cm.width(), h = cm.height();
+  std::vector<double> d(size_t(w) * h, std::numeric_limits<double>::infinity());
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  d[g.y * w + g.x] = 0;
+  open.push({0.0, g.y * w + g.x});
+  while (!open.empty()) {
+    const auto [db, i] = open.top();
+    open.pop();
+    if (db > d[i]) continue;
+    const Cell b{i % w, i / w};
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const Cell a{b.x + dx, b.y + dy};
+        if ((!dx && !dy) || !cm.traversable(a.x, a.y) || !AStarPlanner::moveAllowed(cm, a, b)) continue;
+        const double nd = db + AStarPlanner::stepCost(cm, b, dx && dy, weight);
+        if (nd < d[a.y * w + a.x]) {
+          d[a.y * w + a.x] = nd;
+          open.push({nd, a.y * w + a.x});
+        }
+      }
+  }
+  return d;
+}
+
+// The heuristic never exceeds the true cost to the goal and drops along a move by at most the
+// move's cost, on the door lattice (where its band terms are large) and on clutter.
+TEST(Planner, AStarHeuristicIsAdmissibleAndConsistent) {
+  double max_band = 0;
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    std::mt19937 rng(200 + seed);
+    const Costmap cm(seed % 2 ? roomLattice(3, 50, rng) : clutteredGrid(150, 150, rng), CostmapParams());
+    const int w = cm.width(), h = cm.height();
+    Cell g;
+    std::uniform_int_distribution<int> p(0, w - 1);
+    do g = {p(rng), p(rng)}; while (!cm.traversable(g.x, g.y));
+    for (const double weight : {0.0, 3.0, 25.0}) {
+      const std::vector<double> hf = AStarPlanner::heuristicField(cm, g, weight);
+      const std::vector<double> d = costsToGoal(cm, g, weight);
+      EXPECT_EQ(hf[g.y * w + g.x], 0.0);
+      int violations = 0, checked = 0;
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+          if (!cm.traversable(x, y)) continue;
+          const double hn = hf[y * w + x];
+          const int ax = std::abs(x - g.x), ay = std::abs(y - g.y);
+          max_band = std::max(max_band, hn - (std::max(ax, ay) + (M_SQRT2 - 1) * std::min(ax, ay)));
+          if (std::isfinite(d[y * w + x])) {
+            ++checked;
+            violations += hn > d[y * w + x] * (1 + 1e-12);
+          }
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+              const Cell a{x, y}, b{x + dx, y + dy};
+              if ((!dx && !dy) || !AStarPlanner::moveAllowed(cm, a, b)) continue;
+              const double c = AStarPlanner::stepCost(cm, b, dx && dy, weight);
+              violations += hn > c + hf[b.y * w + b.x] + 1e-9;
+            }
+        }
+      EXPECT_EQ(violations, 0) << "seed " << seed << " weight " << weight;
+      EXPECT_GT(checked, w * h / 4) << seed;
+    }
+  }
+  EXPECT_GT(max_band, 20.0) << "the band terms were never exercised";
+}
+
 TEST(Planner, AStarRefusesANegativeCostWeight) {
   PlannerParams pp;
   pp.cost_weight = -1;
