@@ -271,7 +271,7 @@ PlanResult AStarPlanner::search(const Costmap& cm, Cell s, Cell g, const Eigen::
   gv[si] = 0.0;
   buckets_[0].push_back(uint64_t(sx) | uint64_t(sy) << 32);
   size_t open = 1, cur = 0;
-  uint32_t ymin = sy, ymax = sy;  // rows of the expanded cells (their neighbours: +-1)
+  uint32_t xmin = sx, xmax = sx, ymin = sy, ymax = sy;  // box of the expanded cells
   auto relax = [&](size_t ni, uint32_t nx, uint32_t ny, uint8_t dir, double ng) {
     if (!(ng < gv[ni])) return;
     gv[ni] = ng;
@@ -298,6 +298,8 @@ PlanResult AStarPlanner::search(const Costmap& cm, Cell s, Cell g, const Eigen::
       if (best < kInf && gc + heur(x, y) >= best) continue;
       st[i] |= kClosed;
       ++r.expanded;
+      xmin = std::min(xmin, x);
+      xmax = std::max(xmax, x);
       ymin = std::min(ymin, y);
       ymax = std::max(ymax, y);
       const uint8_t* c = pc + i;
@@ -322,10 +324,12 @@ PlanResult AStarPlanner::search(const Costmap& cm, Cell s, Cell g, const Eigen::
   } else {
     r.error = "no path (astar: the goal is not connected to the start)";
   }
-  // Every cell touched lies in the rows ymin - 1 .. ymax + 1 (inside the padded grid).
-  const size_t r0 = size_t(ymin - 1) * W, r1 = size_t(ymax + 2) * W;
-  std::fill(gv + r0, gv + r1, kInf);
-  std::fill(st + r0, st + r1, uint8_t(0));
+  // Every cell touched lies in that box grown by one cell (inside the padded grid).
+  for (size_t y = ymin - 1; y <= ymax + 1; ++y) {
+    const size_t a = y * W + xmin - 1, b = y * W + xmax + 2;
+    std::fill(gv + a, gv + b, kInf);
+    std::fill(st + a, st + b, uint8_t(0));
+  }
   clean_ = true;
   return r;
 }
