@@ -135,12 +135,15 @@ std::vector<Cell> backtrack(int W, size_t start, size_t goal, const long* off, D
   std::reverse(cells.begin(), cells.end());
   return cells;
 }
+
 // The A* heuristic toward padded cell (gx, gy): the octile distance (every step costs at
 // least its length) plus the band terms. A path's cost is sum len (1 + e) >= octile +
 // sum len e, and sum len e >= a bx + b by for the column and row bands bx, by with a, b <= 1
 // and a + b <= sqrt(2) (a straight step enters a new column or a new row, a diagonal one, of
 // length sqrt(2), both); (1, sqrt(2) - 1) and (sqrt(2) - 1, 1) are the best such pairs.
-// Admissible and consistent (a move changes each term by at most its share of the step cost).
+// Admissible and consistent (a move changes each term by at most its share of the step cost;
+// Planner.AStarHeuristicIsAdmissibleAndConsistent checks both cell by cell). Large where walls
+// span the map (every path pays one door's inflation cost per wall), ~0 on open floor.
 struct Heuristic {
   static constexpr double kD = M_SQRT2 - 1.0;
   Heuristic(const std::vector<uint8_t>& colmin, const std::vector<uint8_t>& rowmin, uint32_t gx,
