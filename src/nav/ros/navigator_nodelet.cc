@@ -160,6 +160,8 @@ class NavigatorNodelet : public nodelet::Nodelet {
     np_.blocked_goal_wait = c.blocked_goal_wait;
     np_.predock_distance = c.predock_distance;
     np_.predock_tolerance = c.predock_tolerance;
+    np_.dock_xy_goal_tolerance = c.dock_xy_goal_tolerance;
+    np_.dock_yaw_goal_tolerance = c.dock_yaw_goal_tolerance;
     pp_.cost_weight = c.cost_weight;
     pp_.ompl_planner = c.ompl_planner;
     pp_.ompl_time = c.ompl_time;
@@ -175,6 +177,7 @@ class NavigatorNodelet : public nodelet::Nodelet {
     cp_.obstacle_range_error = c.obstacle_range_error;
     mask_median_ = c.mask_median;
     proj_.max_range = c.max_range;
+    proj_.obstacle_range = c.obstacle_range;
     proj_.floor_disparity_margin = c.floor_disparity_margin;
     windows_.top = c.window_top;
     try {
