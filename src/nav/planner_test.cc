@@ -1,8 +1,10 @@
 #include "nav/planner.h"
 
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <limits>
+#include <queue>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -137,6 +139,232 @@ TEST(Planner, AStarOptimalAgainstBellmanFordOnInflatedGrids) {
       EXPECT_NEAR(r.cost, bf, 1e-3 * bf) << trial;
     }
   }
+}
+
+// Plain Dijkstra (binary heap, double costs, no heuristic) with the A* metric or, if !eight,
+// 4-connected unit steps (the BFS metric). Infinity if g is unreachable.
+double dijkstra(const Costmap& cm, Cell s, Cell g, bool eight, double weight) {
+  const int w = cm.width(), h = cm.height();
+  std::vector<double> d(size_t(w) * h, std::numeric_limits<double>::infinity());
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  d[s.y * w + s.x] = 0;
+  open.push({0.0, s.y * w + s.x});
+  while (!open.empty()) {
+    const auto [di, i] = open.top();
+    open.pop();
+    if (di > d[i]) continue;
+    const Cell a{i % w, i / w};
+    if (a == g) return di;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const bool diag = dx && dy;
+        if ((!dx && !dy) || (diag && !eight)) continue;
+        const Cell b{a.x + dx, a.y + dy};
+        if (!AStarPlanner::moveAllowed(cm, a, b)) continue;
+        const double nd = di + (eight ? AStarPlanner::stepCost(cm, b, diag, weight) : 1.0);
+        if (nd < d[b.y * w + b.x]) {
+          d[b.y * w + b.x] = nd;
+          open.push({nd, b.y * w + b.x});
+        }
+      }
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+// Random boxes and specks on a w x h grid of 5 cm cells.
+GridMap clutteredGrid(int w, int h, std::mt19937& rng) {
+  GridMap m(w, h, 0.05);
+  std::uniform_int_distribution<int> px(0, w - 1), py(0, h - 1), size(2, 24);
+  for (int b = 0; b < w * h / 2500; ++b) {
+    const int x = px(rng), y = py(rng), sx = size(rng), sy = size(rng);
+    for (int yy = y; yy < std::min(h, y + sy); ++yy)
+      for (int xx = x; xx < std::min(w, x + sx); ++xx) m.at(xx, yy) = 100;
+  }
+  for (int k = 0; k < w * h / 2000; ++k) m.at(px(rng), py(rng)) = 100;
+  return m;
+}
+
+// The bucketed A* (and the padded BFS) against plain Dijkstra on random inflated 200 x 200
+// costmaps, several cost weights; one planner object for every query and map size, so the
+// reused buffers are exercised too (a smaller map between the large ones).
+TEST(Planner, AStarAndBfsEqualDijkstraOnRandomInflatedCostmaps) {
+  auto astar = makePlanner("astar");
+  auto bfs = makePlanner("bfs");
+  int solved = 0, unreachable = 0;
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    std::mt19937 rng(seed);
+    const int w = seed == 3 ? 120 : 200, h = seed == 3 ? 90 : 200;
+    const Costmap cm(clutteredGrid(w, h, rng), CostmapParams());
+    std::uniform_int_distribution<int> px(0, w - 1), py(0, h - 1);
+    for (int q = 0; q < 3; ++q) {
+      Cell s, g;
+      do s = {px(rng), py(rng)}; while (!cm.traversable(s.x, s.y));
+      do g = {px(rng), py(rng)}; while (!cm.traversable(g.x, g.y));
+      for (const double weight : {0.0, 3.0, 25.0}) {
+        PlannerParams pp;
+        pp.cost_weight = weight;
+        auto a = makePlanner("astar", pp);
+        const double ref = dijkstra(cm, s, g, true, weight);
+        for (Planner* pl : {a.get(), weight == 3.0 ? astar.get() : a.get()}) {
+          const PlanResult r = pl->plan(cm, cm.centre(s.x, s.y), cm.centre(g.x, g.y));
+          ASSERT_EQ(r.ok, std::isfinite(ref)) << seed << " " << q << " " << r.error;
+          if (!r.ok) continue;
+          EXPECT_NEAR(r.cost, ref, 1e-9 * ref) << seed << " " << q << " weight " << weight;
+          expectConnectedValid(cm, r, true);
+          double sum = 0;  // the reported cost is the path's cost
+          for (size_t k = 1; k < r.cells.size(); ++k) {
+            const Cell c0 = r.cells[k - 1], c1 = r.cells[k];
+            EXPECT_TRUE(AStarPlanner::moveAllowed(cm, c0, c1)) << k;
+            sum += AStarPlanner::stepCost(cm, c1, c0.x != c1.x && c0.y != c1.y, weight);
+          }
+          EXPECT_NEAR(sum, r.cost, 1e-9 * ref);
+          EXPECT_EQ(r.cells.front(), s);
+          EXPECT_EQ(r.cells.back(), g);
+        }
+      }
+      const double ref4 = dijkstra(cm, s, g, false, 0.0);
+      const PlanResult b = bfs->plan(cm, cm.centre(s.x, s.y), cm.centre(g.x, g.y));
+      ASSERT_EQ(b.ok, std::isfinite(ref4)) << seed << " " << q;
+      if (b.ok) {
+        ++solved;
+        EXPECT_EQ(b.cost, ref4) << seed << " " << q;
+        expectConnectedValid(cm, b, false);
+      } else {
+        ++unreachable;
+      }
+    }
+  }
+  EXPECT_GE(solved, 8);
+  std::printf("[          ] %d queries solved, %d unreachable\n", solved, unreachable);
+}
+
+// Rooms whose walls span the whole grid, with one door of random width and place per wall
+// segment: every column and row near a wall has only costly cells, so the heuristic's band
+// terms are large here (on random clutter they are ~0).
+GridMap roomLattice(int rooms, int room, std::mt19937& rng) {
+  const int n = rooms * room;
+  GridMap m(n, n, 0.05);
+  for (int k = 1; k < rooms; ++k)
+    for (int i = 0; i < n; ++i)
+      for (int t = 0; t < 2; ++t) m.at(k * room + t, i) = m.at(i, k * room + t) = 100;
+  std::uniform_int_distribution<int> width(16, 30);
+  for (int k = 1; k < rooms; ++k)
+    for (int r = 0; r < rooms; ++r)
+      for (const bool vertical : {true, false}) {
+        const int wd = width(rng);
+        const int at = r * room + 2 + std::uniform_int_distribution<int>(0, room - 4 - wd)(rng);
+        for (int i = at; i < at + wd; ++i)
+          for (int t = 0; t < 2; ++t) (vertical ? m.at(k * room + t, i) : m.at(i, k * room + t)) = 0;
+      }
+  return m;
+}
+
+TEST(Planner, AStarEqualsDijkstraThroughWallsWithDoors) {
+  auto astar = makePlanner("astar");
+  int solved = 0;
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    std::mt19937 rng(100 + seed);
+    const Costmap cm(roomLattice(4, 60, rng), CostmapParams());
+    std::uniform_int_distribution<int> p(0, cm.width() - 1);
+    for (int q = 0; q < 3; ++q) {
+      Cell s, g;
+      do s = {p(rng), p(rng)}; while (!cm.traversable(s.x, s.y));
+      do g = {p(rng), p(rng)}; while (!cm.traversable(g.x, g.y));
+      for (const double weight : {0.0, 3.0, 25.0, 100.0}) {
+        PlannerParams pp;
+        pp.cost_weight = weight;
+        auto a = makePlanner("astar", pp);
+        const double ref = dijkstra(cm, s, g, true, weight);
+        for (Planner* pl : {a.get(), weight == 3.0 ? astar.get() : a.get()}) {
+          const PlanResult r = pl->plan(cm, cm.centre(s.x, s.y), cm.centre(g.x, g.y));
+          ASSERT_EQ(r.ok, std::isfinite(ref)) << seed << " " << q << " " << r.error;
+          if (!r.ok) continue;
+          ++solved;
+          EXPECT_NEAR(r.cost, ref, 1e-9 * ref) << seed << " " << q << " weight " << weight;
+          expectConnectedValid(cm, r, true);
+        }
+      }
+    }
+  }
+  EXPECT_GE(solved, 60);
+}
+
+// Cost of the cheapest path from every cell to g (Dijkstra on the reversed moves).
+std::vector<double> costsToGoal(const Costmap& cm, Cell g, double weight) {
+  const int w = cm.width(), h = cm.height();
+  std::vector<double> d(size_t(w) * h, std::numeric_limits<double>::infinity());
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  d[g.y * w + g.x] = 0;
+  open.push({0.0, g.y * w + g.x});
+  while (!open.empty()) {
+    const auto [db, i] = open.top();
+    open.pop();
+    if (db > d[i]) continue;
+    const Cell b{i % w, i / w};
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const Cell a{b.x + dx, b.y + dy};
+        if ((!dx && !dy) || !cm.traversable(a.x, a.y) || !AStarPlanner::moveAllowed(cm, a, b)) continue;
+        const double nd = db + AStarPlanner::stepCost(cm, b, dx && dy, weight);
+        if (nd < d[a.y * w + a.x]) {
+          d[a.y * w + a.x] = nd;
+          open.push({nd, a.y * w + a.x});
+        }
+      }
+  }
+  return d;
+}
+
+// The heuristic never exceeds the true cost to the goal and drops along a move by at most the
+// move's cost, on the door lattice (where its band terms are large) and on clutter.
+TEST(Planner, AStarHeuristicIsAdmissibleAndConsistent) {
+  double max_band = 0;
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    std::mt19937 rng(200 + seed);
+    const Costmap cm(seed % 2 ? roomLattice(3, 50, rng) : clutteredGrid(150, 150, rng), CostmapParams());
+    const int w = cm.width(), h = cm.height();
+    Cell g;
+    std::uniform_int_distribution<int> p(0, w - 1);
+    do g = {p(rng), p(rng)}; while (!cm.traversable(g.x, g.y));
+    for (const double weight : {0.0, 3.0, 25.0}) {
+      const std::vector<double> hf = AStarPlanner::heuristicField(cm, g, weight);
+      const std::vector<double> d = costsToGoal(cm, g, weight);
+      EXPECT_EQ(hf[g.y * w + g.x], 0.0);
+      int violations = 0, checked = 0;
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+          if (!cm.traversable(x, y)) continue;
+          const double hn = hf[y * w + x];
+          const int ax = std::abs(x - g.x), ay = std::abs(y - g.y);
+          max_band = std::max(max_band, hn - (std::max(ax, ay) + (M_SQRT2 - 1) * std::min(ax, ay)));
+          if (std::isfinite(d[y * w + x])) {
+            ++checked;
+            violations += hn > d[y * w + x] * (1 + 1e-12);
+          }
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+              const Cell a{x, y}, b{x + dx, y + dy};
+              if ((!dx && !dy) || !AStarPlanner::moveAllowed(cm, a, b)) continue;
+              const double c = AStarPlanner::stepCost(cm, b, dx && dy, weight);
+              violations += hn > c + hf[b.y * w + b.x] + 1e-9;
+            }
+        }
+      EXPECT_EQ(violations, 0) << "seed " << seed << " weight " << weight;
+      EXPECT_GT(checked, w * h / 4) << seed;
+    }
+  }
+  EXPECT_GT(max_band, 20.0) << "the band terms were never exercised";
+}
+
+TEST(Planner, AStarRefusesANegativeCostWeight) {
+  PlannerParams pp;
+  pp.cost_weight = -1;
+  Costmap cm(GridMap(10, 10, 0.1), pointRobot());
+  const PlanResult r = makePlanner("astar", pp)->plan(cm, {0.15, 0.15}, {0.85, 0.85});
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.error.find("cost_weight must be >= 0"), std::string::npos) << r.error;
 }
 
 GridMap roomsWithDoor() {
