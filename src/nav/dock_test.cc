@@ -104,6 +104,39 @@ TEST(Corridor, PassesAStandingPersonBesideThePath) {
     }
 }
 
+// The corridor encounter of the closed loop (out/nav_corridor_debug.log): the robot at
+// (17.51, 14.24) heading -115 deg, the walker stopped for it 0.6 m ahead-left at (17.85, 13.7);
+// the POMDP's "ahead" band (+-20 deg) said forward, the costmap guard refused the step into the
+// walker's inscribed zone and turned, the POMDP turned back: 90 s on the spot, then "blocked".
+TEST(Corridor, GuardedStepBesideAStandingPersonIsNotADeadlock) {
+  for (const char* follower : {"pomdp", "pure_pursuit"})
+    for (const double py : {13.6, 13.7, 13.8}) {
+      NavigatorParams p;
+      p.follower = follower;
+      Navigator nav(p, PlannerParams(), pomdp());
+      auto cm = pgmCostmap(std::string(SIGMA_SOURCE_DIR) + "/maps/office/grid.pgm", 0.15, {-0.6, -0.45});
+      CostmapParams cp = cm->params();
+      cp.obstacle_decay = 0;
+      cm->setParams(cp);
+      std::vector<Eigen::Vector2d> pts;
+      for (double a = -M_PI; a < M_PI; a += 0.1) pts.push_back(Eigen::Vector2d(17.85, py) + 0.25 * Eigen::Vector2d(std::cos(a), std::sin(a)));
+      cm->updateObstacles(pts, {}, 0.0);
+      cm->updateObstacles(pts, {}, 0.1);
+      nav.setCostmap(cm);
+      int sx, sy;
+      ASSERT_TRUE(cm->cellOf({17.51, 14.24}, &sx, &sy));
+      const double start_clearance = cm->obstacleDistance(sx, sy);
+      const DriveResult r = drive(nav, {17.51, 14.24, -115 * M_PI / 180}, {17.2, 9.0, -M_PI / 2}, 120);
+      EXPECT_EQ(r.status, NavStatus::kSucceeded) << follower << " person y " << py << ": " << r.text << " at "
+                                                 << r.pose.transpose();
+      EXPECT_LT(r.time, 45.0) << follower << " person y " << py << ": on the spot too long";
+      // Never deeper into the person's inscribed zone than it started (one cell of slack).
+      EXPECT_GE(r.min_clearance, start_clearance - 0.151) << follower << " person y " << py;
+      std::printf("[ %s ] person (17.85, %.2f): %.1f s, %s at (%.2f, %.2f), clearance start %.2f min %.2f\n", follower,
+                  py, r.time, r.text.c_str(), r.pose.x(), r.pose.y(), start_clearance, r.min_clearance);
+    }
+}
+
 }  // namespace
 }  // namespace nav
 }  // namespace sigma

@@ -85,6 +85,7 @@ NavCommand Navigator::setGoal(const Eigen::Vector3d& goal, double now, const Eig
   replans_ = recoveries_ = 0;
   in_approach_ = behind_turning_ = false;
   recovery_until_ = wait_since_ = short_by_ = -1;
+  guard_phase_ = GuardPhase::kNone;
   goal_cleared_ = 0;
   best_dist_ = 1e9;
   progress_time_ = last_pose_time_ = now;
@@ -246,15 +247,16 @@ bool Navigator::lineClear(const Eigen::Vector2d& a, const Eigen::Vector2d& b) co
   return true;
 }
 
-void Navigator::guard(const Eigen::Vector3d& pose, double bearing, NavCommand* c) const {
-  if (!p_.costmap_guard || c->v <= 0) return;
+bool Navigator::guard(const Eigen::Vector3d& pose, double bearing, NavCommand* c) const {
+  if (!p_.costmap_guard || c->v <= 0) return false;
   const double yaw = pose.z() + c->w * p_.guard_time;
   const Eigen::Vector2d ahead =
       pose.head<2>() + c->v * p_.guard_time * Eigen::Vector2d(std::cos(yaw), std::sin(yaw));
   int x, y, x0, y0;
-  if (!cm_->cellOf(ahead, &x, &y) || !cm_->cellOf(pose.head<2>(), &x0, &y0)) return;
-  // Moving deeper into the inscribed zone (or into it) is refused; moving out is allowed.
-  if (cm_->traversable(x, y) || cm_->obstacleDistance(x, y) > cm_->obstacleDistance(x0, y0)) return;
+  if (!cm_->cellOf(ahead, &x, &y) || !cm_->cellOf(pose.head<2>(), &x0, &y0)) return false;
+  // Moving deeper into the inscribed zone (or into it) is refused; moving out or along its
+  // edge (the same distance: one cell of 0.15 m holds the robot's 0.7 s step) is allowed.
+  if (cm_->traversable(x, y) || cm_->obstacleDistance(x, y) >= cm_->obstacleDistance(x0, y0)) return false;
   // Turn toward the side with more room 0.4 m ahead.
   auto room = [&](double da) {
     const Eigen::Vector2d q =
@@ -266,6 +268,58 @@ void Navigator::guard(const Eigen::Vector3d& pose, double bearing, NavCommand* c
   c->v = 0;
   c->w = (l > r || (l == r && bearing >= 0)) ? p_.max_rot : -p_.max_rot;
   c->text += " (costmap guard)";
+  return true;
+}
+
+bool Navigator::guardTarget(const Eigen::Vector2d& from, Eigen::Vector2d* target) const {
+  const double inscribed = cm_->params().robot_radius + cm_->params().clearance;
+  const double floor_d = std::min(clearanceAt(from), inscribed);
+  auto notDeeper = [&](const Eigen::Vector2d& b) {
+    const int n = std::max(1, static_cast<int>((b - from).norm() / (0.5 * cm_->resolution())));
+    for (int k = 1; k <= n; ++k)
+      if (clearanceAt(from + (b - from) * (double(k) / n)) < floor_d - 1e-9) return false;
+    return true;
+  };
+  bool found = false;
+  for (size_t i = wp_; i < path_.size() && (path_[i] - from).norm() < 2.5; ++i)
+    if ((path_[i] - from).norm() > 0.3 && notDeeper(path_[i])) {
+      *target = path_[i];
+      found = true;
+    }
+  return found;
+}
+
+bool Navigator::guardManeuver(const Eigen::Vector3d& pose, double now, NavCommand* c) {
+  if (guard_phase_ == GuardPhase::kNone) return false;
+  const Eigen::Vector2d xy = pose.head<2>();
+  const bool done = guard_phase_ == GuardPhase::kDrive &&
+                    (now > guard_drive_until_ || (guard_target_ - xy).norm() < 0.15);
+  if (done || !guardTarget(xy, &guard_target_)) {
+    guard_phase_ = GuardPhase::kNone;
+    if (pomdp_) pomdp_->reset();  // the belief restarts from the new view
+    return false;
+  }
+  const double bearing = wrap(std::atan2(guard_target_.y() - xy.y(), guard_target_.x() - xy.x()) - pose.z());
+  if (guard_phase_ == GuardPhase::kTurn && std::abs(bearing) <= p_.guard_align) {
+    guard_phase_ = GuardPhase::kDrive;
+    guard_drive_until_ = now + p_.guard_drive_time;
+  }
+  if (guard_phase_ == GuardPhase::kTurn) {
+    c->v = 0;
+    c->w = std::copysign(std::min(p_.max_rot, std::max(0.05, std::abs(bearing))), bearing);
+    c->text = "costmap guard: turn to a path point the robot can reach without going deeper into the inscribed zone";
+    return true;
+  }
+  c->v = p_.max_vel;
+  c->w = std::clamp(1.5 * bearing, -p_.max_rot, p_.max_rot);
+  c->text = "costmap guard: drive to that path point";
+  // The segment was checked (guardTarget, every cycle from the current position); the cell
+  // test of guard() 0.7 s ahead would veto a step along the zone's edge one cell off.
+  if (std::abs(bearing) > 2 * p_.guard_align) {
+    guard_phase_ = GuardPhase::kTurn;  // drifted off the line
+    c->v = 0;
+  }
+  return true;
 }
 
 NavCommand Navigator::follow(const Eigen::Vector3d& pose, const WindowOccupancy* view, double now) {
@@ -277,6 +331,14 @@ NavCommand Navigator::follow(const Eigen::Vector3d& pose, const WindowOccupancy*
   const double bearing = wrap(std::atan2(wp.y() - xy.y(), wp.x() - xy.x()) - pose.z());
   const WindowOccupancy clear;
   const WindowOccupancy& w = view ? *view : clear;
+  if (guardManeuver(pose, now, &c)) return c;
+  // A vetoed forward step starts the guard maneuver toward a path point reachable without going
+  // deeper into the inscribed zone.
+  auto guarded = [&](NavCommand* cmd) {
+    if (!guard(pose, bearing, cmd) || !(p_.guard_drive_time > 0) || !guardTarget(xy, &guard_target_)) return;
+    guard_phase_ = GuardPhase::kTurn;
+    guardManeuver(pose, now, cmd);
+  };
   if (p_.follower == "pomdp") {
     // The POMDP's bearing observation "behind" (beyond +-90 deg) does not say which side the
     // waypoint is on: its belief is symmetric and the policy dithers left / right. Such a
@@ -299,7 +361,7 @@ NavCommand Navigator::follow(const Eigen::Vector3d& pose, const WindowOccupancy*
     c.text = std::string("pomdp ") + pathActionName(pomdp_action_);
     if (pomdp_action_ == kForward) c.v = p_.max_vel;
     else c.w = pomdp_action_ == kRotateLeft ? p_.max_rot : -p_.max_rot;
-    guard(pose, bearing, &c);
+    guarded(&c);
     return c;
   }
   // Pure pursuit with the same obstacle stop (the centre window).
@@ -319,8 +381,7 @@ NavCommand Navigator::follow(const Eigen::Vector3d& pose, const WindowOccupancy*
   if (std::abs(curvature * c.v) > p_.max_rot) c.v = p_.max_rot / std::abs(curvature);
   c.w = curvature * c.v;
   c.text = "pure_pursuit";
-  guard(pose, bearing, &c);
-  (void)now;
+  guarded(&c);
   return c;
 }
 

@@ -45,6 +45,13 @@ struct NavigatorParams {
   // which has no side) is turned to in place, toward its side, before the policy resumes.
   double behind_turn = M_PI / 2;     // [rad]; >= pi: never (the thesis)
   double guard_time = 0.7;           // [s]
+  // When the guard refuses a forward step and the straight line to the waypoint is clear of
+  // the inscribed zone, the robot turns onto that line (within guard_align) and drives it for
+  // guard_drive_time before the follower resumes: the follower's coarse "ahead" (the POMDP's
+  // +-20 deg band) and the guard's veto otherwise alternate on the spot (a person standing
+  // beside the path in the office corridor: 90 s, then "blocked"). <= 0: the old turn only.
+  double guard_drive_time = 2.0;     // [s]
+  double guard_align = 5 * M_PI / 180;  // [rad]
   // Docking (goals beside an obstacle, e.g. a home base against a counter): a goal closer than
   // `dock_clearance` to an obstacle, or whose heading faces one within `dock_facing` (a serving
   // pose facing people), is reached through a pre-dock point `predock_distance` from
@@ -119,7 +126,15 @@ class Navigator {
   double remaining(const Eigen::Vector2d& xy) const;  // path length left from the robot
   NavCommand follow(const Eigen::Vector3d& pose, const WindowOccupancy* view, double now);
   NavCommand approach(const Eigen::Vector3d& pose, double now);
-  void guard(const Eigen::Vector3d& pose, double bearing, NavCommand* c) const;
+  // Vetoes a forward step into the inscribed zone: true if it replaced the command.
+  bool guard(const Eigen::Vector3d& pose, double bearing, NavCommand* c) const;
+  // The guard maneuver (turn onto the clear line to the waypoint, drive it); false when the
+  // follower has the command.
+  bool guardManeuver(const Eigen::Vector3d& pose, double now, NavCommand* c);
+  // The farthest path point within 2.5 m whose straight segment from `from` never comes closer
+  // to an obstacle than min(clearance at `from`, inscribed radius) (never deeper into the
+  // inscribed zone); false if there is none.
+  bool guardTarget(const Eigen::Vector2d& from, Eigen::Vector2d* target) const;
   // Clearance [m] of the robot centre at p (large off obstacles, 0 off the map).
   double clearanceAt(const Eigen::Vector2d& p) const;
   // The disc of robot_radius + footprint_margin stays clear along the segment.
@@ -142,6 +157,9 @@ class Navigator {
   size_t wp_ = 0;
   double last_plan_ = 0, last_pose_time_ = 0, progress_time_ = 0, best_dist_ = 1e9;
   double recovery_until_ = -1, recovery_left_ = 0, wait_since_ = -1, short_by_ = -1;
+  enum class GuardPhase { kNone, kTurn, kDrive } guard_phase_ = GuardPhase::kNone;
+  double guard_drive_until_ = -1;
+  Eigen::Vector2d guard_target_ = Eigen::Vector2d::Zero();
   bool in_approach_ = false, reached_xy_ = false, dock_ = false, behind_turning_ = false;
   Eigen::Vector2d predock_ = Eigen::Vector2d::Zero(), last_wp_ = Eigen::Vector2d::Zero();
   int replans_ = 0, recoveries_ = 0, pomdp_action_ = kForward, progress_replans_ = -1;

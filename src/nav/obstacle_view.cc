@@ -62,6 +62,15 @@ void projectView(const cv::Mat& disparity, const cv::Mat& floor_mask, const Ster
   }
 }
 
+Eigen::Isometry3d planarCameraPose(const Eigen::Isometry3d& T_map_cam, const Eigen::Isometry3d& T_base_cam) {
+  const Eigen::Isometry3d T_map_base = T_map_cam * T_base_cam.inverse();
+  const Eigen::Vector3d x = T_map_base.linear().col(0);
+  Eigen::Isometry3d P = Eigen::Isometry3d::Identity();
+  P.linear() = Eigen::AngleAxisd(std::atan2(x.y(), x.x()), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  P.translation() << T_map_base.translation().x(), T_map_base.translation().y(), 0.0;
+  return P * T_base_cam;
+}
+
 WindowOccupancy windowOccupancy(const cv::Mat& mask, const WindowParams& p) {
   if (mask.empty() || mask.type() != CV_8U) throw std::invalid_argument("windowOccupancy: need a CV_8U mask");
   const int r0 = std::clamp(int(std::lround(p.top * mask.rows)), 0, mask.rows - 1);

@@ -52,6 +52,12 @@ void projectView(const cv::Mat& disparity, const cv::Mat& floor_mask, const Ster
                  const Eigen::Isometry3d& T_map_cam, const ProjectionParams& p,
                  std::vector<Eigen::Vector2d>* obstacles, std::vector<Eigen::Vector2d>* free_points);
 
+// The camera pose for projecting a view onto a planar floor: the robot's planar pose in the map
+// (x, y, yaw of map -> base, from T_map_cam and T_base_cam) composed with the exact base ->
+// camera transform. The localization's z, roll and pitch (a 6-DoF sigma-MCL: +-3 cm, +-0.7 deg)
+// are noise for a wheeled base on a floor, and raised the near floor above min_height.
+Eigen::Isometry3d planarCameraPose(const Eigen::Isometry3d& T_map_cam, const Eigen::Isometry3d& T_base_cam);
+
 struct WindowParams {
   double top = 0.5;      // windows span rows [top, bottom) as fractions of the height
   double bottom = 1.0;

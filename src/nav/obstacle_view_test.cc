@@ -90,6 +90,27 @@ TEST(ProjectView, ObstaclesBeyondObstacleRangeAreNotMarked) {
   EXPECT_EQ(o, 1u);
 }
 
+// A localization 3 cm too high and pitched 0.7 deg: the floor 0.9 m ahead triangulates ~4 cm
+// above the floor with the 6-DoF pose, on the floor with the planar one; x, y, yaw are kept.
+TEST(ProjectView, PlanarCameraPoseDropsTheLocalizationsHeightAndTilt) {
+  const Eigen::Isometry3d T_base_cam = camera(0.5);  // 1 m up, tilted 0.5 rad, base at the origin
+  Eigen::Isometry3d T_map_base = Eigen::Isometry3d::Identity();
+  T_map_base.linear() = (Eigen::AngleAxisd(0.8, Eigen::Vector3d::UnitZ()) *
+                         Eigen::AngleAxisd(-0.7 * M_PI / 180, Eigen::Vector3d::UnitY())).toRotationMatrix();
+  T_map_base.translation() << 2.0, 3.0, 0.03;
+  const Eigen::Isometry3d T6 = T_map_base * T_base_cam;
+  const Eigen::Isometry3d P = planarCameraPose(T6, T_base_cam);
+  EXPECT_NEAR(P.translation().z(), 1.0, 1e-9);
+  EXPECT_NEAR(P.translation().x(), T6.translation().x(), 0.02);
+  EXPECT_NEAR(P.translation().y(), T6.translation().y(), 0.02);
+  const Eigen::Vector3d floor_in_base(0.9, 0.0, 0.0);
+  const Eigen::Vector3d in_cam = T_base_cam.inverse() * floor_in_base;
+  EXPECT_GT((T6 * in_cam).z(), 0.035);
+  EXPECT_NEAR((P * in_cam).z(), 0.0, 1e-9);
+  const Eigen::Vector3d xb = (P * T_base_cam.inverse()).linear().col(0);
+  EXPECT_NEAR(std::atan2(xb.y(), xb.x()), 0.8, 1e-9);
+}
+
 }  // namespace
 }  // namespace nav
 }  // namespace sigma

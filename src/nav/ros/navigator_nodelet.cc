@@ -152,6 +152,7 @@ class NavigatorNodelet : public nodelet::Nodelet {
     np_.obstacle_stop = c.obstacle_stop;
     np_.blocked_lookahead = c.blocked_lookahead;
     np_.costmap_guard = c.costmap_guard;
+    np_.guard_drive_time = c.guard_drive_time;
     np_.footprint_margin = c.footprint_margin;
     np_.behind_turn = c.behind_turn;
     np_.dock_clearance = c.dock_clearance;
@@ -429,6 +430,7 @@ class NavigatorNodelet : public nodelet::Nodelet {
     nav::cleanMask(&mask, mask_median_);
     std::vector<Eigen::Vector2d> obstacles, free_pts;
     proj_.left_margin = disp_params_.num_disparities;
+    T_map_cam = nav::planarCameraPose(T_map_cam, T_base_cam);
     nav::projectView(disp, mask, cam, T_map_cam, proj_, &obstacles, &free_pts);
     {
       std::lock_guard<std::mutex> lock(mutex_);
