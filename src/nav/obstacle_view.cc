@@ -24,6 +24,7 @@ void computeDisparity(const cv::Mat& left, const cv::Mat& right, const Disparity
   sgbm->setUniquenessRatio(10);
   sgbm->setSpeckleWindowSize(50);
   sgbm->setSpeckleRange(2);
+  sgbm->setDisp12MaxDiff(p.lr_max_diff);
   cv::Mat d16;
   sgbm->compute(left, right, d16);
   d16.convertTo(*disparity, CV_32F, 1.0 / 16);

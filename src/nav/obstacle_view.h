@@ -19,6 +19,10 @@ namespace nav {
 struct DisparityParams {
   int num_disparities = 64;  // multiple of 16 [px]
   int block_size = 7;
+  // Left-right consistency (SGBM's disp12MaxDiff, px; < 0 off): pixels half-occluded beside a
+  // near edge (reception's counter corner against the wall) otherwise take random matches,
+  // 30 px too large, and became obstacles 0.6 m in front of the home base.
+  int lr_max_diff = -1;
 };
 // CV_32F disparity [px] of a rectified 8-bit pair (<= 0 where SGBM has none).
 void computeDisparity(const cv::Mat& left, const cv::Mat& right, const DisparityParams& p,

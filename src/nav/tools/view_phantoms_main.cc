@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
   double res = 0.15, tilt = 0.5, phantom_dist = 0.3;
   Eigen::Vector2d origin(0, 0), truth_origin(0, 0);
   std::vector<Eigen::Vector3d> poses;
-  int frames = 20, min_points = 1;
+  int frames = 20, min_points = 1, left_extra = 0, lr = -1;
   Eigen::Vector3d pose_error(0, 0, 0);  // added to the pose the views are projected with
   bool empty_map = false;  // the static layer all free (every view point can be marked)
   double drive = 0;                     // [m/s] forward while viewing
@@ -87,6 +87,8 @@ int main(int argc, char** argv) {
       else if (f == "--seed") seed = std::stoul(a.value());
       else if (f == "--tilt") tilt = std::stod(a.value());
       else if (f == "--min-points") min_points = std::stoi(a.value());
+      else if (f == "--left-extra") left_extra = std::stoi(a.value());
+      else if (f == "--lr") lr = std::stoi(a.value());
       else if (f == "--margin") proj.floor_disparity_margin = std::stod(a.value());
       else if (f == "--obstacle-range") proj.obstacle_range = std::stod(a.value());
       else throw std::invalid_argument("unknown flag " + f);
@@ -105,7 +107,8 @@ int main(int argc, char** argv) {
   const StereoCamera cam = StereoCamera::fromFov(320, 240, 66 * M_PI / 180, 0.12);
   const Costmap truth(readPgm(truth_path, res, truth_origin), CostmapParams());
   DisparityParams dp;
-  proj.left_margin = dp.num_disparities;
+  dp.lr_max_diff = lr;
+  proj.left_margin = dp.num_disparities + left_extra;
   if (!pair_prefix.empty()) {
     // One captured stereo pair (PREFIX_left.png, PREFIX_right.png) with its map -> camera pose:
     // the obstacle pixels, red where their floor point is farther than --phantom-dist from the
@@ -159,6 +162,7 @@ int main(int argc, char** argv) {
     std::mt19937 rng(seed);
     std::normal_distribution<double> nd(0, 1);
     std::map<size_t, std::vector<int>> per_view;  // cell -> points in each view it was hit
+    double occ_sum[3] = {0, 0, 0};
     for (int k = 0; k < frames; ++k) {
       robot.step(0.1);
       cv::Mat l, r, disp, mask;
@@ -167,6 +171,12 @@ int main(int argc, char** argv) {
       floor.floorMask(disp, robot.tilt(), &mask);
       cleanMask(&mask, 5);
       std::vector<Eigen::Vector2d> obst, fr;
+      WindowParams wpar;
+      wpar.left_margin = dp.num_disparities;
+      const WindowOccupancy wo = windowOccupancy(mask, wpar);
+      occ_sum[0] += wo.left / frames;
+      occ_sum[1] += wo.centre / frames;
+      occ_sum[2] += wo.right / frames;
       Eigen::Isometry3d E = Eigen::Isometry3d::Identity();  // the localization's error
       E.translation() << pose_error.x() + jitter.x() * nd(rng), pose_error.y() + jitter.x() * nd(rng), 0;
       E.linear() = Eigen::AngleAxisd(pose_error.z() + jitter.y() * nd(rng), Eigen::Vector3d::UnitZ()).toRotationMatrix();
@@ -186,6 +196,13 @@ int main(int argc, char** argv) {
       for (auto& [c, m] : n) per_view[c].push_back(m);
       const Eigen::Vector2d eye = T.translation().head<2>();
       cm.updateObstacles(kept, fr, robot.time(), &eye);
+      if (!overlay.empty() && k == 0) {  // the first frame's pair, for --pair
+        cv::imwrite(overlay + "_left.png", l);
+        cv::imwrite(overlay + "_right.png", r);
+        const Eigen::Quaterniond q(T.linear());
+        std::printf("pair %s --T %.6f,%.6f,%.6f,%.8f,%.8f,%.8f,%.8f\n", overlay.c_str(), T.translation().x(),
+                    T.translation().y(), T.translation().z(), q.x(), q.y(), q.z(), q.w());
+      }
     }
     int phantoms = 0, real = 0;
     std::string cells;
@@ -202,8 +219,9 @@ int main(int argc, char** argv) {
                     cells.empty() ? "" : ", ", c.x(), c.y(), ph ? "true" : "false", v.size(), mx);
       cells += buf;
     }
-    std::printf("{\"pose\": [%.2f, %.2f, %.0f], \"frames\": %d, \"marked\": %d, \"phantoms\": %d, \"real\": %d, \"cells\": [%s]}\n",
-                pose.x(), pose.y(), pose.z() * 180 / M_PI, frames, phantoms + real, phantoms, real, cells.c_str());
+    std::printf("{\"pose\": [%.2f, %.2f, %.0f], \"frames\": %d, \"windows\": [%.2f, %.2f, %.2f], \"marked\": %d, \"phantoms\": %d, \"real\": %d, \"cells\": [%s]}\n",
+                pose.x(), pose.y(), pose.z() * 180 / M_PI, frames, occ_sum[0], occ_sum[1], occ_sum[2], phantoms + real,
+                phantoms, real, cells.c_str());
   }
   return 0;
 }
