@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 namespace sigma {
@@ -30,6 +31,18 @@ void GridMap::validate(const std::string& what) const {
     throw std::invalid_argument(what + ": " + std::to_string(cells.size()) + " cells for a " +
                                 std::to_string(width) + " x " + std::to_string(height) + " grid");
   if (!origin.allFinite()) throw std::invalid_argument(what + ": origin is not finite");
+}
+
+GridMap GridMap::fromTrinaryPgm(const std::string& path, double resolution, const Eigen::Vector2d& origin) {
+  const cv::Mat img = cv::imread(path, cv::IMREAD_UNCHANGED);
+  if (img.empty() || img.type() != CV_8UC1) throw std::runtime_error("cannot read " + path + " as an 8-bit PGM");
+  GridMap m(img.cols, img.rows, resolution, origin);
+  for (int y = 0; y < img.rows; ++y)
+    for (int x = 0; x < img.cols; ++x) {
+      const int v = img.at<unsigned char>(img.rows - 1 - y, x);
+      m.at(x, y) = v < 50 ? 100 : (v == 205 ? -1 : 0);
+    }
+  return m;
 }
 
 uint8_t inflationCost(double d, const CostmapParams& p) {

@@ -38,6 +38,9 @@ struct GridMap {
   }
   // Throws std::invalid_argument naming `what` if sizes/resolution are inconsistent.
   void validate(const std::string& what) const;
+  // A map_server trinary PGM (< 50 occupied, 205 unknown, else free; row 0 at the top);
+  // throws std::runtime_error naming the file if it cannot be read.
+  static GridMap fromTrinaryPgm(const std::string& path, double resolution, const Eigen::Vector2d& origin);
 };
 
 struct CostmapParams {

@@ -22,6 +22,19 @@ struct Grid {
 const Grid kGrids[] = {{"true grid", "/worlds/reception_grid.pgm", {-0.1, -0.1}},
                        {"sigma-SLAM grid", "/maps/reception/grid.pgm", {-0.3, -0.45}}};
 
+// The shipped sigma-SLAM office grid with a person (a disc of marks, radius r) in the local layer.
+std::shared_ptr<Costmap> officeWithPerson(const Eigen::Vector2d& person, double r) {
+  auto cm = pgmCostmap(std::string(SIGMA_SOURCE_DIR) + "/maps/office/grid.pgm", 0.15, {-0.6, -0.45});
+  CostmapParams cp = cm->params();
+  cp.obstacle_decay = 0;
+  cm->setParams(cp);
+  std::vector<Eigen::Vector2d> pts;
+  for (double a = -M_PI; a < M_PI; a += 0.1) pts.push_back(person + r * Eigen::Vector2d(std::cos(a), std::sin(a)));
+  cm->updateObstacles(pts, {}, 0.0);
+  cm->updateObstacles(pts, {}, 0.1);
+  return cm;
+}
+
 // Starts as nav_eval's dock_goals: free cells >= 0.6 m from obstacles, 2-3.5 m from the base,
 // random heading.
 std::vector<Eigen::Vector3d> starts(const Costmap& cm, const Eigen::Vector2d& base, int n, unsigned seed) {
@@ -104,26 +117,16 @@ TEST(Corridor, PassesAStandingPersonBesideThePath) {
       NavigatorParams p;
       p.follower = follower;
       Navigator nav(p, PlannerParams(), pomdp());
-      auto cm = pgmCostmap(std::string(SIGMA_SOURCE_DIR) + "/maps/office/grid.pgm", 0.15, {-0.6, -0.45});
-      CostmapParams cp = cm->params();
-      cp.obstacle_decay = 0;
-      cm->setParams(cp);
       const Eigen::Vector2d person(ux(rng), uy(rng));
-      std::vector<Eigen::Vector2d> pts;
-      for (double a = -M_PI; a < M_PI; a += 0.1) pts.push_back(person + 0.3 * Eigen::Vector2d(std::cos(a), std::sin(a)));
-      cm->updateObstacles(pts, {}, 0.0);
-      cm->updateObstacles(pts, {}, 0.1);
-      nav.setCostmap(cm);
+      nav.setCostmap(officeWithPerson(person, 0.3));
       const bool south = k % 2 == 0;
       const Eigen::Vector3d from(17.2, south ? 17.5 : 2.5, south ? -M_PI / 2 : M_PI / 2);
       const Eigen::Vector3d to(17.2, south ? 2.5 : 17.5, south ? -M_PI / 2 : M_PI / 2);
       const DriveResult r = drive(nav, from, to, 300);
-      const double clear = (r.pose.head<2>() - person).norm();
       EXPECT_EQ(r.status, NavStatus::kSucceeded) << follower << " person at " << person.transpose() << ": "
                                                  << r.text << " at " << r.pose.transpose();
       std::printf("[ %s ] person (%.2f, %.2f), %s: %.1f s, %s at (%.2f, %.2f)\n", follower, person.x(), person.y(),
                   south ? "south" : "north", r.time, r.text.c_str(), r.pose.x(), r.pose.y());
-      (void)clear;
     }
 }
 
@@ -137,14 +140,7 @@ TEST(Corridor, GuardedStepBesideAStandingPersonIsNotADeadlock) {
       NavigatorParams p;
       p.follower = follower;
       Navigator nav(p, PlannerParams(), pomdp());
-      auto cm = pgmCostmap(std::string(SIGMA_SOURCE_DIR) + "/maps/office/grid.pgm", 0.15, {-0.6, -0.45});
-      CostmapParams cp = cm->params();
-      cp.obstacle_decay = 0;
-      cm->setParams(cp);
-      std::vector<Eigen::Vector2d> pts;
-      for (double a = -M_PI; a < M_PI; a += 0.1) pts.push_back(Eigen::Vector2d(17.85, py) + 0.25 * Eigen::Vector2d(std::cos(a), std::sin(a)));
-      cm->updateObstacles(pts, {}, 0.0);
-      cm->updateObstacles(pts, {}, 0.1);
+      const auto cm = officeWithPerson({17.85, py}, 0.25);
       nav.setCostmap(cm);
       int sx, sy;
       ASSERT_TRUE(cm->cellOf({17.51, 14.24}, &sx, &sy));

@@ -7,10 +7,6 @@
 #include <memory>
 #include <string>
 
-#include <stdexcept>
-
-#include <opencv2/imgcodecs.hpp>
-
 #include "nav/navigator.h"
 #include "pomdp/pomdp_reader.h"
 
@@ -73,19 +69,11 @@ inline std::shared_ptr<PathFollowPomdp> pomdp() {
   return std::make_shared<PathFollowPomdp>(m, v);
 }
 
-// A map_server-style trinary PGM (black occupied, 205 unknown, else free; row 0 at the top)
-// with the navigator's default costmap (robot 0.25 m + clearance 0.1 m, inflation 1 m).
+// A map_server trinary PGM with the navigator's default costmap (robot 0.25 m + clearance
+// 0.1 m, inflation 1 m).
 inline std::shared_ptr<Costmap> pgmCostmap(const std::string& path, double resolution,
                                            const Eigen::Vector2d& origin) {
-  const cv::Mat img = cv::imread(path, cv::IMREAD_UNCHANGED);
-  if (img.empty()) throw std::runtime_error("cannot read " + path);
-  GridMap m(img.cols, img.rows, resolution, origin);
-  for (int y = 0; y < img.rows; ++y)
-    for (int x = 0; x < img.cols; ++x) {
-      const int v = img.at<unsigned char>(img.rows - 1 - y, x);
-      m.at(x, y) = v < 50 ? 100 : (v == 205 ? -1 : 0);
-    }
-  return std::make_shared<Costmap>(m, CostmapParams());
+  return std::make_shared<Costmap>(GridMap::fromTrinaryPgm(path, resolution, origin), CostmapParams());
 }
 
 }  // namespace testutil

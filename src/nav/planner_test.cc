@@ -142,34 +142,57 @@ TEST(Planner, AStarOptimalAgainstBellmanFordOnInflatedGrids) {
 }
 
 // Plain Dijkstra (binary heap, double costs, no heuristic) with the A* metric or, if !eight,
-// 4-connected unit steps (the BFS metric). Infinity if g is unreachable.
-double dijkstra(const Costmap& cm, Cell s, Cell g, bool eight, double weight) {
+// 4-connected unit steps (the BFS metric): the cost from `root` to every cell, or with
+// `reverse` the cost from every cell to `root` (the moves reversed). Infinity if unreachable.
+std::vector<double> dijkstraCosts(const Costmap& cm, Cell root, bool eight, double weight, bool reverse) {
   const int w = cm.width(), h = cm.height();
   std::vector<double> d(size_t(w) * h, std::numeric_limits<double>::infinity());
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
-  d[s.y * w + s.x] = 0;
-  open.push({0.0, s.y * w + s.x});
+  d[root.y * w + root.x] = 0;
+  open.push({0.0, root.y * w + root.x});
   while (!open.empty()) {
     const auto [di, i] = open.top();
     open.pop();
     if (di > d[i]) continue;
-    const Cell a{i % w, i / w};
-    if (a == g) return di;
+    const Cell c{i % w, i / w};
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx) {
         const bool diag = dx && dy;
         if ((!dx && !dy) || (diag && !eight)) continue;
-        const Cell b{a.x + dx, a.y + dy};
+        const Cell n{c.x + dx, c.y + dy};
+        // The forward move a -> b costs stepCost(b).
+        const Cell a = reverse ? n : c, b = reverse ? c : n;
+        if (reverse && !cm.traversable(a.x, a.y)) continue;
         if (!AStarPlanner::moveAllowed(cm, a, b)) continue;
         const double nd = di + (eight ? AStarPlanner::stepCost(cm, b, diag, weight) : 1.0);
-        if (nd < d[b.y * w + b.x]) {
-          d[b.y * w + b.x] = nd;
-          open.push({nd, b.y * w + b.x});
+        if (nd < d[n.y * w + n.x]) {
+          d[n.y * w + n.x] = nd;
+          open.push({nd, n.y * w + n.x});
         }
       }
   }
-  return std::numeric_limits<double>::infinity();
+  return d;
+}
+
+double dijkstra(const Costmap& cm, Cell s, Cell g, bool eight, double weight) {
+  return dijkstraCosts(cm, s, eight, weight, false)[g.y * cm.width() + g.x];
+}
+
+// A* from s to g at `weight`, a fresh planner and (at weight 3, the default) `shared`, reused
+// across maps: solved exactly when Dijkstra's `ref` is finite, at its cost; check(r) on each.
+template <class F>
+void forAStarPlans(const Costmap& cm, Cell s, Cell g, double weight, Planner* shared, double ref, F check) {
+  PlannerParams pp;
+  pp.cost_weight = weight;
+  auto a = makePlanner("astar", pp);
+  for (Planner* pl : {a.get(), weight == 3.0 ? shared : a.get()}) {
+    const PlanResult r = pl->plan(cm, cm.centre(s.x, s.y), cm.centre(g.x, g.y));
+    ASSERT_EQ(r.ok, std::isfinite(ref)) << r.error;
+    if (!r.ok) continue;
+    EXPECT_NEAR(r.cost, ref, 1e-9 * ref) << "weight " << weight;
+    check(r);
+  }
 }
 
 // Random boxes and specks on a w x h grid of 5 cm cells.
@@ -202,15 +225,8 @@ TEST(Planner, AStarAndBfsEqualDijkstraOnRandomInflatedCostmaps) {
       do s = {px(rng), py(rng)}; while (!cm.traversable(s.x, s.y));
       do g = {px(rng), py(rng)}; while (!cm.traversable(g.x, g.y));
       for (const double weight : {0.0, 3.0, 25.0}) {
-        PlannerParams pp;
-        pp.cost_weight = weight;
-        auto a = makePlanner("astar", pp);
         const double ref = dijkstra(cm, s, g, true, weight);
-        for (Planner* pl : {a.get(), weight == 3.0 ? astar.get() : a.get()}) {
-          const PlanResult r = pl->plan(cm, cm.centre(s.x, s.y), cm.centre(g.x, g.y));
-          ASSERT_EQ(r.ok, std::isfinite(ref)) << seed << " " << q << " " << r.error;
-          if (!r.ok) continue;
-          EXPECT_NEAR(r.cost, ref, 1e-9 * ref) << seed << " " << q << " weight " << weight;
+        forAStarPlans(cm, s, g, weight, astar.get(), ref, [&](const PlanResult& r) {
           expectConnectedValid(cm, r, true);
           double sum = 0;  // the reported cost is the path's cost
           for (size_t k = 1; k < r.cells.size(); ++k) {
@@ -221,7 +237,7 @@ TEST(Planner, AStarAndBfsEqualDijkstraOnRandomInflatedCostmaps) {
           EXPECT_NEAR(sum, r.cost, 1e-9 * ref);
           EXPECT_EQ(r.cells.front(), s);
           EXPECT_EQ(r.cells.back(), g);
-        }
+        });
       }
       const double ref4 = dijkstra(cm, s, g, false, 0.0);
       const PlanResult b = bfs->plan(cm, cm.centre(s.x, s.y), cm.centre(g.x, g.y));
@@ -272,18 +288,11 @@ TEST(Planner, AStarEqualsDijkstraThroughWallsWithDoors) {
       do s = {p(rng), p(rng)}; while (!cm.traversable(s.x, s.y));
       do g = {p(rng), p(rng)}; while (!cm.traversable(g.x, g.y));
       for (const double weight : {0.0, 3.0, 25.0, 100.0}) {
-        PlannerParams pp;
-        pp.cost_weight = weight;
-        auto a = makePlanner("astar", pp);
         const double ref = dijkstra(cm, s, g, true, weight);
-        for (Planner* pl : {a.get(), weight == 3.0 ? astar.get() : a.get()}) {
-          const PlanResult r = pl->plan(cm, cm.centre(s.x, s.y), cm.centre(g.x, g.y));
-          ASSERT_EQ(r.ok, std::isfinite(ref)) << seed << " " << q << " " << r.error;
-          if (!r.ok) continue;
+        forAStarPlans(cm, s, g, weight, astar.get(), ref, [&](const PlanResult& r) {
           ++solved;
-          EXPECT_NEAR(r.cost, ref, 1e-9 * ref) << seed << " " << q << " weight " << weight;
           expectConnectedValid(cm, r, true);
-        }
+        });
       }
     }
   }
@@ -292,29 +301,7 @@ TEST(Planner, AStarEqualsDijkstraThroughWallsWithDoors) {
 
 // Cost of the cheapest path from every cell to g (Dijkstra on the reversed moves).
 std::vector<double> costsToGoal(const Costmap& cm, Cell g, double weight) {
-  const int w = cm.width(), h = cm.height();
-  std::vector<double> d(size_t(w) * h, std::numeric_limits<double>::infinity());
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
-  d[g.y * w + g.x] = 0;
-  open.push({0.0, g.y * w + g.x});
-  while (!open.empty()) {
-    const auto [db, i] = open.top();
-    open.pop();
-    if (db > d[i]) continue;
-    const Cell b{i % w, i / w};
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        const Cell a{b.x + dx, b.y + dy};
-        if ((!dx && !dy) || !cm.traversable(a.x, a.y) || !AStarPlanner::moveAllowed(cm, a, b)) continue;
-        const double nd = db + AStarPlanner::stepCost(cm, b, dx && dy, weight);
-        if (nd < d[a.y * w + a.x]) {
-          d[a.y * w + a.x] = nd;
-          open.push({nd, a.y * w + a.x});
-        }
-      }
-  }
-  return d;
+  return dijkstraCosts(cm, g, true, weight, true);
 }
 
 // The heuristic never exceeds the true cost to the goal and drops along a move by at most the

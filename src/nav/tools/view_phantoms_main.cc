@@ -38,15 +38,7 @@ static std::vector<double> numbers(const std::string& s) {
 }
 
 static GridMap readPgm(const std::string& path, double res, const Eigen::Vector2d& origin) {
-  const cv::Mat img = cv::imread(path, cv::IMREAD_UNCHANGED);
-  if (img.empty()) throw std::runtime_error("cannot read " + path);
-  GridMap m(img.cols, img.rows, res, origin);
-  for (int y = 0; y < img.rows; ++y)
-    for (int x = 0; x < img.cols; ++x) {
-      const int v = img.at<unsigned char>(img.rows - 1 - y, x);
-      m.at(x, y) = v < 50 ? 100 : (v == 205 ? -1 : 0);
-    }
-  return m;
+  return GridMap::fromTrinaryPgm(path, res, origin);
 }
 
 int main(int argc, char** argv) {
