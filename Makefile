@@ -80,7 +80,7 @@ NAV_DOCKS ?= 10
 NAV_LOC ?= mcl
 eval-nav: build
 	@source $(WS)/devel/setup.bash && nice -n 10 /usr/bin/python3 -m sigma_robot.nav_eval \
-	  --goals $(NAV_GOALS) --walker --dock $(NAV_DOCKS) --localization $(NAV_LOC) --out out/nav_eval.md
+	  --goals $(NAV_GOALS) --walker --corridor --dock $(NAV_DOCKS) --localization $(NAV_LOC) --out out/nav_eval.md
 
 # HOMER the messenger: 20 seeded deliveries per policy on the in-process mock (docs/messenger.md).
 eval-messenger: build

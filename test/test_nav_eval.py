@@ -8,9 +8,12 @@ the POMDP follower;
 ground-truth localization and the true grid for the other two:
   - the walker scenario (worlds/office_walker.yaml: a person steps onto the route (8, 5) ->
     (13, 5) from t = 4 s and stays): the goal is still reached, without contact;
+  - the corridor encounter, localized by sigma-MCL: the robot drives the office corridor south
+    while office.yaml's walker comes north beside its path and stops for it (a person on the
+    path: it used to stand 90 s on the spot and abort "blocked"); reached without contact;
   - docking in reception: away from the home base (1.5, 6, 0) to (3.3, 7), then back onto it
     (beside the counter: through the pre-dock point) within 10 cm and 5 deg, without contact.
-Runtime: about 3 minutes on 2 cores."""
+Runtime: about 4 minutes on 2 cores."""
 import os
 import sys
 import unittest
@@ -37,6 +40,10 @@ class TestNavEval(unittest.TestCase):
     def test_walker(self):
         self.check(nav_eval.run_one('office_walker', 'pomdp', 1, 1, 'ground_truth', 10.0,
                                     goals_json='[[13.0, 5.0, 0.0]]'), 1)
+
+    def test_corridor_encounter(self):
+        rows = nav_eval.corridor_encounter('pomdp', 1, 'mcl', 10.0)
+        self.check(rows, 1)
 
     # One away-and-back dock in reception on the whole simulated stack (~70 s idle). It ended
     # "blocked" 0.54 m short once with five simulations sharing 2 cores, so CI leaves it to

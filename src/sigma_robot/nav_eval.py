@@ -245,6 +245,17 @@ def run_one(world, follower, n_goals, seed, localization, rate, goals_json=None,
     return rows
 
 
+def corridor_encounter(follower, seed, localization, rate, log=None, debug=False):
+    """office: from (17.2, 17.5) facing south to (17.2, 2.5) while office.yaml's corridor walker
+    walks north on x = 17.85 from (17.85, 1.5) at 0.6 m/s: they meet near y 12 after ~18 s and
+    the walker stops for the robot (walkers_yield) beside its path."""
+    rows = run_one('office', follower, 1, seed, localization, rate, goals_json='[[17.2, 2.5, -1.5708]]',
+                   start=(17.2, 17.5, -math.pi / 2), log=log, debug=debug, goal_index=[0])
+    for r in rows:
+        r['scenario'] = 'corridor'
+    return rows
+
+
 def dock_goals(n, seed):
     """reception: n (away, home base) goal pairs; away = a free cell 2-3.5 m from the home base
     (>= 0.6 m clearance), random heading; home = worlds/reception.yaml's home_base."""
@@ -292,6 +303,9 @@ def main(argv=None):
                     help='ground_truth | mcl (sigma-MCL in the shipped map maps/<world>, started at the known start pose) | none')
     ap.add_argument('--rate', type=float, default=10.0, help='simulator frame rate [Hz]')
     ap.add_argument('--walker', action='store_true', help='also the office_walker scenario')
+    ap.add_argument('--corridor', action='store_true',
+                    help="also the corridor encounter: office (17.2, 17.5) south to (17.2, 2.5) while "
+                         "office.yaml's walker comes north on x = 17.85 (they meet near y 12 and he stops for the robot)")
     ap.add_argument('--dock', type=int, default=0, help='also N docking approaches in reception')
     ap.add_argument('--only', type=lambda v: [int(i) for i in v.split(',')],
                     help='run only these goals (comma-separated indices), each alone from the previous goal\'s pose')
@@ -319,6 +333,10 @@ def main(argv=None):
                 rows = run_one(a.world, f, a.goals, a.seed, a.localization, a.rate, log=log, debug=a.debug)
                 all_rows += rows
                 table.append((f, a.world, summary(rows)))
+            if a.corridor:
+                rows = corridor_encounter(f, a.seed, a.localization, a.rate, log=log, debug=a.debug)
+                all_rows += rows
+                table.append((f, 'office corridor', summary(rows)))
             if a.walker:
                 rows = run_one('office_walker', f, 1, a.seed, a.localization, a.rate,
                                goals_json='[[13.0, 5.0, 0.0]]', log=log, debug=a.debug)
