@@ -82,29 +82,6 @@ TEST(Docking, ReceptionHomeBaseFromRandomStarts) {
     }
 }
 
-// The sim's failed dock (out/nav_dock10_gt_tol.md.log, goal 1): the final approach began off
-// the axis, at (2.49, 6.39), 1.0 m from the base: the counter's corner seen edge-on gave stereo
-// marks on the base; the robot waited until the timeout. The approach now starts only near the
-// axis (within dock_axis_cone) or at the pre-dock point.
-TEST(Docking, FinalApproachStartsOnTheDocksAxis) {
-  const Eigen::Vector3d base(1.5, 6.0, 0.0);
-  NavigatorParams p;
-  p.follower = "pure_pursuit";
-  Navigator nav(p, PlannerParams(), nullptr);
-  nav.setCostmap(pgmCostmap(std::string(SIGMA_SOURCE_DIR) + kGrids[0].pgm, 0.15, kGrids[0].origin));
-  Eigen::Vector3d side(2.49, 6.39, -158 * M_PI / 180);
-  ASSERT_EQ(nav.setGoal(base, 0, &side).status, NavStatus::kActive);
-  ASSERT_TRUE(nav.docking());
-  EXPECT_NEAR(nav.predock().y(), 6.0, 0.2);
-  EXPECT_GT(nav.predock().x(), 2.5);
-  NavCommand c = nav.update(0.2, &side, nullptr);
-  EXPECT_EQ(c.text.find("approach"), std::string::npos) << c.text;
-  Eigen::Vector3d on_axis(2.4, 6.05, M_PI);
-  ASSERT_EQ(nav.setGoal(base, 1, &on_axis).status, NavStatus::kActive);
-  c = nav.update(1.2, &on_axis, nullptr);
-  EXPECT_NE(c.text.find("approach"), std::string::npos) << c.text;
-}
-
 // The office corridor's walker (worlds/office.yaml: x = 17.85, 0.6 m/s) stops for the robot
 // (the simulator's walkers_yield): the robot meets him standing beside its path. Kinematic
 // drive on the office's true grid with him in the local layer (as the stereo marks him):

@@ -494,14 +494,8 @@ NavCommand Navigator::update(double now, const Eigen::Vector3d* pose, const Wind
   if (dock_) {
     // Docking: the final segment starts at the pre-dock point, or anywhere as close once the
     // straight line to the goal is clear for the disc.
-    // The shortcut only near the dock's axis (goal -> pre-dock point): from the side the camera
-    // sees the base's obstacle edge-on, where stereo mismatches stood in the final segment
-    // (reception's counter corner, 0.6 m in front of it: the approach waited until timeout).
-    const Eigen::Vector2d g = goal_.head<2>(), axis = predock_ - g, off = xy - g;
-    const double axis_angle = std::acos(std::clamp(axis.dot(off) / std::max(1e-9, axis.norm() * off.norm()), -1.0, 1.0));
     if ((xy - predock_).norm() < p_.predock_tolerance ||
-        (d < p_.predock_distance + p_.predock_tolerance && axis_angle <= p_.dock_axis_cone &&
-         footprintClear(xy, g)))
+        (d < p_.predock_distance + p_.predock_tolerance && footprintClear(xy, goal_.head<2>())))
       in_approach_ = true;
     else if (d > p_.predock_distance + 0.5)
       in_approach_ = false;

@@ -63,8 +63,6 @@ struct NavigatorParams {
   double dock_facing = 1.5;          // [m] ... or facing an obstacle this close ahead (<= 0: not)
   double predock_distance = 1.2;     // [m]
   double predock_tolerance = 0.3;    // [m]
-  // ... "or as close with a clear straight line" only within this angle of the dock's axis.
-  double dock_axis_cone = 15 * M_PI / 180;  // [rad]
   // A docking goal beside a static obstacle (closer than dock_clearance to the map's: a home
   // base) ends within these, tighter than the goal tolerances: the judged dock is 10 cm and 5
   // deg (José, thesis §2.3), and the robot stops as soon as it is inside its own tolerance,

@@ -161,7 +161,6 @@ class NavigatorNodelet : public nodelet::Nodelet {
     np_.blocked_goal_wait = c.blocked_goal_wait;
     np_.predock_distance = c.predock_distance;
     np_.predock_tolerance = c.predock_tolerance;
-    np_.dock_axis_cone = c.dock_axis_cone;
     np_.dock_xy_goal_tolerance = c.dock_xy_goal_tolerance;
     np_.dock_yaw_goal_tolerance = c.dock_yaw_goal_tolerance;
     pp_.cost_weight = c.cost_weight;
