@@ -127,9 +127,10 @@ class TestMclFirstDay(MclNodeFixture, CollectingTest, unittest.TestCase):
         p = self.poses[-1].pose.pose.position
         x, y, _ = self.truth(TestMclFirstDay.k - 1)
         print('amcl_pose after the initial pose: %.3f m' % math.hypot(p.x - x, p.y - y))
-        # Within the initial pose's own std (0.10 m): honoured, not re-seeded (which moved it
-        # by metres); 2-5.5 cm measured after 8 frames.
-        self.assertLess(math.hypot(p.x - x, p.y - y), 0.10)
+        # Within twice the initial pose's std (0.10 m): honoured, not re-seeded (which moved it
+        # by metres). 2-5.5 cm measured after 8 frames, once 10.5 cm (a fresh-clone run,
+        # 2026-12-15: the frames' timing against the odometry varies), so 1 std was a coin toss.
+        self.assertLess(math.hypot(p.x - x, p.y - y), 0.20)
         self.assertIsNone(self.log_with('re-seeded', timeout=0.5))
 
     def test_3_no_tf_when_tf_broadcast_false(self):
