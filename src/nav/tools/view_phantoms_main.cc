@@ -37,10 +37,6 @@ static std::vector<double> numbers(const std::string& s) {
   return v;
 }
 
-static GridMap readPgm(const std::string& path, double res, const Eigen::Vector2d& origin) {
-  return GridMap::fromTrinaryPgm(path, res, origin);
-}
-
 int main(int argc, char** argv) {
   std::string world_path, map_path, truth_path, floor_path;
   double res = 0.15, tilt = 0.5, phantom_dist = 0.3;
@@ -97,7 +93,7 @@ int main(int argc, char** argv) {
   const sim::World world = sim::loadWorld(world_path);
   const FloorModel floor = FloorModel::read(floor_path);
   const StereoCamera cam = StereoCamera::fromFov(320, 240, 66 * M_PI / 180, 0.12);
-  const Costmap truth(readPgm(truth_path, res, truth_origin), CostmapParams());
+  const Costmap truth(GridMap::fromTrinaryPgm(truth_path, res, truth_origin), CostmapParams());
   DisparityParams dp;
   dp.lr_max_diff = lr;
   proj.left_margin = dp.num_disparities + left_extra;
@@ -143,7 +139,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   for (const auto& pose : poses) {
-    GridMap gm = readPgm(map_path, res, origin);
+    GridMap gm = GridMap::fromTrinaryPgm(map_path, res, origin);
     if (empty_map) std::fill(gm.cells.begin(), gm.cells.end(), 0);
     Costmap cm(gm, CostmapParams());
     sim::RenderOptions ro;
