@@ -22,8 +22,8 @@ void computeDisparity(const cv::Mat& left, const cv::Mat& right, const Disparity
   sgbm->setP1(8 * b * b);
   sgbm->setP2(32 * b * b);
   sgbm->setUniquenessRatio(10);
-  sgbm->setSpeckleWindowSize(50);
-  sgbm->setSpeckleRange(2);
+  sgbm->setSpeckleWindowSize(p.speckle_window);
+  sgbm->setSpeckleRange(p.speckle_range);
   sgbm->setDisp12MaxDiff(p.lr_max_diff);
   cv::Mat d16;
   sgbm->compute(left, right, d16);

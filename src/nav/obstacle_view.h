@@ -23,6 +23,13 @@ struct DisparityParams {
   // near edge (reception's counter corner against the wall) otherwise take random matches,
   // 30 px too large, and became obstacles 0.6 m in front of the home base.
   int lr_max_diff = -1;
+  // SGBM's speckle filter: disparity blobs of fewer pixels (varying by <= speckle_range px) are
+  // dropped. At 50 a 4 x 20 px strip of half-occluded pixels beside reception's counter corner
+  // (a 57 px match, 0.6 m in front of the home base) survived and held docks 0.2 m short; 200
+  // removes it, halves the phantoms in front of people and keeps 98 % of the office's wall cells
+  // (nav_view_phantoms --speckle W,R on seeded random poses).
+  int speckle_window = 200;  // [px]
+  int speckle_range = 2;     // [px]
 };
 // CV_32F disparity [px] of a rectified 8-bit pair (<= 0 where SGBM has none).
 void computeDisparity(const cv::Mat& left, const cv::Mat& right, const DisparityParams& p,

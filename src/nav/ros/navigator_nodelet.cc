@@ -180,6 +180,8 @@ class NavigatorNodelet : public nodelet::Nodelet {
     proj_.max_range = c.max_range;
     proj_.obstacle_range = c.obstacle_range;
     proj_.floor_disparity_margin = c.floor_disparity_margin;
+    disp_params_.speckle_window = c.speckle_window;
+    disp_params_.speckle_range = c.speckle_range;
     windows_.top = c.window_top;
     try {
       nav_->setParams(np_, pp_);

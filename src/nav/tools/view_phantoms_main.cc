@@ -13,6 +13,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -43,6 +44,7 @@ int main(int argc, char** argv) {
   Eigen::Vector2d origin(0, 0), truth_origin(0, 0);
   std::vector<Eigen::Vector3d> poses;
   int frames = 20, min_points = 1, left_extra = 0, lr = -1;
+  std::pair<int, int> speckle(50, 2);  // --speckle WINDOW,RANGE
   Eigen::Vector3d pose_error(0, 0, 0);  // added to the pose the views are projected with
   bool empty_map = false;  // the static layer all free (every view point can be marked)
   double drive = 0;                     // [m/s] forward while viewing
@@ -77,6 +79,7 @@ int main(int argc, char** argv) {
       else if (f == "--min-points") min_points = std::stoi(a.value());
       else if (f == "--left-extra") left_extra = std::stoi(a.value());
       else if (f == "--lr") lr = std::stoi(a.value());
+      else if (f == "--speckle") { auto v = numbers(a.value()); speckle = {int(v.at(0)), int(v.at(1))}; }
       else if (f == "--margin") proj.floor_disparity_margin = std::stod(a.value());
       else if (f == "--obstacle-range") proj.obstacle_range = std::stod(a.value());
       else throw std::invalid_argument("unknown flag " + f);
@@ -96,6 +99,8 @@ int main(int argc, char** argv) {
   const Costmap truth(GridMap::fromTrinaryPgm(truth_path, res, truth_origin), CostmapParams());
   DisparityParams dp;
   dp.lr_max_diff = lr;
+  dp.speckle_window = speckle.first;
+  dp.speckle_range = speckle.second;
   proj.left_margin = dp.num_disparities + left_extra;
   if (!pair_prefix.empty()) {
     // One captured stereo pair (PREFIX_left.png, PREFIX_right.png) with its map -> camera pose:
