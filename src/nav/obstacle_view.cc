@@ -1,5 +1,7 @@
 #include "nav/obstacle_view.h"
 
+#include "nav/floor_model.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -30,6 +32,13 @@ void computeDisparity(const cv::Mat& left, const cv::Mat& right, const Disparity
   d16.convertTo(*disparity, CV_32F, 1.0 / 16);
 }
 
+void floorView(const cv::Mat& left, const cv::Mat& right, const DisparityParams& dp, const FloorModel& floor,
+               double tilt, int mask_median, cv::Mat* disparity, cv::Mat* floor_mask) {
+  computeDisparity(left, right, dp, disparity);
+  floor.floorMask(*disparity, tilt, floor_mask);
+  cleanMask(floor_mask, mask_median);
+}
+
 void cleanMask(cv::Mat* mask, int ksize) {
   if (ksize <= 1) return;
   cv::Mat out;
@@ -39,9 +48,11 @@ void cleanMask(cv::Mat* mask, int ksize) {
 
 void projectView(const cv::Mat& disparity, const cv::Mat& floor_mask, const StereoCamera& cam,
                  const Eigen::Isometry3d& T_map_cam, const ProjectionParams& p,
-                 std::vector<Eigen::Vector2d>* obstacles, std::vector<Eigen::Vector2d>* free_points) {
+                 std::vector<Eigen::Vector2d>* obstacles, std::vector<Eigen::Vector2d>* free_points,
+                 std::vector<Eigen::Vector2i>* obstacle_pixels) {
   obstacles->clear();
   free_points->clear();
+  if (obstacle_pixels) obstacle_pixels->clear();
   if (disparity.type() != CV_32F || floor_mask.type() != CV_8U || disparity.size() != floor_mask.size())
     throw std::invalid_argument("projectView: need a CV_32F disparity and a CV_8U mask of one size");
   const int step = std::max(1, p.pixel_step);
@@ -57,8 +68,10 @@ void projectView(const cv::Mat& disparity, const cv::Mat& floor_mask, const Ster
       if (range > p.max_range) continue;
       if (m[u]) free_points->push_back(P.head<2>());
       else if (range <= p.obstacle_range && P.z() >= std::max(p.min_height, cam_h * p.floor_disparity_margin / d[u]) &&
-               P.z() <= p.max_height)
+               P.z() <= p.max_height) {
         obstacles->push_back(P.head<2>());
+        if (obstacle_pixels) obstacle_pixels->emplace_back(u, v);
+      }
     }
   }
 }

@@ -35,6 +35,13 @@ struct DisparityParams {
 void computeDisparity(const cv::Mat& left, const cv::Mat& right, const DisparityParams& p,
                       cv::Mat* disparity);
 
+class FloorModel;
+// The navigator's view of one rectified pair: the disparity (computeDisparity) and the floor
+// mask at head `tilt` (rad below the horizontal, FloorModel::floorMask) median-cleaned with
+// `mask_median` (cleanMask), as the nodelet runs it on every frame.
+void floorView(const cv::Mat& left, const cv::Mat& right, const DisparityParams& dp, const FloorModel& floor,
+               double tilt, int mask_median, cv::Mat* disparity, cv::Mat* floor_mask);
+
 // Median filter of the floor mask (ksize odd, <= 1: none): fills single-pixel holes that
 // disparity noise leaves in the floor and removes isolated floor pixels on obstacles.
 void cleanMask(cv::Mat* mask, int ksize);
@@ -57,11 +64,12 @@ struct ProjectionParams {
 };
 // Projects pixels into the map frame (z up, floor at z = 0): floor-mask pixels to
 // `free_points`, non-floor pixels with a disparity, a height in range and within obstacle_range to
-// `obstacles`.
+// `obstacles` (and, when given, their pixels (u, v) to `obstacle_pixels`, in the same order).
 // `T_map_cam` = the left optical frame in the map.
 void projectView(const cv::Mat& disparity, const cv::Mat& floor_mask, const StereoCamera& cam,
                  const Eigen::Isometry3d& T_map_cam, const ProjectionParams& p,
-                 std::vector<Eigen::Vector2d>* obstacles, std::vector<Eigen::Vector2d>* free_points);
+                 std::vector<Eigen::Vector2d>* obstacles, std::vector<Eigen::Vector2d>* free_points,
+                 std::vector<Eigen::Vector2i>* obstacle_pixels = nullptr);
 
 // The camera pose for projecting a view onto a planar floor: the robot's planar pose in the map
 // (x, y, yaw of map -> base, from T_map_cam and T_base_cam) composed with the exact base ->

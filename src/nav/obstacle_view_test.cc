@@ -72,6 +72,31 @@ void wallAndFloorAt(double depth, const ProjectionParams& p, size_t* obst, size_
 
 // Obstacles are marked within obstacle_range only (a far wall read a few px too close became a
 // phantom band across the corridor at the 4 m max_range); floor pixels clear up to max_range.
+// The optional pixel list names each kept obstacle point's pixel, in order; floor pixels and
+// dropped ones are not in it.
+TEST(ProjectView, ObstaclePixelsNameTheirPoints) {
+  const StereoCamera cam = StereoCamera::fromFov(320, 240, 66 * M_PI / 180, 0.12);
+  const Eigen::Isometry3d T = camera(0.0);
+  cv::Mat disp(240, 320, CV_32F, cv::Scalar(0)), mask(240, 320, CV_8U, cv::Scalar(0));
+  const float d = float(cam.fx * cam.baseline / 1.5);  // 1.5 m away
+  disp.at<float>(100, 200) = d;                          // above the horizon: an obstacle
+  disp.at<float>(110, 240) = d;
+  disp.at<float>(104, 220) = d;
+  mask.at<unsigned char>(104, 220) = 255;                // a floor pixel
+  ProjectionParams p;
+  p.left_margin = 0;
+  std::vector<Eigen::Vector2d> obst, fr;
+  std::vector<Eigen::Vector2i> px = {{1, 1}};            // cleared first
+  projectView(disp, mask, cam, T, p, &obst, &fr, &px);
+  ASSERT_EQ(obst.size(), 2u);
+  ASSERT_EQ(px.size(), 2u);
+  EXPECT_EQ(fr.size(), 1u);
+  EXPECT_EQ(px[0], Eigen::Vector2i(200, 100));
+  EXPECT_EQ(px[1], Eigen::Vector2i(240, 110));
+  for (size_t i = 0; i < 2; ++i)
+    EXPECT_LT((obst[i] - (T * cam.triangulate(px[i].x(), px[i].y(), d)).head<2>()).norm(), 1e-12);
+}
+
 TEST(ProjectView, ObstaclesBeyondObstacleRangeAreNotMarked) {
   ProjectionParams p;
   p.left_margin = 0;

@@ -39,9 +39,7 @@ ViewCount countPoints(const sim::World& world, const Costmap& truth, const Eigen
     robot.step(0.1);
     cv::Mat l, r, disp, mask;
     robot.render(&l, &r);
-    computeDisparity(l, r, dp, &disp);
-    floor.floorMask(disp, robot.tilt(), &mask);
-    cleanMask(&mask, 5);
+    floorView(l, r, dp, floor, robot.tilt(), 5, &disp, &mask);
     std::vector<Eigen::Vector2d> obst, fr;
     projectView(disp, mask, cam, robot.worldToLeftOptical(), proj, &obst, &fr);
     for (const auto& q : obst) {

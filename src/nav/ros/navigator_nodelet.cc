@@ -423,13 +423,11 @@ class NavigatorNodelet : public nodelet::Nodelet {
     try {
       cam = sigma::stereoCameraFromProjection(*li, *ri);
       const cv::Mat left = cv_bridge::toCvShare(l, "mono8")->image, right = cv_bridge::toCvShare(r, "mono8")->image;
-      nav::computeDisparity(left, right, disp_params_, &disp);
-      floor_.floorMask(disp, tilt, &mask);
+      nav::floorView(left, right, disp_params_, floor_, tilt, mask_median_, &disp, &mask);
     } catch (const std::exception& e) {
       NODELET_ERROR_THROTTLE(5, "navigator: stereo/%s: %s", l->header.frame_id.c_str(), e.what());
       return;
     }
-    nav::cleanMask(&mask, mask_median_);
     std::vector<Eigen::Vector2d> obstacles, free_pts;
     proj_.left_margin = disp_params_.num_disparities;
     T_map_cam = nav::planarCameraPose(T_map_cam, T_base_cam);

@@ -124,9 +124,7 @@ int main(int argc, char** argv) {
       robot.setTilt(tilt_min + (tilt_max - tilt_min) * (k + 0.5) / 8);
       cv::Mat l, r, depth, disp, mask;
       robot.render(&l, &r, &depth);
-      nav::computeDisparity(l, r, nav::DisparityParams(), &disp);
-      model.floorMask(disp, robot.tilt(), &mask);
-      nav::cleanMask(&mask, median);
+      nav::floorView(l, r, nav::DisparityParams(), model, robot.tilt(), median, &disp, &mask);
       const cv::Mat truth = trueFloor(robot, depth);
       for (int v = 0; v < h; ++v)
         for (int u = 64; u < w; ++u) {

@@ -115,29 +115,27 @@ int main(int argc, char** argv) {
     const Eigen::Vector3d z = T.linear().col(2);
     const double t = std::asin(std::clamp(-z.z(), -1.0, 1.0));
     cv::Mat disp, mask;
-    computeDisparity(l, r, dp, &disp);
-    floor.floorMask(disp, t, &mask);
-    cleanMask(&mask, 5);
+    floorView(l, r, dp, floor, t, 5, &disp, &mask);
     cv::Mat vis;
     cv::cvtColor(l, vis, cv::COLOR_GRAY2BGR);
     int far = 0, near = 0;
     const double cam_h = T.translation().z();
-    for (int v = 0; v < disp.rows; v += proj.pixel_step)
-      for (int u = proj.left_margin; u < disp.cols; u += proj.pixel_step) {
+    std::vector<Eigen::Vector2d> obst, fr;
+    std::vector<Eigen::Vector2i> px;
+    projectView(disp, mask, cam, T, proj, &obst, &fr, &px);
+    for (size_t i = 0; i < obst.size(); ++i) {
+      const int u = px[i].x(), v = px[i].y();
+      int cx, cy;
+      const bool ph = !truth.cellOf(obst[i], &cx, &cy) || truth.staticObstacleDistance(cx, cy) > phantom_dist;
+      (ph ? far : near)++;
+      vis.at<cv::Vec3b>(v, u) = ph ? cv::Vec3b(0, 0, 255) : cv::Vec3b(0, 255, 0);
+      if (ph && far % 10 == 1) {
         const float d = disp.at<float>(v, u);
-        if (!(d > 0) || mask.at<unsigned char>(v, u)) continue;
         const Eigen::Vector3d P = T * cam.triangulate(u, v, d);
-        const double range = (P.head<2>() - T.translation().head<2>()).norm();
-        if (range > proj.obstacle_range || P.z() < std::max(proj.min_height, cam_h * proj.floor_disparity_margin / d) ||
-            P.z() > proj.max_height) continue;
-        int cx, cy;
-        const bool ph = !truth.cellOf(P.head<2>(), &cx, &cy) || truth.staticObstacleDistance(cx, cy) > phantom_dist;
-        (ph ? far : near)++;
-        vis.at<cv::Vec3b>(v, u) = ph ? cv::Vec3b(0, 0, 255) : cv::Vec3b(0, 255, 0);
-        if (ph && far % 10 == 1)
-          std::printf("phantom px (%d, %d) d %.2f mask-row-model floor=%d P (%.2f, %.2f, %.3f) range %.2f\n", u, v, d,
-                      int(mask.at<unsigned char>(v, u)), P.x(), P.y(), P.z(), range);
+        std::printf("phantom px (%d, %d) d %.2f P (%.2f, %.2f, %.3f) range %.2f\n", u, v, d, P.x(), P.y(), P.z(),
+                    (P.head<2>() - T.translation().head<2>()).norm());
       }
+    }
     std::printf("{\"pair\": \"%s\", \"tilt_deg\": %.2f, \"cam_h\": %.3f, \"phantom_px\": %d, \"near_static_px\": %d}\n",
                 pair_prefix.c_str(), t * 180 / M_PI, cam_h, far, near);
     if (!overlay.empty()) cv::imwrite(overlay, vis);
@@ -160,9 +158,7 @@ int main(int argc, char** argv) {
       robot.step(0.1);
       cv::Mat l, r, disp, mask;
       robot.render(&l, &r);
-      computeDisparity(l, r, dp, &disp);
-      floor.floorMask(disp, robot.tilt(), &mask);
-      cleanMask(&mask, 5);
+      floorView(l, r, dp, floor, robot.tilt(), 5, &disp, &mask);
       std::vector<Eigen::Vector2d> obst, fr;
       WindowParams wpar;
       wpar.left_margin = dp.num_disparities;
