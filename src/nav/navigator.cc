@@ -443,7 +443,8 @@ NavCommand Navigator::approach(const Eigen::Vector3d& pose, double now) {
   return c;
 }
 
-NavCommand Navigator::update(double now, const Eigen::Vector3d* pose, const WindowOccupancy* view) {
+NavCommand Navigator::update(double now, const Eigen::Vector3d* pose, const WindowOccupancy* view,
+                             double view_age) {
   NavCommand c;
   c.status = status_;
   if (status_ != NavStatus::kActive) return c;
@@ -455,6 +456,14 @@ NavCommand Navigator::update(double now, const Eigen::Vector3d* pose, const Wind
     return c;
   }
   last_pose_time_ = now;
+  // A stale view (a stalled camera, or views dropped because their pose came too late): the
+  // robot would drive on what it saw a while ago. Stop and wait; that is not being blocked.
+  if (p_.view_timeout > 0 && view_age > p_.view_timeout) {
+    if (view_age > p_.blocked_time) return abort("no camera view for " + fmt1(view_age) + " s");
+    progress_time_ = now;
+    c.text = "waiting for a camera view (the last is " + fmt1(view_age) + " s old)";
+    return c;
+  }
   const Eigen::Vector2d xy = pose->head<2>();
   const double d = (goal_.head<2>() - xy).norm();
   // Progress = path length left (a detour through a door is progress, the straight-line

@@ -32,6 +32,9 @@ struct NavigatorParams {
   double yaw_goal_tolerance = 5 * M_PI / 180;  // [rad]
   double replan_period = 15.0;       // [s] (thesis: 15 s); <= 0: never
   double blocked_time = 30.0;        // [s] without 0.1 m of progress along the path -> recovery
+  // [s] a camera view older than this stops the robot (0: off; costmap_2d's expected_update_rate,
+  // move_base's "sensor data is out of date"); stale for longer than blocked_time -> abort.
+  double view_timeout = 0.5;
   int max_recoveries = 2;            // recoveries before aborting (reset after 1 m of progress)
   double recovery_rotate_time = 6.0; // [s] rotation in place during a recovery
   double localization_timeout = 2.0; // [s] without a pose -> abort "not localized"
@@ -102,8 +105,10 @@ class Navigator {
   bool active() const { return status_ == NavStatus::kActive; }
 
   // One control step. `pose` null = no localization this tick. `view` = the latest floor-mask
-  // window occupancy (null: none yet, treated as clear for the POMDP's o1..o3).
-  NavCommand update(double now, const Eigen::Vector3d* pose, const WindowOccupancy* view);
+  // window occupancy (null: none yet, treated as clear for the POMDP's o1..o3); `view_age` [s]
+  // how old it is (< 0: unknown, not checked).
+  NavCommand update(double now, const Eigen::Vector3d* pose, const WindowOccupancy* view,
+                    double view_age = -1);
 
   const std::vector<Eigen::Vector2d>& path() const { return path_; }
   // Docking goal: the pre-dock point (valid while docking() is true).

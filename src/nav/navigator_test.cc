@@ -251,6 +251,44 @@ TEST(Navigator, AbortReasons) {
   EXPECT_THROW(Navigator(NavigatorParams(), PlannerParams(), nullptr), std::invalid_argument);
 }
 
+// A view older than view_timeout stops the robot (it would drive on what it saw a while ago:
+// a person who stepped in since is not in it), without counting as blocked; fresh views let it
+// go on; a camera silent for longer than blocked_time aborts with the reason. Both followers.
+TEST(Navigator, StaleViewStopsTheRobot) {
+  for (const std::string follower : {"pomdp", "pure_pursuit"}) {
+    NavigatorParams p;
+    p.follower = follower;
+    Navigator nav(p, PlannerParams(), pomdp());
+    nav.setCostmap(doorMap());
+    const Eigen::Vector3d q(1.0, 1.0, 0.0);
+    const WindowOccupancy clear;
+    ASSERT_EQ(nav.setGoal({2.5, 1.0, 0}, 0, &q).status, NavStatus::kActive);
+    const NavCommand fresh = nav.update(0.2, &q, &clear, 0.1);
+    EXPECT_GT(std::abs(fresh.v) + std::abs(fresh.w), 0.0) << follower << ": " << fresh.text;
+    const NavCommand stale = nav.update(0.4, &q, &clear, 0.6);
+    EXPECT_EQ(stale.status, NavStatus::kActive);
+    EXPECT_EQ(stale.v, 0.0) << follower;
+    EXPECT_EQ(stale.w, 0.0) << follower;
+    EXPECT_NE(stale.text.find("camera view"), std::string::npos) << stale.text;
+    // 25 s of stale views (< blocked_time) and then fresh ones: no recovery was spent on them.
+    double t = 0.4;
+    for (; t < 25.4; t += 0.2) EXPECT_EQ(nav.update(t, &q, &clear, 0.6 + t - 0.4).v, 0.0);
+    EXPECT_EQ(nav.update(t, &q, &clear, 0.1).status, NavStatus::kActive);
+    EXPECT_EQ(nav.recoveries(), 0) << follower;
+    // No view for longer than blocked_time: abort, naming the camera.
+    const NavCommand gone = nav.update(t + 0.2, &q, &clear, p.blocked_time + 1);
+    EXPECT_EQ(gone.status, NavStatus::kAborted);
+    EXPECT_NE(gone.text.find("no camera view for"), std::string::npos) << gone.text;
+    // view_timeout 0: the check is off (the thesis' navigator had none).
+    p.view_timeout = 0;
+    Navigator off(p, PlannerParams(), pomdp());
+    off.setCostmap(doorMap());
+    ASSERT_EQ(off.setGoal({2.5, 1.0, 0}, 0, &q).status, NavStatus::kActive);
+    const NavCommand on_old = off.update(0.2, &q, &clear, 5.0);
+    EXPECT_GT(std::abs(on_old.v) + std::abs(on_old.w), 0.0) << follower;
+  }
+}
+
 TEST(Navigator, ReplansWhenAnObstacleBlocksThePath) {
   NavigatorParams p;
   p.follower = "pure_pursuit";

@@ -146,6 +146,7 @@ class NavigatorNodelet : public nodelet::Nodelet {
     np_.yaw_goal_tolerance = c.yaw_goal_tolerance;
     np_.replan_period = c.replan_period;
     np_.blocked_time = c.blocked_time;
+    np_.view_timeout = c.view_timeout;
     np_.max_recoveries = c.max_recoveries;
     np_.recovery_rotate_time = c.recovery_rotate_time;
     np_.localization_timeout = c.localization_timeout;
@@ -313,8 +314,9 @@ class NavigatorNodelet : public nodelet::Nodelet {
     if (!nav_->active()) return;
     Eigen::Vector3d q = Eigen::Vector3d::Zero();
     const bool have = robotPose(&q);
-    const nav::NavCommand c = nav_->update(ros::Time::now().toSec(), have ? &q : nullptr,
-                                           have_view_ ? &view_ : nullptr);
+    const double now = ros::Time::now().toSec();
+    const nav::NavCommand c = nav_->update(now, have ? &q : nullptr, have_view_ ? &view_ : nullptr,
+                                           have_view_ ? now - view_stamp_ : -1.0);
     if (c.status == nav::NavStatus::kSucceeded || c.status == nav::NavStatus::kAborted) {
       finish(c);
       return;
@@ -328,10 +330,10 @@ class NavigatorNodelet : public nodelet::Nodelet {
       nav::Costmap* cm = nav_->costmap();
       const double clear = cm->cellOf(q.head<2>(), &cx, &cy) ? cm->obstacleDistance(cx, cy) : -1.0;
       NODELET_DEBUG_THROTTLE(1.0, "navigator: (%.2f, %.2f, %.0f deg) %s, windows L %.2f C %.2f R %.2f, "
-                             "wp (%.2f, %.2f), obstacle dist %.2f m, local cells %d, recoveries %d",
+                             "wp (%.2f, %.2f), obstacle dist %.2f m, local cells %d, recoveries %d, view %.2f s old",
                              q.x(), q.y(), q.z() * 180 / M_PI, c.text.c_str(), view_.left, view_.centre,
                              view_.right, nav_->waypoint().x(), nav_->waypoint().y(), clear,
-                             cm->obstacleCells(), nav_->recoveries());
+                             cm->obstacleCells(), nav_->recoveries(), now - view_stamp_);
       if (ros::Time::now().toSec() - last_cells_debug_ > 1.0) {  // (a 1 Hz scan of the grid)
         last_cells_debug_ = ros::Time::now().toSec();
         std::string cells;
@@ -436,6 +438,7 @@ class NavigatorNodelet : public nodelet::Nodelet {
       std::lock_guard<std::mutex> lock(mutex_);
       windows_.left_margin = disp_params_.num_disparities;
       view_ = nav::windowOccupancy(mask, windows_);
+      view_stamp_ = now;
       have_view_ = true;
       if (costmap_) {
         const Eigen::Vector2d eye = T_map_cam.translation().head<2>();
@@ -510,7 +513,7 @@ class NavigatorNodelet : public nodelet::Nodelet {
   std::mutex mutex_;
   boost::recursive_mutex reconf_mutex_;
   std::string global_frame_, base_frame_;
-  double control_rate_ = 5, costmap_rate_ = 1, head_tilt_ = 0.5, idle_view_period_ = 1, last_view_ = -1e9,
+  double control_rate_ = 5, costmap_rate_ = 1, head_tilt_ = 0.5, idle_view_period_ = 1, last_view_ = -1e9, view_stamp_ = -1e9,
          last_cells_debug_ = -1e9;
   bool command_tilt_ = true, simple_goal_ = false, costmap_dirty_ = false, have_view_ = false;
   int mask_median_ = 5, published_replans_ = -1;
