@@ -241,6 +241,95 @@ TEST(SimRobotWalkers, WalkerWaitsForTheRobotThenWalksOn) {
   }
 }
 
+// A walk given to a standing person (/sim/walk_person): out along the path at `speed`, stands
+// `wait` s at its end, walks back and faces its original direction again.
+TEST(SimPersonWalk, OutWaitBackHome) {
+  World w = roomWithWalker(6.0, 0.0);
+  Person& p = w.people[0];
+  EXPECT_THROW(p.startWalk(0, {{5, 5}}, 0.8, 6), std::invalid_argument) << "a walker";
+  Person s;
+  s.position = Eigen::Vector2d(2, 1);
+  s.yaw = 0.5;
+  EXPECT_THROW(s.startWalk(0, {}, 0.8, 6), std::invalid_argument);
+  EXPECT_THROW(s.startWalk(0, {{2, 3}}, 0.0, 6), std::invalid_argument);
+  EXPECT_FALSE(s.walking(0));
+  // At t = 10: (2, 1) -> (2, 3) -> (4, 3), 4 m at 0.5 m/s = 8 s, stands 6 s, 8 s back.
+  s.startWalk(10, {{2, 3}, {4, 3}}, 0.5, 6);
+  Eigen::Vector2d xy;
+  double yaw;
+  const auto at = [&](double t) {
+    s.poseAt(t, &xy, &yaw);
+    return xy;
+  };
+  EXPECT_NEAR((at(10) - Eigen::Vector2d(2, 1)).norm(), 0, 1e-9);
+  EXPECT_NEAR((at(12) - Eigen::Vector2d(2, 2)).norm(), 0, 1e-9);
+  EXPECT_NEAR(yaw, M_PI / 2, 1e-9) << "faces where it walks";
+  EXPECT_NEAR((at(16) - Eigen::Vector2d(3, 3)).norm(), 0, 1e-9);
+  EXPECT_NEAR((at(18.5) - Eigen::Vector2d(4, 3)).norm(), 0, 1e-9);
+  EXPECT_NEAR((at(23.9) - Eigen::Vector2d(4, 3)).norm(), 0, 1e-9) << "stands 6 s";
+  EXPECT_NEAR(yaw, 0, 1e-9);
+  EXPECT_TRUE(s.walking(23.9));
+  EXPECT_NEAR((at(26) - Eigen::Vector2d(3, 3)).norm(), 0, 1e-9) << "walks back";
+  EXPECT_NEAR(std::abs(yaw), M_PI, 1e-9);
+  EXPECT_NEAR((at(29) - Eigen::Vector2d(2, 2.5)).norm(), 0, 1e-9);
+  EXPECT_NEAR((at(30.5) - Eigen::Vector2d(2, 1.75)).norm(), 0, 1e-9);
+  EXPECT_TRUE(s.walking(31.9));
+  EXPECT_NEAR((at(32) - Eigen::Vector2d(2, 1)).norm(), 0, 1e-9) << "home after 8 + 6 + 8 s";
+  EXPECT_NEAR(yaw, 0.5, 1e-12) << "faces its original direction again";
+  EXPECT_FALSE(s.walking(32));
+  // wait 0: stays at the end for good.
+  s.startWalk(40, {{2, 2}}, 1.0, 0);
+  EXPECT_NEAR((at(1000) - Eigen::Vector2d(2, 2)).norm(), 0, 1e-9);
+  EXPECT_TRUE(s.walking(1000));
+  // A new walk while away: from where it is, and back home via there.
+  s.startWalk(1000, {{3, 2}}, 1.0, 1);
+  EXPECT_NEAR((at(1000.5) - Eigen::Vector2d(2.5, 2)).norm(), 0, 1e-9);
+  EXPECT_NEAR((at(1003) - Eigen::Vector2d(2, 2)).norm(), 0, 1e-9);
+  EXPECT_NEAR((at(1004) - Eigen::Vector2d(2, 1)).norm(), 0, 1e-9);
+}
+
+// A person sent in front of a standing robot stops walker_safety short of its disc (it yields),
+// never touches it, and walks on to its goal and home once the robot has moved away.
+TEST(SimPersonWalk, StepsInFrontAndYields) {
+  const StereoCamera cam = StereoCamera::fromFov(64, 48, 1.0, 0.12);
+  World w;
+  w.max_x = 10;
+  w.max_y = 6;
+  Person s;
+  s.position = Eigen::Vector2d(4, 5);
+  s.yaw = -M_PI / 2;
+  w.people.push_back(s);
+  SimRobot r(w, cam, Eigen::Vector3d(4.0, 2.0, 0.0), SimRobotParams());
+  // Sent to (4, 1.5), through the robot (it would walk into it without yielding).
+  w.people[0].startWalk(0, {{4, 1.5}}, 0.8, 2);
+  double closest = 1e9;
+  Eigen::Vector2d xy;
+  double yaw;
+  for (int k = 0; k < 100; ++k) {  // 10 s
+    r.step(0.1);
+    w.people[0].poseAt(r.time(), &xy, &yaw);
+    closest = std::min(closest, (xy - r.base().truePose().head<2>()).norm());
+  }
+  EXPECT_EQ(r.contacts(), 0u);
+  EXPECT_GE(closest, 0.8 - 1e-9) << "stopped walker_safety or more from the robot's disc";
+  EXPECT_LE(closest, 0.9 + 1e-9);
+  EXPECT_GT(w.people[0].waited, 5.0);
+  // The robot drives off along +x: the person reaches its goal, waits 2 s and walks home.
+  r.setCommand(0.5, 0.0);
+  for (int k = 0; k < 40; ++k) r.step(0.1);
+  r.setCommand(0.0, 0.0);
+  bool reached = false;
+  for (int k = 0; k < 150; ++k) {
+    r.step(0.1);
+    w.people[0].poseAt(r.time(), &xy, &yaw);
+    reached = reached || (xy - Eigen::Vector2d(4, 1.5)).norm() < 1e-9;
+  }
+  EXPECT_TRUE(reached);
+  EXPECT_NEAR((xy - Eigen::Vector2d(4, 5)).norm(), 0, 1e-9) << "back home";
+  EXPECT_NEAR(yaw, -M_PI / 2, 1e-12);
+  EXPECT_EQ(r.contacts(), 0u);
+}
+
 }  // namespace
 }  // namespace sim
 }  // namespace sigma

@@ -96,7 +96,25 @@ struct Person {
   mutable double waited = 0;
   static constexpr double kRadius = 0.25;  // collision disc of the body [m]
 
-  // Position and facing direction at sim time t (path: ping-pong along the waypoints).
+  // A walk given at run time to a standing person (startWalk, the simulator's
+  // /sim/walk_person): from where it stood at `start` along `out` at `speed`, stands at the
+  // end for `wait` s (<= 0: for good), then along `back` to `position` and faces `yaw` again.
+  // Yielding to the robot (`waited`) delays it like a scripted walk. Inactive while `out` is
+  // empty.
+  struct Walk {
+    std::vector<Eigen::Vector2d> out, back;
+    double start = 0, speed = 0, wait = 0, yaw0 = 0;
+  };
+  Walk walk;
+  // Starts a walk at sim time t from the person's current pose through `points`. Throws
+  // std::invalid_argument for a scripted walker (non-empty path), no points, or speed <= 0.
+  void startWalk(double t, const std::vector<Eigen::Vector2d>& points, double speed,
+                 double wait);
+  // True while a walk is under way at time t (not yet back home; always for wait <= 0).
+  bool walking(double t) const;
+
+  // Position and facing direction at sim time t (path: ping-pong along the waypoints; a
+  // walk: out, wait, back).
   void poseAt(double t, Eigen::Vector2d* xy, double* yaw_out) const;
 };
 

@@ -22,6 +22,10 @@
 //   /sim/faces              sigma_robot/FaceDetections, left optical frame: the true boxes and
 //                           centres of the faces >= 50 % visible in the left view (score =
 //                           visible fraction), each stereo frame while subscribed
+// Services: /sim/walk_person (sigma_robot/WalkPerson): sends a standing person on a walk (out
+//   along a path, waits, back home; it yields to the robot like the walkers); refuses scripted
+//   walkers, an index out of range, an empty path, speed <= 0, wait < 0 and points inside a wall
+//   or box or off the floor. Applied at the next physics step.
 // Subscribes: cmd_vel (geometry_msgs/Twist), head/tilt (std_msgs/Float64, commanded [rad]).
 //
 // Parameters (private, defaults):
@@ -75,6 +79,7 @@
 
 #include <sigma_robot/FaceDetections.h>
 #include <sigma_robot/PersonClusters.h>
+#include <sigma_robot/WalkPerson.h>
 
 #include "sim/people_truth.h"
 #include "sim/ros/sim_msgs.h"
@@ -94,6 +99,7 @@ class SimNodelet : public nodelet::Nodelet {
   void loop();
   void publishOdom(const ros::Time& stamp);
   void publishFrame(const ros::Time& stamp);
+  bool walkPerson(sigma_robot::WalkPerson::Request& req, sigma_robot::WalkPerson::Response& res);
 
   std::unique_ptr<sigma::sim::World> world_;
   std::unique_ptr<sigma::sim::SimRobot> robot_;
@@ -105,6 +111,13 @@ class SimNodelet : public nodelet::Nodelet {
       contacts_pub_;
   long published_contacts_ = -1;
   ros::Subscriber cmd_sub_, tilt_sub_;
+  ros::ServiceServer walk_srv_;
+  struct PendingWalk {
+    size_t index;
+    std::vector<Eigen::Vector2d> points;
+    double speed, wait;
+  };
+  std::vector<PendingWalk> pending_walks_;  // guarded by mutex_, applied by loop()
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf_;
   std::unique_ptr<tf2_ros::StaticTransformBroadcaster> tf_static_;
 
@@ -239,6 +252,8 @@ void SimNodelet::onInit() {
         have_tilt_cmd_ = true;
       });
 
+  walk_srv_ = nh.advertiseService("/sim/walk_person", &SimNodelet::walkPerson, this);
+
   stamp0_ = publish_clock_ ? ros::Time(1.0) : ros::Time::now();
   if (stamp0_.isZero()) stamp0_ = ros::Time(1.0);  // use_sim_time without a clock yet
   {
@@ -342,6 +357,58 @@ void SimNodelet::publishFrame(const ros::Time& stamp) {
   if (want_color) color_pub_.publish(imageMsg(c, stamp, frames_.left));
 }
 
+// Checks the request against the world's static data (people's kind, walls, boxes) and queues
+// it for the step loop, which alone moves the people (see loop()).
+bool SimNodelet::walkPerson(sigma_robot::WalkPerson::Request& req,
+                            sigma_robot::WalkPerson::Response& res) {
+  res.ok = false;
+  const size_t n = world_->people.size();
+  char buf[256];
+  if (req.index >= n) {
+    std::snprintf(buf, sizeof buf, "person index %u out of range: world '%s' has %zu people",
+                  req.index, world_->name.c_str(), n);
+    res.message = buf;
+  } else if (!world_->people[req.index].path.empty()) {
+    std::snprintf(buf, sizeof buf, "person %u is a scripted walker (it has a path in %s); only "
+                  "standing people can be sent on a walk", req.index, world_->source.c_str());
+    res.message = buf;
+  } else if (req.path.empty()) {
+    res.message = "empty path: give at least one point to walk to";
+  } else if (!(req.speed > 0) || !std::isfinite(req.speed)) {
+    std::snprintf(buf, sizeof buf, "speed must be > 0 m/s, got %g", req.speed);
+    res.message = buf;
+  } else if (!(req.wait >= 0) || !std::isfinite(req.wait)) {
+    std::snprintf(buf, sizeof buf, "wait must be >= 0 s (0 = stay at the end), got %g", req.wait);
+    res.message = buf;
+  } else {
+    PendingWalk pw{req.index, {}, req.speed, req.wait};
+    for (size_t k = 0; k < req.path.size(); ++k) {
+      const geometry_msgs::Point& p = req.path[k];
+      // The point itself (a small disc) inside any wall or box, or off the floor.
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || world_->collides(p.x, p.y, 0.05, 1e9)) {
+        std::snprintf(buf, sizeof buf, "path point %zu (%.2f, %.2f) is inside a wall or box or "
+                      "off the floor of world '%s'", k, p.x, p.y, world_->name.c_str());
+        res.message = buf;
+        break;
+      }
+      pw.points.emplace_back(p.x, p.y);
+    }
+    if (pw.points.size() == req.path.size()) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      pending_walks_.push_back(pw);
+      res.ok = true;
+      std::snprintf(buf, sizeof buf, "person %u walks %zu points at %.2f m/s, waits %.1f s", req.index,
+                    req.path.size(), req.speed, req.wait);
+      res.message = buf;
+    }
+  }
+  if (res.ok)
+    NODELET_INFO("/sim/walk_person: %s", res.message.c_str());
+  else
+    NODELET_WARN("/sim/walk_person refused: %s", res.message.c_str());
+  return true;
+}
+
 void SimNodelet::loop() {
   const int substeps = std::max(1, static_cast<int>(std::ceil(physics_rate_ / rate_)));
   const double dt = 1.0 / (rate_ * substeps);
@@ -363,6 +430,9 @@ void SimNodelet::loop() {
         if (stale) cmd_v_ = cmd_w_ = 0;
         robot_->setCommand(cmd_v_, cmd_w_);
         if (have_tilt_cmd_) robot_->setTiltCommand(tilt_cmd_);
+        for (const PendingWalk& pw : pending_walks_)
+          world_->people[pw.index].startWalk(robot_->time(), pw.points, pw.speed, pw.wait);
+        pending_walks_.clear();
       }
       robot_->step(dt);
       ++step;
