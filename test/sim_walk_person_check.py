@@ -32,7 +32,8 @@ class SimWalkPerson(unittest.TestCase):
                 cls.track.append((rospy.get_time(), (m.positions[0].x, m.positions[0].y)))
 
     def test_1_refuses_bad_requests(self):
-        for req, words in [(dict(index=99, path=[Point(6, 3, 0)], speed=1.0, wait=0), 'out of range'),
+        for req, words in [(dict(index=99, path=[Point(6, 3, 0)], speed=1.0, wait=0),
+                            'out of range'),
                            (dict(index=12, path=[Point(6, 3, 0)], speed=1.0, wait=0),
                             'scripted walker'),
                            (dict(index=0, path=[], speed=1.0, wait=0), 'empty path'),

@@ -151,7 +151,8 @@ class SimPeople(object):
             i = w['index']
             home = i < len(people) and math.hypot(people[i][0] - w['home'][0],
                                                   people[i][1] - w['home'][1]) < 0.01
-            if (now >= w['start'] + w['duration'] and home) or now >= w['start'] + 3 * w['duration'] + 30:
+            overdue = now >= w['start'] + 3 * w['duration'] + 30
+            if (now >= w['start'] + w['duration'] and home) or overdue:
                 self.walk = None
             return []
         r = self.step_in

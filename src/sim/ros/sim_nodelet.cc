@@ -397,8 +397,8 @@ bool SimNodelet::walkPerson(sigma_robot::WalkPerson::Request& req,
       std::lock_guard<std::mutex> lock(mutex_);
       pending_walks_.push_back(pw);
       res.ok = true;
-      std::snprintf(buf, sizeof buf, "person %u walks %zu points at %.2f m/s, waits %.1f s", req.index,
-                    req.path.size(), req.speed, req.wait);
+      std::snprintf(buf, sizeof buf, "person %u walks %zu points at %.2f m/s, waits %.1f s",
+                    req.index, req.path.size(), req.speed, req.wait);
       res.message = buf;
     }
   }
