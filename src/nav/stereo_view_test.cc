@@ -10,7 +10,7 @@
 #include "nav/costmap.h"
 #include "nav/floor_model.h"
 #include "nav/obstacle_view.h"
-#include "sim/sim_robot.h"
+#include "nav/sim_view.h"
 
 namespace sigma {
 namespace nav {
@@ -36,10 +36,8 @@ ViewCount countPoints(const sim::World& world, const Costmap& truth, const Eigen
   proj.left_margin = dp.num_disparities;
   ViewCount n;
   for (int k = 0; k < frames; ++k) {
-    robot.step(0.1);
-    cv::Mat l, r, disp, mask;
-    robot.render(&l, &r);
-    floorView(l, r, dp, floor, robot.tilt(), 5, &disp, &mask);
+    cv::Mat disp, mask;
+    stepAndView(&robot, 0.1, dp, floor, &disp, &mask);
     std::vector<Eigen::Vector2d> obst, fr;
     projectView(disp, mask, cam, robot.worldToLeftOptical(), proj, &obst, &fr);
     for (const auto& q : obst) {

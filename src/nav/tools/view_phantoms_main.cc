@@ -26,6 +26,7 @@
 #include "nav/costmap.h"
 #include "nav/floor_model.h"
 #include "nav/obstacle_view.h"
+#include "nav/sim_view.h"
 #include "sim/sim_robot.h"
 
 using namespace sigma;
@@ -155,10 +156,8 @@ int main(int argc, char** argv) {
     std::map<size_t, std::vector<int>> per_view;  // cell -> points in each view it was hit
     double occ_sum[3] = {0, 0, 0};
     for (int k = 0; k < frames; ++k) {
-      robot.step(0.1);
       cv::Mat l, r, disp, mask;
-      robot.render(&l, &r);
-      floorView(l, r, dp, floor, robot.tilt(), 5, &disp, &mask);
+      stepAndView(&robot, 0.1, dp, floor, &disp, &mask, &l, &r);
       std::vector<Eigen::Vector2d> obst, fr;
       WindowParams wpar;
       wpar.left_margin = dp.num_disparities;
