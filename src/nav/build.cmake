@@ -10,7 +10,7 @@ target_link_libraries(sigma_nav sigma_pomdp sigma_common ${OMPL_LIBRARIES} ${Ope
 set_target_properties(sigma_nav PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 sigma_gtest(nav_test src/nav/costmap_test.cc src/nav/planner_test.cc src/nav/floor_model_test.cc
-  src/nav/path_follow_pomdp_test.cc src/nav/navigator_test.cc src/nav/obstacle_view_test.cc src/nav/dock_test.cc LIBS sigma_nav)
+  src/nav/path_follow_pomdp_test.cc src/nav/navigator_test.cc src/nav/obstacle_view_test.cc src/nav/world_scenarios_test.cc LIBS sigma_nav)
 sigma_gtest(nav_view_test src/nav/stereo_view_test.cc LIBS sigma_nav sigma_sim)
 
 add_executable(nav_train_floor src/nav/tools/train_floor_main.cc)

@@ -1,6 +1,7 @@
-// Docking at reception's home base (worlds/reception.yaml: (1.5, 6) facing the hall, the counter
-// behind it) from seeded random starts 2-3.5 m away, driven kinematically with the synthetic
-// view on the world's true grid and on the shipped sigma-SLAM grid (maps/reception).
+// The navigator in the simulator worlds' scenarios, driven kinematically with the synthetic view:
+// docking at reception's home base (worlds/reception.yaml: (1.5, 6) facing the hall, the counter
+// behind it) from seeded random starts 2-3.5 m away, on the world's true grid and on the shipped
+// sigma-SLAM grid (maps/reception); a person standing beside the office corridor's path.
 #include <cmath>
 #include <random>
 #include <vector>
