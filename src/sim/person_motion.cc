@@ -41,13 +41,17 @@ void pushDistinct(std::vector<Eigen::Vector2d>* pts, const Eigen::Vector2d& p) {
 
 }  // namespace
 
+std::string Person::walkRefusal(const std::vector<Eigen::Vector2d>& points, double spd) const {
+  if (!path.empty()) return "a scripted walker (it has a path): only standing people can be sent on a walk";
+  if (points.empty()) return "empty path: give at least one point to walk to";
+  if (!(spd > 0) || !std::isfinite(spd)) return "speed must be > 0 m/s, got " + std::to_string(spd);
+  return "";
+}
+
 void Person::startWalk(double t, const std::vector<Eigen::Vector2d>& points, double spd,
                        double wait) {
-  if (!path.empty())
-    throw std::invalid_argument("a scripted walker (it has a path) cannot be given a walk");
-  if (points.empty()) throw std::invalid_argument("the walk's path is empty");
-  if (!(spd > 0) || !std::isfinite(spd))
-    throw std::invalid_argument("the walk's speed must be > 0 m/s");
+  const std::string why = walkRefusal(points, spd);
+  if (!why.empty()) throw std::invalid_argument(why);
   Eigen::Vector2d cur;
   double cur_yaw;
   poseAt(t, &cur, &cur_yaw);

@@ -107,9 +107,12 @@ struct Person {
   };
   Walk walk;
   // Starts a walk at sim time t from the person's current pose through `points`. Throws
-  // std::invalid_argument for a scripted walker (non-empty path), no points, or speed <= 0.
+  // std::invalid_argument with walkRefusal's reason when it cannot be given.
   void startWalk(double t, const std::vector<Eigen::Vector2d>& points, double speed,
                  double wait);
+  // Why such a walk cannot be given ("" = it can): a scripted walker, no points, speed <= 0.
+  // startWalk throws it; the simulator's /sim/walk_person answers it.
+  std::string walkRefusal(const std::vector<Eigen::Vector2d>& points, double speed) const;
   // True while a walk is under way at time t (not yet back home; always for wait <= 0).
   bool walking(double t) const;
 

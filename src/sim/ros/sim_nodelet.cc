@@ -368,32 +368,30 @@ bool SimNodelet::walkPerson(sigma_robot::WalkPerson::Request& req,
     std::snprintf(buf, sizeof buf, "person index %u out of range: world '%s' has %zu people",
                   req.index, world_->name.c_str(), n);
     res.message = buf;
-  } else if (!world_->people[req.index].path.empty()) {
-    std::snprintf(buf, sizeof buf, "person %u is a scripted walker (it has a path in %s); only "
-                  "standing people can be sent on a walk", req.index, world_->source.c_str());
-    res.message = buf;
-  } else if (req.path.empty()) {
-    res.message = "empty path: give at least one point to walk to";
-  } else if (!(req.speed > 0) || !std::isfinite(req.speed)) {
-    std::snprintf(buf, sizeof buf, "speed must be > 0 m/s, got %g", req.speed);
-    res.message = buf;
   } else if (!(req.wait >= 0) || !std::isfinite(req.wait)) {
     std::snprintf(buf, sizeof buf, "wait must be >= 0 s (0 = stay at the end), got %g", req.wait);
     res.message = buf;
   } else {
     PendingWalk pw{req.index, {}, req.speed, req.wait};
-    for (size_t k = 0; k < req.path.size(); ++k) {
+    for (const geometry_msgs::Point& p : req.path) pw.points.emplace_back(p.x, p.y);
+    const std::string why = world_->people[req.index].walkRefusal(pw.points, req.speed);
+    if (!why.empty()) {
+      std::snprintf(buf, sizeof buf, "person %u: %s (world '%s')", req.index, why.c_str(), world_->name.c_str());
+      res.message = buf;
+      pw.points.clear();
+    }
+    for (size_t k = 0; k < req.path.size() && why.empty(); ++k) {
       const geometry_msgs::Point& p = req.path[k];
       // The point itself (a small disc) inside any wall or box, or off the floor.
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || world_->collides(p.x, p.y, 0.05, 1e9)) {
         std::snprintf(buf, sizeof buf, "path point %zu (%.2f, %.2f) is inside a wall or box or "
                       "off the floor of world '%s'", k, p.x, p.y, world_->name.c_str());
         res.message = buf;
+        pw.points.clear();
         break;
       }
-      pw.points.emplace_back(p.x, p.y);
     }
-    if (pw.points.size() == req.path.size()) {
+    if (!pw.points.empty()) {
       std::lock_guard<std::mutex> lock(mutex_);
       pending_walks_.push_back(pw);
       res.ok = true;
