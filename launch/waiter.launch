@@ -18,6 +18,8 @@
   <arg name="timeline_file" default="" doc="write the run's timeline JSON here"/>
   <arg name="wav_dir" default="$(optenv ROS_HOME ~/.ros)/speech" doc="one WAV per utterance (no sound device)"/>
   <arg name="play" default="auto" doc="auto | true | false: play the speech with aplay"/>
+  <arg name="persons_topic" default="$(eval '/sim/people' if sim else '')"
+       doc="people one by one (PersonClusters), for the walkway memory (serving poses off the lines people walk); empty: from the people clusters"/>
 
   <node pkg="sigma_robot" type="speech_node" name="speech" respawn="true">
     <param name="wav_dir" value="$(arg wav_dir)"/>
@@ -32,6 +34,7 @@
     <param name="state_file" value="$(arg state_file)"/>
     <param name="resume" value="$(arg resume)"/>
     <param name="timeline_file" value="$(arg timeline_file)"/>
+    <param name="persons_topic" value="$(arg persons_topic)"/>
   </node>
   <node if="$(arg sim)" pkg="sigma_robot" type="sim_people_node" name="sim_people">
     <param name="seed" value="$(arg seed)"/>

@@ -276,6 +276,85 @@ class InteractionTest(unittest.TestCase):
             self.assertGreater(math.hypot(a[0] - b[0], a[1] - b[1]), 1.5)
 
 
+class Walker(object):
+    """A group standing still (the only cluster) and a person walking back and forth between a
+    and b at `speed` (position = function of the rig's clock), both among persons()."""
+
+    def __init__(self, rig_time, group, a, b, speed=0.4):
+        self.t, self.group, self.a, self.b, self.speed = rig_time, group, a, b, speed
+
+    def position(self):
+        L = math.hypot(self.b[0] - self.a[0], self.b[1] - self.a[1])
+        s = (self.speed * self.t()) % (2 * L)
+        f = (s if s <= L else 2 * L - s) / L
+        return (self.a[0] + f * (self.b[0] - self.a[0]), self.a[1] + f * (self.b[1] - self.a[1]))
+
+    def clusters(self):         # the groups to serve (run_task's people:=world)
+        return [self.group + (3.0,)]
+
+    def persons(self):          # everyone, one by one (/sim/people)
+        g = self.group
+        return [(g[0] + 0.5, g[1], 1.0), (g[0] - 0.3, g[1] + 0.4, 1.0),
+                (g[0] - 0.3, g[1] - 0.4, 1.0), self.position() + (1.0,)]
+
+    def people_map(self):
+        return None
+
+
+def segment_distance(p, a, b):
+    ax, ay, bx, by = a[0], a[1], b[0], b[1]
+    L2 = (bx - ax) ** 2 + (by - ay) ** 2
+    f = max(0.0, min(1.0, ((p[0] - ax) * (bx - ax) + (p[1] - ay) * (by - ay)) / L2))
+    return math.hypot(p[0] - ax - f * (bx - ax), p[1] - ay - f * (by - ay))
+
+
+class WalkwayTest(unittest.TestCase):
+    """Serving poses stay walk_clearance off the line a person keeps walking (reception's walker
+    beside a group ran into the robot serving there, docs/supervisor.md)."""
+
+    def serve_goal(self, group, a, b, robot, params=None, watch=40.0):
+        r = Rig(level=None, params=params)
+        r.nav.pose = robot
+        r.people = r.w.people = Walker(lambda: r.t, group, a, b)
+        r.tick(int(watch / 0.5))                 # the tray is not known yet: start, watching
+        r.tray.on_level(0.5)
+        r.tick(2)
+        if r.w.state != 'to_serve_location' or not r.w.serving_people:
+            return None
+        return r.nav.goals[-1]
+
+    def test_reception_walker_beside_a_group(self):
+        # reception: the group at (5.04, 3.06), the walker on x = 7 from y 1.2 to 6; the robot
+        # comes from the east, where the nearest serving pose lies 0.46 m from his line
+        args = ((5.04, 3.06), (7.0, 1.2), (7.0, 6.0), (10.0, 3.4, math.pi))
+        g = self.serve_goal(*args)
+        self.assertGreaterEqual(segment_distance(g, args[1], args[2]), 0.9 - 1e-9)
+        old = self.serve_goal(*args, params=dict(walk_clearance=0.0))   # without the memory
+        self.assertLess(segment_distance(old, args[1], args[2]), 0.6)
+
+    def test_seeded_random_walkers(self):
+        rng = np.random.RandomState(14)
+        kept = 0
+        for _ in range(12):
+            group = (rng.uniform(3.5, 10.5), rng.uniform(3.5, 8.5))
+            ang = rng.uniform(0, math.pi)
+            off = rng.uniform(1.0, 2.0)            # the line passes 1-2 m from the group
+            n = (math.cos(ang + math.pi / 2), math.sin(ang + math.pi / 2))
+            mid = (group[0] + off * n[0], group[1] + off * n[1])
+            d = (math.cos(ang), math.sin(ang))
+            a = (mid[0] - 2.5 * d[0], mid[1] - 2.5 * d[1])
+            b = (mid[0] + 2.5 * d[0], mid[1] + 2.5 * d[1])
+            robot = (group[0] + 4 * n[0], group[1] + 4 * n[1], 0.0)   # beyond the line
+            robot = (min(max(robot[0], 1.0), 13.0), min(max(robot[1], 1.0), 11.0), 0.0)
+            g = self.serve_goal(group, a, b, robot)
+            if g is None:
+                continue
+            kept += 1
+            self.assertGreaterEqual(segment_distance(g, a, b), 0.9 - 0.15,
+                                    (group, a, b, robot, g))   # 0.15: the walk's sampling
+        self.assertGreaterEqual(kept, 11)
+
+
 class ResumeTest(unittest.TestCase):
     def test_resume_go_to_base(self):
         r = Rig()

@@ -177,11 +177,12 @@ class Desirability(object):
         return float(self.evaluate(robot, people, history)['D'][self.grid.cell(x, y)])
 
     def serving_pose(self, robot, target, people_xy=(), distance=0.9, min_person_distance=0.6,
-                     avoid=(), avoid_radius=0.5):
+                     avoid=(), avoid_radius=0.5, walkways=(), walk_clearance=0.9):
         """Where to stand to serve at `target`: the reachable feasible point at `distance` from it
         (16 directions) that is closest by path from the robot, at least min_person_distance
-        from every person and avoid_radius from every point of `avoid` (goals that failed),
-        facing the target. None when there is none."""
+        from every person, avoid_radius from every point of `avoid` (goals that failed) and
+        walk_clearance from every point of `walkways` (where people walked), facing the
+        target. None when there is none."""
         cost = self.path_cost(robot[0], robot[1])
         best = None
         for k in range(16):
@@ -193,6 +194,8 @@ class Desirability(object):
             if any(math.hypot(x - px, y - py) < min_person_distance for px, py in people_xy):
                 continue
             if any(math.hypot(x - ax, y - ay) < avoid_radius for ax, ay in avoid):
+                continue
+            if any(math.hypot(x - wx, y - wy) < walk_clearance for wx, wy in walkways):
                 continue
             if best is None or cost[r, c] < best[0]:
                 best = (cost[r, c], x, y)

@@ -1,6 +1,8 @@
 """Find-people behaviour: the perception's person clusters (sigma_robot/PersonClusters on
 `people`: positions in the map frame with weights) and people map (nav_msgs/OccupancyGrid
-`people_map`, 0-100)."""
+`people_map`, 0-100), and optionally the people one by one (PersonClusters with one point per
+person on `persons_topic`: the simulator's /sim/people, or a person tracker), for the walkway
+memory of the waiter."""
 import numpy as np
 
 
@@ -21,9 +23,10 @@ def clusters_of(msg):
 
 class FindPeople(object):
     """clusters(): the latest clusters no older than max_age s ([] when none or stale);
-    people_map(): the latest people map as grid_to_array() gives it, or None."""
+    people_map(): the latest people map as grid_to_array() gives it, or None;
+    persons(): the latest one-point-per-person positions, or None without persons_topic."""
 
-    def __init__(self, topic='people', map_topic='people_map', max_age=5.0):
+    def __init__(self, topic='people', map_topic='people_map', max_age=5.0, persons_topic=''):
         import rospy
         from nav_msgs.msg import OccupancyGrid
         try:
@@ -35,10 +38,17 @@ class FindPeople(object):
         self._clusters, self._stamp, self._map = [], None, None
         rospy.Subscriber(topic, PersonClusters, self._on_clusters, queue_size=2)
         rospy.Subscriber(map_topic, OccupancyGrid, self._on_map, queue_size=1)
+        self._persons, self._persons_stamp = None, None
+        if persons_topic:
+            rospy.Subscriber(persons_topic, PersonClusters, self._on_persons, queue_size=2)
 
     def _on_clusters(self, msg):
         import rospy
         self._clusters, self._stamp = clusters_of(msg), rospy.Time.now()
+
+    def _on_persons(self, msg):
+        import rospy
+        self._persons, self._persons_stamp = clusters_of(msg), rospy.Time.now()
 
     def _on_map(self, msg):
         self._map = grid_to_array(msg)
@@ -48,6 +58,13 @@ class FindPeople(object):
         if self._stamp is None or (rospy.Time.now() - self._stamp).to_sec() > self.max_age:
             return []
         return list(self._clusters)
+
+    def persons(self):
+        import rospy
+        if self._persons_stamp is None or \
+                (rospy.Time.now() - self._persons_stamp).to_sec() > self.max_age:
+            return None
+        return list(self._persons)
 
     def people_map(self):
         return self._map

@@ -4,10 +4,11 @@ the real behaviours, the tests feed it fakes. Call tick(now) at a few Hz.
 
 Behaviours it uses: nav (start/poll/cancel), dock (procedure()), tray (known/has_food/taken),
 people (clusters()), speech (say(text, expression)), face (show(expression)), look (mode(name),
-optional), screen (update/ask/clear_question/answers, optional), pose() -> (x, y, yaw) | None."""
-import math
-
+optional), screen (update/ask/clear_question/answers, optional), pose() -> (x, y, yaw) | None.
+people may also have persons() (one point per person, None when unknown): where people walked
+is then remembered from those (walkways()), else from the clusters."""
 import logging
+import math
 
 from transitions import Machine
 
@@ -33,6 +34,11 @@ DEFAULTS = dict(
     max_failures=3,         # then it is tried again from another serving pose, until it has
                             # failed max_failures times (then it stays in the history)
     avoid_radius=0.5,       # [m] serving poses this close to a failed goal are not used again
+    walk_memory=60.0,       # [s] where people were seen this long ago and are no longer: their
+    walk_sample=0.5,        # (sampled every walk_sample s, on walk_cell [m] cells) walking
+    walk_cell=0.1,          # lines, kept walk_clearance [m] away from by serving poses
+    walk_clearance=0.9,     # (robot radius + a person + a step)
+    still_radius=0.3,       # [m] a cell this close to a person now is not left
 )
 
 
@@ -64,6 +70,9 @@ class Waiter(object):
         self._planned = None
         self._taken = 0
         self.serving_people = False
+        self._visited = {}         # walk_cell cell -> when a person was last on it
+        self._left = set()         # visited cells that were then left: walkways
+        self._last_seen = -1e9
         initial = 'start'
         if resume:
             initial = resume.get('state', 'start')
@@ -121,6 +130,7 @@ class Waiter(object):
         history = list(self.history) + self._recently_failed()
         if not clusters:        # nobody seen: where the robot is counts as visited (wander)
             history.append((robot[0], robot[1]))
+        walkways = self.walkways()
         for _ in range(5):
             best = self.planner.best(robot, clusters, history)
             if best is None:
@@ -133,11 +143,46 @@ class Waiter(object):
                                                                  target[0] - robot[0])), best[2], False
             pose = self.planner.serving_pose(robot, target, near, self.p['serve_distance'],
                                              avoid=[(f[1], f[2]) for f in self.failed],
-                                             avoid_radius=self.p['avoid_radius'])
+                                             avoid_radius=self.p['avoid_radius'],
+                                             walkways=walkways,
+                                             walk_clearance=self.p['walk_clearance'])
             if pose is not None:
                 return target, pose, best[2], True
             history.append(target)
         return None
+
+    def _remember_people(self):
+        """Every walk_sample s: the cells (walk_cell) people stand on are visited; a visited cell
+        with nobody within still_radius of it now was left (walked through). Forgets visits
+        older than walk_memory."""
+        if self.now - self._last_seen < self.p['walk_sample']:
+            return
+        self._last_seen = self.now
+        res, r = self.p['walk_cell'], self.p['still_radius']
+        persons = [(x, y) for x, y, _ in self._persons()]
+        for x, y in persons:
+            self._visited[(int(math.floor(x / res)), int(math.floor(y / res)))] = self.now
+        for c, t in list(self._visited.items()):
+            if self.now - t > self.p['walk_memory']:
+                del self._visited[c]
+                self._left.discard(c)
+                continue
+            cx, cy = (c[0] + 0.5) * res, (c[1] + 0.5) * res
+            if not any(math.hypot(cx - x, cy - y) < r for x, y in persons):
+                self._left.add(c)
+
+    def _persons(self):
+        """People one by one when the people behaviour has them (persons()), else its clusters."""
+        persons = getattr(self.people, 'persons', None)
+        got = persons() if persons is not None else None
+        return got if got is not None else self.people.clusters()
+
+    def walkways(self):
+        """Where people walked in the last walk_memory s: the centres of the cells that were
+        visited and then left (a standing group's own cells are not walkways). A serving pose
+        on such a line is where a walker runs into the serving robot."""
+        res = self.p['walk_cell']
+        return [((c[0] + 0.5) * res, (c[1] + 0.5) * res) for c in sorted(self._left)]
 
     def _recently_failed(self):
         """Targets whose trip failed less than retry_after ago: visited for the planner, so the
@@ -318,6 +363,7 @@ class Waiter(object):
         if self.screen is not None:
             for a in self.screen.answers():
                 self.on_answer(a)
+        self._remember_people()
         self._taken = self.tray.taken()
         if self._taken and self.state in ('to_serve_location', 'go_to_base'):
             if self.now - self._last_steal >= self.p['steal_cooldown']:

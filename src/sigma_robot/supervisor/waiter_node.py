@@ -112,7 +112,7 @@ def main():
         rospy.loginfo('waiter: resuming from %s (state %s)', state_file, resume.get('state'))
 
     speech = SpeechClient()
-    people = FindPeople()
+    people = FindPeople(persons_topic=rospy.get_param('~persons_topic', ''))
     w = Waiter(nav, dock, Tray(), people, speech, FaceClient(), planner, loc.pose,
                look=look, screen=screen, params=params, resume=resume,
                log=lambda e: pub_event.publish(String(json.dumps(e))))
