@@ -70,7 +70,7 @@ maps: build
 
 # José the waiter over 20 seeded runs in the reception (docs/supervisor.md); not in `make test`.
 eval-waiter: build
-	@source $(WS)/devel/setup.bash && nice -n 10 /usr/bin/python3 bench/eval_waiter.py --runs 20 --out out/eval_waiter
+	@source $(WS)/devel/setup.bash && nice -n 10 /usr/bin/python3 bench/eval_waiter.py --runs 20 --out out/eval_waiter --realtime-factor 2
 # Closed-loop navigation on the simulator, localized by sigma-MCL in the shipped maps (issue
 # #11's setting; NAV_LOC=ground_truth: the true pose): NAV_GOALS seeded goals per follower
 # (POMDP and pure pursuit) + the walker scenario + NAV_DOCKS docking approaches in reception
