@@ -321,7 +321,60 @@ class WalkwayTest(unittest.TestCase):
         r.tick(2)
         if r.w.state != 'to_serve_location' or not r.w.serving_people:
             return None
-        return r.nav.goals[-1]
+        return r.w.goal
+
+    def drive(self, group, a, b, robot, params=None, watch=40.0):
+        """The rig watching the walker, then driving until serving: the points it was sent to
+        (robot start first)."""
+        r = Rig(level=None, params=params)
+        r.nav.pose = robot
+        r.people = r.w.people = Walker(lambda: r.t, group, a, b)
+        r.tick(int(watch / 0.5))
+        r.tray.on_level(0.5)
+        self.assertTrue(r.until('serving'))
+        return [robot[:2]] + [g[:2] for g in r.nav.goals], r
+
+    def test_the_way_to_a_group_across_a_walkway_goes_around_its_end(self):
+        # reception: from the east group's serving pose to the group west of the walker's line
+        line = ((7.0, 1.2), (7.0, 6.0))
+        pts, r = self.drive((5.04, 3.06), line[0], line[1], (10.35, 4.81, math.pi))
+        self.assertGreaterEqual(len(pts), 3)                 # at least one via point
+        self.assertEqual([e['kind'] for e in r.w.timeline].count('via'), len(pts) - 2)
+        for p, q in zip(pts, pts[1:]):                       # every leg clears the line
+            for k in range(21):
+                x = p[0] + k / 20.0 * (q[0] - p[0])
+                y = p[1] + k / 20.0 * (q[1] - p[1])
+                self.assertGreater(segment_distance((x, y), *line), 0.8 - 0.2, (pts, k))
+        direct, _ = self.drive((5.04, 3.06), line[0], line[1], (10.35, 4.81, math.pi),
+                               params=dict(max_vias=0))
+        self.assertEqual(len(direct), 2)                     # straight across his line
+
+    def test_seeded_random_ways_around_walkways(self):
+        rng = np.random.RandomState(8)
+        routed = 0
+        for _ in range(10):
+            group = (rng.uniform(4.0, 10.0), rng.uniform(4.0, 8.0))
+            ang = rng.uniform(0, math.pi)
+            n = (math.cos(ang + math.pi / 2), math.sin(ang + math.pi / 2))
+            mid = (group[0] + 1.5 * n[0], group[1] + 1.5 * n[1])
+            d = (math.cos(ang), math.sin(ang))
+            a = (mid[0] - 2.0 * d[0], mid[1] - 2.0 * d[1])
+            b = (mid[0] + 2.0 * d[0], mid[1] + 2.0 * d[1])
+            robot = (min(max(group[0] + 4 * n[0], 1.0), 13.0),
+                     min(max(group[1] + 4 * n[1], 1.0), 11.0), 0.0)
+            pts, r = self.drive(group, a, b, robot)
+            if len(pts) > 2:
+                routed += 1
+            goal = pts[-1]
+            if segment_distance(robot, a, b) < 1.0 or segment_distance(goal, a, b) < 1.0:
+                continue                                     # starts or ends beside the line
+            for p, q in zip(pts, pts[1:]):
+                for k in range(21):
+                    x = p[0] + k / 20.0 * (q[0] - p[0])
+                    y = p[1] + k / 20.0 * (q[1] - p[1])
+                    self.assertGreater(segment_distance((x, y), a, b), 0.8 - 0.2,
+                                       (group, a, b, robot, pts))
+        self.assertGreaterEqual(routed, 9)
 
     def test_reception_walker_beside_a_group(self):
         # reception: the group at (5.04, 3.06), the walker on x = 7 from y 1.2 to 6; the robot

@@ -67,6 +67,25 @@ class Grid(object):
                 self.origin[1] + (rr + 0.5) * self.resolution)
 
 
+def grid_graph(feasible, resolution):
+    """8-connected graph over the feasible cells (edge = metres; no corner cutting)."""
+    R, C = feasible.shape
+    f = feasible
+    rows, cols, w = [], [], []
+    for dr, dc in ((0, 1), (1, 0), (1, 1), (1, -1)):
+        rr, cc = np.meshgrid(np.arange(0, R - dr), np.arange(max(0, -dc), C - max(0, dc)),
+                             indexing='ij')
+        r2, c2 = rr + dr, cc + dc
+        ok = f[rr, cc] & f[r2, c2]
+        if dr and dc:     # a diagonal step needs both side cells free
+            ok &= f[rr, c2] & f[r2, cc]
+        rows.append((rr * C + cc)[ok])
+        cols.append((r2 * C + c2)[ok])
+        w.append(np.full(int(ok.sum()), resolution * (math.sqrt(2.0) if dr and dc else 1.0)))
+    rows, cols, w = np.concatenate(rows), np.concatenate(cols), np.concatenate(w)
+    return scipy.sparse.csr_matrix((w, (rows, cols)), shape=(R * C, R * C))
+
+
 class Desirability(object):
     def __init__(self, grid, w_o=3.0, w_h=1.0, w_c=0.2, m=0.75, h=0.9, tau_max=10,
                  clearance=1.0, min_clearance=0.35, people_sigma=0.5):
@@ -82,27 +101,8 @@ class Desirability(object):
         self.obstacle_distance = d
         self.C_o = np.clip(1.0 - d / clearance, 0.0, 1.0)
         self.feasible = d >= min_clearance
-        self._graph = self._build_graph()
+        self._graph = grid_graph(self.feasible, self.grid.resolution)
         self._cache = {}
-
-    def _build_graph(self):
-        """8-connected graph over the feasible cells (edge = metres; no corner cutting)."""
-        R, C = self.grid.shape
-        f = self.feasible
-        rows, cols, w = [], [], []
-        for dr, dc in ((0, 1), (1, 0), (1, 1), (1, -1)):
-            rr, cc = np.meshgrid(np.arange(0, R - dr), np.arange(max(0, -dc), C - max(0, dc)),
-                                 indexing='ij')
-            r2, c2 = rr + dr, cc + dc
-            ok = f[rr, cc] & f[r2, c2]
-            if dr and dc:     # a diagonal step needs both side cells free
-                ok &= f[rr, c2] & f[r2, cc]
-            rows.append((rr * C + cc)[ok])
-            cols.append((r2 * C + c2)[ok])
-            w.append(np.full(int(ok.sum()),
-                             self.grid.resolution * (math.sqrt(2.0) if dr and dc else 1.0)))
-        rows, cols, w = np.concatenate(rows), np.concatenate(cols), np.concatenate(w)
-        return scipy.sparse.csr_matrix((w, (rows, cols)), shape=(R * C, R * C))
 
     def path_cost(self, x, y):
         """Planned-path length [m] from (x, y) to every cell (inf: unreachable). A start cell that

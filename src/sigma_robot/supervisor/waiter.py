@@ -15,6 +15,7 @@ from transitions import Machine
 logging.getLogger("transitions").setLevel(logging.WARNING)
 
 from sigma_robot.supervisor import waiter_fsa
+from sigma_robot.supervisor.walkways import via_point
 from sigma_robot.supervisor.waiter_fsa import UTTERANCES
 
 DEFAULTS = dict(
@@ -39,6 +40,9 @@ DEFAULTS = dict(
     walk_cell=0.1,          # lines, kept walk_clearance [m] away from by serving poses
     walk_clearance=0.9,     # (robot radius + a person + a step)
     still_radius=0.3,       # [m] a cell this close to a person now is not left
+    via_radius=0.8,         # [m] a way to a goal that crosses a walkway goes around it at this
+    via_max_detour=8.0,     # clearance through via points, when that is at most this longer [m]
+    max_vias=3,             # via points per goal
 )
 
 
@@ -58,6 +62,7 @@ class Waiter(object):
         self.trips = 0
         self.target = None         # (x, y) the planner's target; goal = its serving pose
         self.goal = None
+        self._via, self._vias = None, 0   # the via point being driven to, and how many so far
         self.timeline = []
         self.dock_results = []
         self._entered_at = 0.0
@@ -193,11 +198,24 @@ class Waiter(object):
         self.target, self.goal, d, people = planned[0], planned[1], planned[2], planned[3]
         self.serving_people = people
         self._last_plan = self.now
-        robot = self.pose_fn()
-        dist = math.hypot(self.goal[0] - robot[0], self.goal[1] - robot[1]) if robot else 0.0
-        self.nav.start(self.goal[0], self.goal[1], self.goal[2],
-                       self.p['nav_timeout'] + self.p['nav_time_per_m'] * dist)
+        self._vias = 0
         self.event('goal', target=list(self.target), goal=list(self.goal), D=d, people=people)
+        self._drive()
+
+    def _drive(self):
+        """Send the navigator to self.goal, or first to a via point around a walkway."""
+        robot = self.pose_fn()
+        to = self.goal
+        if robot is not None and self._vias < self.p['max_vias']:
+            via = via_point(self.planner, robot, self.goal, self.walkways(),
+                            self.p['via_radius'], self.p['via_max_detour'])
+            if via is not None:
+                self._vias += 1
+                to = (via[0], via[1], math.atan2(self.goal[1] - via[1], self.goal[0] - via[0]))
+                self.event('via', via=list(to), goal=list(self.goal))
+        self._via = to if to is not self.goal else None
+        dist = math.hypot(to[0] - robot[0], to[1] - robot[1]) if robot else 0.0
+        self.nav.start(to[0], to[1], to[2], self.p['nav_timeout'] + self.p['nav_time_per_m'] * dist)
 
     # ---------------------------------------------------------------- states
     def _enter_start(self):
@@ -247,6 +265,9 @@ class Waiter(object):
                 self._check_target_moved()
             return
         if r.success:
+            if self._via is not None:               # at a via point: on to the goal
+                self._drive()
+                return
             self.at_target()
             return
         # the navigator gave up: remember the place (C_h penalises it), apologise, re-plan
