@@ -308,6 +308,28 @@ def segment_distance(p, a, b):
     return math.hypot(p[0] - ax - f * (bx - ax), p[1] - ay - f * (by - ay))
 
 
+def legs_clearance(pts, a, b):
+    """Smallest distance from the polyline pts to the segment a-b (21 samples a leg)."""
+    return min(segment_distance((p[0] + k / 20.0 * (q[0] - p[0]), p[1] + k / 20.0 * (q[1] - p[1])),
+                                a, b) for p, q in zip(pts, pts[1:]) for k in range(21))
+
+
+def random_layout(rng, lo, hi, off, half, clip):
+    """A group in [lo, hi], a walker's line of half-length `half` at `off` [m] from it, and the
+    robot 4 m from the group beyond the line (clipped into the room)."""
+    group = (rng.uniform(lo[0], hi[0]), rng.uniform(lo[1], hi[1]))
+    ang = rng.uniform(0, math.pi)
+    n = (math.cos(ang + math.pi / 2), math.sin(ang + math.pi / 2))
+    mid = (group[0] + off * n[0], group[1] + off * n[1])
+    d = (math.cos(ang), math.sin(ang))
+    a = (mid[0] - half * d[0], mid[1] - half * d[1])
+    b = (mid[0] + half * d[0], mid[1] + half * d[1])
+    robot = (group[0] + 4 * n[0], group[1] + 4 * n[1], 0.0)
+    if clip:
+        robot = (min(max(robot[0], 1.0), 13.0), min(max(robot[1], 1.0), 11.0), 0.0)
+    return group, a, b, robot
+
+
 class WalkwayTest(unittest.TestCase):
     """Serving poses stay walk_clearance off the line a person keeps walking (reception's walker
     beside a group ran into the robot serving there, docs/supervisor.md)."""
@@ -340,11 +362,7 @@ class WalkwayTest(unittest.TestCase):
         pts, r = self.drive((5.04, 3.06), line[0], line[1], (10.35, 4.81, math.pi))
         self.assertGreaterEqual(len(pts), 3)                 # at least one via point
         self.assertEqual([e['kind'] for e in r.w.timeline].count('via'), len(pts) - 2)
-        for p, q in zip(pts, pts[1:]):                       # every leg clears the line
-            for k in range(21):
-                x = p[0] + k / 20.0 * (q[0] - p[0])
-                y = p[1] + k / 20.0 * (q[1] - p[1])
-                self.assertGreater(segment_distance((x, y), *line), 0.8 - 0.2, (pts, k))
+        self.assertGreater(legs_clearance(pts, *line), 0.8 - 0.2, pts)   # every leg clears it
         direct, _ = self.drive((5.04, 3.06), line[0], line[1], (10.35, 4.81, math.pi),
                                params=dict(max_vias=0))
         self.assertEqual(len(direct), 2)                     # straight across his line
@@ -353,27 +371,12 @@ class WalkwayTest(unittest.TestCase):
         rng = np.random.RandomState(8)
         routed = 0
         for _ in range(10):
-            group = (rng.uniform(4.0, 10.0), rng.uniform(4.0, 8.0))
-            ang = rng.uniform(0, math.pi)
-            n = (math.cos(ang + math.pi / 2), math.sin(ang + math.pi / 2))
-            mid = (group[0] + 1.5 * n[0], group[1] + 1.5 * n[1])
-            d = (math.cos(ang), math.sin(ang))
-            a = (mid[0] - 2.0 * d[0], mid[1] - 2.0 * d[1])
-            b = (mid[0] + 2.0 * d[0], mid[1] + 2.0 * d[1])
-            robot = (min(max(group[0] + 4 * n[0], 1.0), 13.0),
-                     min(max(group[1] + 4 * n[1], 1.0), 11.0), 0.0)
+            group, a, b, robot = random_layout(rng, (4.0, 4.0), (10.0, 8.0), 1.5, 2.0, True)
             pts, r = self.drive(group, a, b, robot)
-            if len(pts) > 2:
-                routed += 1
-            goal = pts[-1]
-            if segment_distance(robot, a, b) < 1.0 or segment_distance(goal, a, b) < 1.0:
+            routed += len(pts) > 2
+            if segment_distance(robot, a, b) < 1.0 or segment_distance(pts[-1], a, b) < 1.0:
                 continue                                     # starts or ends beside the line
-            for p, q in zip(pts, pts[1:]):
-                for k in range(21):
-                    x = p[0] + k / 20.0 * (q[0] - p[0])
-                    y = p[1] + k / 20.0 * (q[1] - p[1])
-                    self.assertGreater(segment_distance((x, y), a, b), 0.8 - 0.2,
-                                       (group, a, b, robot, pts))
+            self.assertGreater(legs_clearance(pts, a, b), 0.8 - 0.2, (group, a, b, robot, pts))
         self.assertGreaterEqual(routed, 9)
 
     def test_reception_walker_beside_a_group(self):
@@ -388,17 +391,9 @@ class WalkwayTest(unittest.TestCase):
     def test_seeded_random_walkers(self):
         rng = np.random.RandomState(14)
         kept = 0
-        for _ in range(12):
-            group = (rng.uniform(3.5, 10.5), rng.uniform(3.5, 8.5))
-            ang = rng.uniform(0, math.pi)
-            off = rng.uniform(1.0, 2.0)            # the line passes 1-2 m from the group
-            n = (math.cos(ang + math.pi / 2), math.sin(ang + math.pi / 2))
-            mid = (group[0] + off * n[0], group[1] + off * n[1])
-            d = (math.cos(ang), math.sin(ang))
-            a = (mid[0] - 2.5 * d[0], mid[1] - 2.5 * d[1])
-            b = (mid[0] + 2.5 * d[0], mid[1] + 2.5 * d[1])
-            robot = (group[0] + 4 * n[0], group[1] + 4 * n[1], 0.0)   # beyond the line
-            robot = (min(max(robot[0], 1.0), 13.0), min(max(robot[1], 1.0), 11.0), 0.0)
+        for _ in range(12):          # the line passes 1-2 m from the group
+            group, a, b, robot = random_layout(rng, (3.5, 3.5), (10.5, 8.5),
+                                               rng.uniform(1.0, 2.0), 2.5, False)
             g = self.serve_goal(group, a, b, robot)
             if g is None:
                 continue
