@@ -35,9 +35,12 @@ void SimRobot::step(double dt) {
     for (const Person& person : world_.people)
       if (walkerYields(person, t_, dt, q.head<2>(), p_.robot_radius, p_.walker_safety))
         person.waited += dt;
-  const bool touch = world_.collides(q.x(), q.y(), p_.robot_radius) ||
-                     world_.collidesPerson(q.x(), q.y(), p_.robot_radius, t_ + dt);
-  if (touch && !touching_) ++contacts_;
+  const int person = world_.personTouching(q.x(), q.y(), p_.robot_radius, t_ + dt);
+  const bool touch = world_.collides(q.x(), q.y(), p_.robot_radius) || person >= 0;
+  if (touch && !touching_) {
+    ++contacts_;
+    last_contact_ = {t_ + dt, q.head<2>(), person};
+  }
   // A contact lasts until the disc is 10 cm clear (a robot pushing against a wall is blocked,
   // steps back by the revert and pushes again: one contact, not one per step).
   const double m = p_.robot_radius + 0.10;

@@ -57,6 +57,14 @@ class SimRobot {
   // Contacts so far: each time the robot's disc starts touching a wall, box, the floor's edge
   // or a person (people block the robot too when collisions are on).
   unsigned contacts() const { return contacts_; }
+  // The last contact: sim time, robot position and what was touched (a person's index, or -1
+  // for a wall or box).
+  struct Contact {
+    double t = 0;
+    Eigen::Vector2d robot = Eigen::Vector2d::Zero();
+    int person = -1;
+  };
+  const Contact& lastContact() const { return last_contact_; }
   const DiffDriveBase& base() const { return base_; }
   const StereoCamera& camera() const { return cam_; }
   const SimRobotParams& params() const { return p_; }
@@ -84,6 +92,7 @@ class SimRobot {
   double t_ = 0, tilt_ = 0, tilt_cmd_ = 0;
   bool bumped_ = false, touching_ = false, was_touching_ = false;
   unsigned contacts_ = 0;
+  Contact last_contact_;
 };
 
 }  // namespace sim

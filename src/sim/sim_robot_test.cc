@@ -170,9 +170,14 @@ TEST(SimRobotContacts, CountsWallAndPersonContacts) {
   EXPECT_EQ(r.contacts(), 1u) << "ran into the walker (or it into the robot)";
   EXPECT_GT(first, 5.5);
   EXPECT_LT(first, 7.0);
+  EXPECT_EQ(r.lastContact().person, 0) << "the walker is person 0";
+  EXPECT_NEAR(r.lastContact().t, first, 1e-9);
+  EXPECT_NEAR(r.lastContact().robot.y(), 2.0, 1e-6);
   // Drive on to the far wall (x = 10): the second contact; pushing on does not count again.
   for (int k = 0; k < 200; ++k) r.step(0.1);
   EXPECT_EQ(r.contacts(), 2u);
+  EXPECT_EQ(r.lastContact().person, -1) << "a wall";
+  EXPECT_NEAR(r.lastContact().robot.x(), 10.0 - rp.robot_radius, 0.06);
   EXPECT_TRUE(r.bumped());
   r.setCommand(-0.5, 0.0);
   for (int k = 0; k < 10; ++k) r.step(0.1);

@@ -301,14 +301,14 @@ void World::faceEllipse(size_t i, double t, Eigen::Vector3d* center, Eigen::Vect
   *normal = ex;
 }
 
-bool World::collidesPerson(double x, double y, double radius, double t) const {
-  for (const Person& p : people) {
+int World::personTouching(double x, double y, double radius, double t) const {
+  for (size_t i = 0; i < people.size(); ++i) {
     Eigen::Vector2d xy;
     double yaw;
-    p.poseAt(t, &xy, &yaw);
-    if ((xy - Eigen::Vector2d(x, y)).norm() < radius + Person::kRadius) return true;
+    people[i].poseAt(t, &xy, &yaw);
+    if ((xy - Eigen::Vector2d(x, y)).norm() < radius + Person::kRadius) return static_cast<int>(i);
   }
-  return false;
+  return -1;
 }
 
 bool World::collides(double x, double y, double radius, double z_max_robot) const {

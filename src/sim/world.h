@@ -162,7 +162,11 @@ struct World {
   // z_max_robot or leaves the floor.
   bool collides(double x, double y, double radius, double z_max_robot = 1.5) const;
   // True if the disc overlaps a person's body disc (Person::kRadius) at sim time t.
-  bool collidesPerson(double x, double y, double radius, double t) const;
+  bool collidesPerson(double x, double y, double radius, double t) const {
+    return personTouching(x, y, radius, t) >= 0;
+  }
+  // Index of the first person whose body disc the disc overlaps at sim time t, or -1.
+  int personTouching(double x, double y, double radius, double t) const;
 };
 
 // Loads a world file. Textures are resolved relative to the file's directory. Throws

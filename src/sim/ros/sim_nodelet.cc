@@ -305,6 +305,12 @@ void SimNodelet::publishOdom(const ros::Time& stamp) {
   if (static_cast<long>(robot_->contacts()) != published_contacts_) {
     std_msgs::UInt32 c;
     c.data = robot_->contacts();
+    if (c.data > 0 && published_contacts_ >= 0) {
+      const auto& k = robot_->lastContact();
+      NODELET_WARN("sim: contact %u at t %.2f s, robot (%.2f, %.2f), with %s", c.data, k.t,
+                   k.robot.x(), k.robot.y(),
+                   k.person >= 0 ? ("person " + std::to_string(k.person)).c_str() : "a wall or box");
+    }
     published_contacts_ = c.data;
     contacts_pub_.publish(c);
   }
