@@ -18,7 +18,6 @@
   <arg name="timeline_file" default="" doc="write the run's timeline JSON here"/>
   <arg name="wav_dir" default="$(optenv ROS_HOME ~/.ros)/speech" doc="one WAV per utterance (no sound device)"/>
   <arg name="play" default="auto" doc="auto | true | false: play the speech with aplay"/>
-  <arg name="step_in_rate" default="0.01" doc="simulated people: per second of driving near a standing person, one steps in front of the robot (0 = never)"/>
   <arg name="persons_topic" default="$(eval '/sim/people' if sim else '')"
        doc="people one by one (PersonClusters), for the walkway memory (serving poses off the lines people walk); empty: from the people clusters"/>
 
@@ -40,6 +39,5 @@
   <node if="$(arg sim)" pkg="sigma_robot" type="sim_people_node" name="sim_people">
     <param name="seed" value="$(arg seed)"/>
     <param name="world" value="$(arg world)"/>
-    <param name="step_in_rate" value="$(arg step_in_rate)"/>
   </node>
 </launch>
