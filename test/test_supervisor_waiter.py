@@ -334,12 +334,19 @@ class WalkwayTest(unittest.TestCase):
     """Serving poses stay walk_clearance off the line a person keeps walking (reception's walker
     beside a group ran into the robot serving there, docs/supervisor.md)."""
 
-    def serve_goal(self, group, a, b, robot, params=None, watch=40.0):
+    @staticmethod
+    def watching(group, a, b, robot, params, watch):
+        """A rig at `robot` that watched the walker for `watch` s (the tray not known yet: in
+        start), then got food."""
         r = Rig(level=None, params=params)
         r.nav.pose = robot
         r.people = r.w.people = Walker(lambda: r.t, group, a, b)
-        r.tick(int(watch / 0.5))                 # the tray is not known yet: start, watching
+        r.tick(int(watch / 0.5))
         r.tray.on_level(0.5)
+        return r
+
+    def serve_goal(self, group, a, b, robot, params=None, watch=40.0):
+        r = self.watching(group, a, b, robot, params, watch)
         r.tick(2)
         if r.w.state != 'to_serve_location' or not r.w.serving_people:
             return None
@@ -348,11 +355,7 @@ class WalkwayTest(unittest.TestCase):
     def drive(self, group, a, b, robot, params=None, watch=40.0):
         """The rig watching the walker, then driving until serving: the points it was sent to
         (robot start first)."""
-        r = Rig(level=None, params=params)
-        r.nav.pose = robot
-        r.people = r.w.people = Walker(lambda: r.t, group, a, b)
-        r.tick(int(watch / 0.5))
-        r.tray.on_level(0.5)
+        r = self.watching(group, a, b, robot, params, watch)
         self.assertTrue(r.until('serving'))
         return [robot[:2]] + [g[:2] for g in r.nav.goals], r
 

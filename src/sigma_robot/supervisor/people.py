@@ -53,18 +53,15 @@ class FindPeople(object):
     def _on_map(self, msg):
         self._map = grid_to_array(msg)
 
-    def clusters(self):
+    def _fresh(self, stamp):
         import rospy
-        if self._stamp is None or (rospy.Time.now() - self._stamp).to_sec() > self.max_age:
-            return []
-        return list(self._clusters)
+        return stamp is not None and (rospy.Time.now() - stamp).to_sec() <= self.max_age
+
+    def clusters(self):
+        return list(self._clusters) if self._fresh(self._stamp) else []
 
     def persons(self):
-        import rospy
-        if self._persons_stamp is None or \
-                (rospy.Time.now() - self._persons_stamp).to_sec() > self.max_age:
-            return None
-        return list(self._persons)
+        return list(self._persons) if self._fresh(self._persons_stamp) else None
 
     def people_map(self):
         return self._map

@@ -205,15 +205,15 @@ class Waiter(object):
     def _drive(self):
         """Send the navigator to self.goal, or first to a via point around a walkway."""
         robot = self.pose_fn()
-        to = self.goal
+        to, self._via = self.goal, None
         if robot is not None and self._vias < self.p['max_vias']:
             via = via_point(self.planner, robot, self.goal, self.walkways(),
                             self.p['via_radius'], self.p['via_max_detour'])
             if via is not None:
                 self._vias += 1
-                to = (via[0], via[1], math.atan2(self.goal[1] - via[1], self.goal[0] - via[0]))
+                to = self._via = (via[0], via[1],
+                                  math.atan2(self.goal[1] - via[1], self.goal[0] - via[0]))
                 self.event('via', via=list(to), goal=list(self.goal))
-        self._via = to if to is not self.goal else None
         dist = math.hypot(to[0] - robot[0], to[1] - robot[1]) if robot else 0.0
         self.nav.start(to[0], to[1], to[2], self.p['nav_timeout'] + self.p['nav_time_per_m'] * dist)
 
